@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.25)
+project(animconv VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release unless asked otherwise: renders are the slow part and tests render too.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(AnimconvDependencies)
+include(AnimconvHelpers)
+
+# One library per pipeline stage, in pipeline order (DESIGN.md). A stage links only
+# core and the contracts of the stages before it.
+set(ANIMCONV_STAGES core scene dialogue language speech patnet behavior figure motion render video)
+foreach(stage IN LISTS ANIMCONV_STAGES)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${stage}/CMakeLists.txt)
+    add_subdirectory(src/${stage})
+  endif()
+endforeach()
+add_subdirectory(src/cli)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,28 @@
+# Every dependency is a Debian 12 package (scripts/packages.txt), found here; none is vendored.
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(glm REQUIRED)
+find_package(TBB REQUIRED)
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+find_package(embree 3 REQUIRED)                 # target: embree
+find_package(OpenImageIO REQUIRED)              # OpenImageIO::OpenImageIO
+find_package(OpenEXR REQUIRED)                  # OpenEXR::OpenEXR
+find_package(TinyGLTF REQUIRED)                 # TinyGLTF::TinyGLTF
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libswresample libavutil)
+
+# Festival and the Edinburgh Speech Tools ship no CMake or pkg-config files.
+find_path(FESTIVAL_INCLUDE_DIR festival.h PATH_SUFFIXES festival REQUIRED)
+find_path(EST_INCLUDE_DIR EST.h PATH_SUFFIXES speech_tools REQUIRED)
+find_library(FESTIVAL_LIBRARY Festival REQUIRED)
+find_library(EST_TOOLS_LIBRARY estools REQUIRED)
+find_library(EST_BASE_LIBRARY estbase REQUIRED)
+find_library(EST_STRING_LIBRARY eststring REQUIRED)
+add_library(animconv_festival INTERFACE)
+add_library(Festival::Festival ALIAS animconv_festival)
+target_include_directories(animconv_festival SYSTEM INTERFACE ${FESTIVAL_INCLUDE_DIR} ${EST_INCLUDE_DIR})
+target_link_libraries(animconv_festival INTERFACE
+  ${FESTIVAL_LIBRARY} ${EST_TOOLS_LIBRARY} ${EST_BASE_LIBRARY} ${EST_STRING_LIBRARY})

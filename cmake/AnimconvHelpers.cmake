@@ -1,0 +1,30 @@
+# animconv_library(NAME SOURCES ... DEPS ...): one stage library, animconv::NAME.
+function(animconv_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(animconv_${name} STATIC ${ARG_SOURCES})
+  add_library(animconv::${name} ALIAS animconv_${name})
+  target_include_directories(animconv_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(animconv_${name} PUBLIC ${ARG_DEPS})
+  animconv_warnings(animconv_${name})
+endfunction()
+
+function(animconv_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter
+    # GCC 12 reports std::string concatenations at -O3 as overlapping memcpy (a known false positive).
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+endfunction()
+
+# animconv_test(NAME SOURCES ... DEPS ... [LABELS ...]): a Catch2 executable whose test
+# cases are registered one by one with CTest. Tests run from the source tree's root so
+# that scenes/, models/ and golden/ resolve as they do for a user.
+function(animconv_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  add_executable(test_${name} ${ARG_SOURCES})
+  target_link_libraries(test_${name} PRIVATE animconv_test_main ${ARG_DEPS})
+  animconv_warnings(test_${name})
+  catch_discover_tests(test_${name}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    TEST_PREFIX "${name}: "
+    PROPERTIES LABELS "${name};${ARG_LABELS}"
+               ENVIRONMENT "ANIMCONV_BIN=$<TARGET_FILE:animconv>;ANIMCONV_TEST_OUT=${PROJECT_BINARY_DIR}/test-out")
+endfunction()

@@ -1,0 +1,14 @@
+# Links every stage library that exists.
+add_executable(animconv
+  main.cpp pipeline.cpp
+  cmd_plan.cpp cmd_say.cpp cmd_speak.cpp cmd_behave.cpp cmd_animate.cpp cmd_render.cpp cmd_mux.cpp)
+target_compile_definitions(animconv PRIVATE ANIMCONV_VERSION="${PROJECT_VERSION}")
+set(_stage_targets)
+foreach(stage IN LISTS ANIMCONV_STAGES)
+  if(TARGET animconv_${stage})
+    list(APPEND _stage_targets animconv::${stage})
+  endif()
+endforeach()
+target_link_libraries(animconv PRIVATE ${_stage_targets} CLI11::CLI11 fmt::fmt)
+animconv_warnings(animconv)
+set_target_properties(animconv PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,7 @@
+#include "cli/stage_context.h"
+
+namespace animconv::cli {
+
+void stageBehave(const StageContext&) { throw StageNotBuilt("behave"); }
+
+}  // namespace animconv::cli

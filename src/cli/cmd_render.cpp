@@ -1,0 +1,7 @@
+#include "cli/stage_context.h"
+
+namespace animconv::cli {
+
+void stageRender(const StageContext&) { throw StageNotBuilt("render"); }
+
+}  // namespace animconv::cli

@@ -1,0 +1,167 @@
+// animconv: a scene file in, a movie clip of an animated conversation out (DESIGN.md).
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include <charconv>
+#include <cstdio>
+#include <thread>
+
+#include "cli/stage_context.h"
+#include "core/error.h"
+#include "core/progress.h"
+
+namespace animconv::cli {
+namespace {
+
+struct Options {
+  std::string scenePath;
+  std::string outDir;
+  int threads = 0;
+  bool quiet = false;
+  bool preview = false;
+  std::string resolution;
+  int spp = 0;
+  std::string frames;
+  bool discardFrames = false;
+  bool trace = false;
+};
+
+std::pair<int, int> parseResolution(const std::string& s) {
+  int w = 0, h = 0;
+  auto x = s.find('x');
+  if (x == std::string::npos ||
+      std::from_chars(s.data(), s.data() + x, w).ec != std::errc() ||
+      std::from_chars(s.data() + x + 1, s.data() + s.size(), h).ec != std::errc() || w < 16 ||
+      h < 16 || w > 7680 || h > 4320)
+    throw InputError("--resolution: expected WIDTHxHEIGHT such as 1280x720, found '" + s + "'");
+  return {w, h};
+}
+
+std::pair<int64_t, int64_t> parseFrames(const std::string& s) {
+  int64_t a = 0, b = 0;
+  auto colon = s.find(':');
+  bool ok = colon != std::string::npos &&
+            std::from_chars(s.data(), s.data() + colon, a).ec == std::errc() &&
+            std::from_chars(s.data() + colon + 1, s.data() + s.size(), b).ec == std::errc();
+  if (!ok || a < 0 || b < a)
+    throw InputError("--frames: expected FIRST:LAST frame numbers such as 0:29, found '" + s + "'");
+  return {a, b};
+}
+
+StageContext makeContext(const Options& o) {
+  StageContext ctx;
+  ctx.scene = scene::loadScene(o.scenePath);
+  ctx.outDir = o.outDir.empty() ? std::filesystem::path("render") / ctx.scene.name
+                                : std::filesystem::path(o.outDir);
+  ctx.threads = o.threads;
+  ctx.quiet = o.quiet;
+  ctx.preview = o.preview;
+  if (!o.resolution.empty()) ctx.resolution = parseResolution(o.resolution);
+  if (o.spp > 0) ctx.spp = o.spp;
+  if (!o.frames.empty()) ctx.frames = parseFrames(o.frames);
+  ctx.discardFrames = o.discardFrames;
+  ctx.trace = o.trace;
+  ProgressReporter::setQuietByDefault(o.quiet);
+  return ctx;
+}
+
+void addCommonOptions(CLI::App* cmd, Options& o) {
+  cmd->add_option("scene", o.scenePath, "Scene file, e.g. scenes/bank.json")->required();
+  cmd->add_option("--out", o.outDir, "Run folder (default: render/<scene name>/)");
+  cmd->add_option("--threads", o.threads, "Worker threads (default: all cores)")->check(CLI::Range(0, 256));
+  cmd->add_flag("--quiet,-q", o.quiet, "No progress output");
+}
+
+void addRenderOptions(CLI::App* cmd, Options& o) {
+  cmd->add_flag("--preview", o.preview, "Small and fast: 640x360, 1 sample per pixel");
+  cmd->add_option("--resolution", o.resolution, "Image size WIDTHxHEIGHT (default: the scene's)");
+  cmd->add_option("--spp", o.spp, "Samples per pixel (default: the scene's)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--frames", o.frames, "Only frames FIRST:LAST (inclusive)");
+}
+
+int runStage(const StageInfo& stage, const Options& o) {
+  StageContext ctx = makeContext(o);
+  try {
+    stage.run(ctx);
+  } catch (const StageNotBuilt& e) {
+    fmt::print(stderr, "animconv: the '{}' stage is not built yet\n", e.what());
+    return kExitNotBuilt;
+  }
+  return kExitOk;
+}
+
+// Every stage in order; stops at the first stage not built and names the rest.
+int runPipeline(const Options& o) {
+  StageContext ctx = makeContext(o);
+  const auto& stages = pipelineStages();
+  for (size_t i = 0; i < stages.size(); ++i) {
+    try {
+      if (!ctx.quiet) fmt::print(stderr, "animconv: {}\n", stages[i].name);
+      stages[i].run(ctx);
+    } catch (const StageNotBuilt&) {
+      std::string rest;
+      for (size_t j = i; j < stages.size(); ++j) rest += (rest.empty() ? "" : ", ") + std::string(stages[j].name);
+      fmt::print(stderr, "animconv: {} is valid; stages not built yet: {}\n", ctx.scene.file.string(), rest);
+      return kExitNotBuilt;
+    }
+  }
+  return kExitOk;
+}
+
+int checkScene(const std::string& path) {
+  scene::Scene s = scene::loadScene(path);
+  fmt::print("{}: valid scene '{}' with agents {} and {}\n", path, s.name, s.agents[0].name,
+             s.agents[1].name);
+  return kExitOk;
+}
+
+}  // namespace
+}  // namespace animconv::cli
+
+int main(int argc, char** argv) {
+  using namespace animconv;
+  using namespace animconv::cli;
+
+  CLI::App app{"animconv: animated conversation between two agents, from a scene file to an MP4\n"
+               "(after Cassell, Pelachaud, Badler, Steedman et al., SIGGRAPH '94)"};
+  app.set_version_flag("--version", std::string("animconv ") + ANIMCONV_VERSION);
+  app.require_subcommand(1);
+  Options o;
+  int exitCode = kExitOk;
+
+  auto* run = app.add_subcommand("run", "Run every stage: scene file to render/<scene>/<scene>.mp4");
+  addCommonOptions(run, o);
+  addRenderOptions(run, o);
+  run->add_flag("--discard-frames", o.discardFrames, "Delete frames/ after a successful mux");
+  run->add_flag("--trace", o.trace, "Write the PaT-Nets' transitions to trace/");
+  run->callback([&] { exitCode = runPipeline(o); });
+
+  for (const StageInfo& stage : pipelineStages()) {
+    auto* cmd = app.add_subcommand(stage.name, std::string(stage.summary) + "; writes " + stage.output);
+    addCommonOptions(cmd, o);
+    std::string name = stage.name;
+    if (name == "render") addRenderOptions(cmd, o);
+    if (name == "mux") cmd->add_flag("--discard-frames", o.discardFrames, "Delete frames/ after a successful mux");
+    if (name == "behave") cmd->add_flag("--trace", o.trace, "Write the PaT-Nets' transitions to trace/");
+    const StageInfo* info = &stage;
+    cmd->callback([&o, &exitCode, info] { exitCode = runStage(*info, o); });
+  }
+
+  std::string checkPath;
+  auto* check = app.add_subcommand("check", "Validate a scene file and exit (2 when it is malformed)");
+  check->add_option("scene", checkPath, "Scene file")->required();
+  check->callback([&] { exitCode = checkScene(checkPath); });
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : kExitBadInput;
+  } catch (const Error& e) {
+    std::fprintf(stderr, "animconv: %s\n", e.what());
+    return e.isInputError() ? kExitBadInput : kExitFailure;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "animconv: %s\n", e.what());
+    return kExitFailure;
+  }
+  return exitCode;
+}

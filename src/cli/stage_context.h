@@ -1,0 +1,53 @@
+#pragma once
+// What every stage subcommand receives: the validated scene, the run folder, and the
+// command line's overrides. `animconv run` passes one context through every stage.
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "scene/scene.h"
+
+namespace animconv::cli {
+
+struct StageContext {
+  scene::Scene scene;
+  std::filesystem::path outDir;                            // render/<scene name>/ by default
+  int threads = 0;                                         // 0: all cores
+  bool quiet = false;
+  bool preview = false;                                    // small and fast
+  std::optional<std::pair<int, int>> resolution;           // --resolution WxH
+  std::optional<int> spp;                                  // --spp N
+  std::optional<std::pair<int64_t, int64_t>> frames;       // --frames A:B (inclusive)
+  bool discardFrames = false;                              // --discard-frames
+  bool trace = false;                                      // --trace: write the nets' transitions
+};
+
+// Thrown by a stage whose code is not written yet; the CLI reports it and exits 3.
+struct StageNotBuilt : std::runtime_error {
+  explicit StageNotBuilt(const std::string& stage) : std::runtime_error(stage) {}
+};
+
+using StageFn = void (*)(const StageContext&);
+
+struct StageInfo {
+  const char* name;     // the subcommand: "plan"
+  const char* summary;  // one line for --help
+  const char* output;   // what it writes into the run folder
+  StageFn run;
+};
+
+// The pipeline in order (DESIGN.md); each stage's function lives in cmd_<stage>.cpp.
+const std::vector<StageInfo>& pipelineStages();
+
+void stagePlan(const StageContext&);
+void stageSay(const StageContext&);
+void stageSpeak(const StageContext&);
+void stageBehave(const StageContext&);
+void stageAnimate(const StageContext&);
+void stageRender(const StageContext&);
+void stageMux(const StageContext&);
+
+}  // namespace animconv::cli

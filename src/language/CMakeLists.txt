@@ -1,0 +1,3 @@
+animconv_library(language
+  SOURCES utterances.cpp
+  DEPS animconv::scene)

@@ -1,0 +1,3 @@
+animconv_library(scene
+  SOURCES scene.cpp personality.cpp world.cpp
+  DEPS animconv::core)

@@ -1,0 +1,173 @@
+#include "scene/scene.h"
+
+#include <set>
+
+#include "core/json_document.h"
+
+namespace animconv::scene {
+
+namespace {
+
+Vec3 parseVec3(const JsonNode& n, double lo = -1e3, double hi = 1e3) {
+  if (!n.isArray() || n.size() != 3) n.fail("expected an array of three numbers [x, y, z]");
+  return {n.at(0).asNumber(lo, hi), n.at(1).asNumber(lo, hi), n.at(2).asNumber(lo, hi)};
+}
+
+Color parseColor(const JsonNode& n) {
+  if (!n.isArray() || n.size() != 3) n.fail("expected a colour: three numbers [r, g, b] from 0 to 1");
+  return {n.at(0).asNumber(0, 1), n.at(1).asNumber(0, 1), n.at(2).asNumber(0, 1)};
+}
+
+FigureSpec parseFigure(const JsonNode& n) {
+  n.allowOnly({"model", "colors"});
+  FigureSpec f;
+  f.model = n["model"].asNonEmptyString();
+  if (auto colors = n.find("colors"))
+    for (const auto& [part, c] : colors->members()) f.colors[part] = parseColor(c);
+  return f;
+}
+
+Agent parseAgent(const JsonNode& n) {
+  n.allowOnly({"name", "role", "voice", "figure", "personality", "gestureSpace", "position", "facing"});
+  Agent a;
+  a.name = n["name"].asNonEmptyString();
+  a.role = n["role"].asNonEmptyString();
+  a.voice = n["voice"].asNonEmptyString();
+  a.figure = parseFigure(n["figure"]);
+  if (auto p = n.find("personality")) a.personality = Personality::parse(*p);
+  a.gestureSpace = n.get("gestureSpace", 1.0, 0.25, 3.0);
+  if (auto p = n.find("position")) a.position = parseVec3(*p, -50, 50);
+  if (auto f = n.find("facing")) a.facingDegrees = f->asNumber(-360, 360);
+  return a;
+}
+
+Camera parseCamera(const JsonNode& n) {
+  n.allowOnly({"position", "target", "fov"});
+  Camera c;
+  c.position = parseVec3(n["position"]);
+  c.target = parseVec3(n["target"]);
+  c.fovDegrees = n.get("fov", 40.0, 5.0, 120.0);
+  c.isDefault = false;
+  return c;
+}
+
+Light parseLight(const JsonNode& n) {
+  n.allowOnly({"kind", "position", "color", "intensity", "radius"});
+  Light l;
+  l.kind = n["kind"].asEnum({"key", "fill", "rim"});
+  l.position = parseVec3(n["position"]);
+  if (auto c = n.find("color")) l.color = parseColor(*c);
+  l.intensity = n.get("intensity", 1.0, 0.0, 1e4);
+  l.radius = n.get("radius", 0.0, 0.0, 10.0);
+  return l;
+}
+
+Prop parseProp(const JsonNode& n) {
+  n.allowOnly({"kind", "position", "size", "color", "rotation"});
+  Prop p;
+  p.kind = n["kind"].asEnum({"counter", "check", "box", "panel"});
+  p.position = parseVec3(n["position"]);
+  p.size = parseVec3(n["size"], 0.001, 100);
+  if (auto c = n.find("color")) p.color = parseColor(*c);
+  p.rotationDegrees = n.get("rotation", 0.0, -360.0, 360.0);
+  return p;
+}
+
+Stage parseStage(const JsonNode& n) {
+  n.allowOnly({"floor", "wall", "props", "camera", "lights"});
+  Stage s;
+  if (auto f = n.find("floor")) {
+    f->allowOnly({"color"});
+    s.floorColor = parseColor((*f)["color"]);
+  }
+  if (auto w = n.find("wall")) {
+    w->allowOnly({"color", "distance"});
+    if (auto c = w->find("color")) s.wallColor = parseColor(*c);
+    s.wallDistance = w->get("distance", 2.5, 0.5, 100.0);
+  }
+  if (auto props = n.find("props"))
+    for (const auto& p : props->items()) s.props.push_back(parseProp(p));
+  if (auto c = n.find("camera")) s.camera = parseCamera(*c);
+  if (auto lights = n.find("lights"))
+    for (const auto& l : lights->items()) s.lights.push_back(parseLight(l));
+  return s;
+}
+
+RenderSettings parseRender(const JsonNode& n) {
+  n.allowOnly({"resolution", "fps", "spp", "crf"});
+  RenderSettings r;
+  if (auto res = n.find("resolution")) {
+    if (!res->isArray() || res->size() != 2) res->fail("expected [width, height]");
+    r.width = static_cast<int>(res->at(0).asInt(16, 7680));
+    r.height = static_cast<int>(res->at(1).asInt(16, 4320));
+  }
+  r.fps = n.get("fps", 30.0, 1.0, 120.0);
+  r.spp = static_cast<int>(n.getInt("spp", 4, 1, 1024));
+  r.crf = static_cast<int>(n.getInt("crf", 20, 0, 51));
+  return r;
+}
+
+SpeechSettings parseSpeech(const JsonNode& n) {
+  n.allowOnly({"turnGap"});
+  SpeechSettings s;
+  s.turnGap = n.get("turnGap", 0.4, 0.0, 10.0);
+  return s;
+}
+
+Scene parse(std::shared_ptr<const JsonDocument> doc, std::filesystem::path file) {
+  JsonNode root = doc->root();
+  if (!root.isObject()) root.fail("expected a scene object");
+  root.allowOnly({"$schema", "name", "description", "seed", "agents", "world", "stage", "render", "speech"});
+  Scene s;
+  s.file = std::move(file);
+  s.document = doc;
+  s.name = root["name"].asNonEmptyString();
+  for (char c : s.name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_'))
+      root["name"].fail("expected a name of letters, digits, '-' and '_' (it names render/<name>/)");
+  s.seed = static_cast<uint64_t>(root.getInt("seed", 1, 0, INT64_MAX));
+
+  JsonNode agents = root["agents"];
+  if (!agents.isArray() || agents.size() != 2) agents.fail("expected an array of exactly two agents");
+  std::vector<std::string> names;
+  for (const auto& a : agents.items()) {
+    s.agents.push_back(parseAgent(a));
+    if (std::find(names.begin(), names.end(), s.agents.back().name) != names.end())
+      a["name"].fail("duplicate agent name '" + s.agents.back().name + "'");
+    names.push_back(s.agents.back().name);
+  }
+  s.world = parseWorld(root["world"], names);
+  if (auto st = root.find("stage")) s.stage = parseStage(*st);
+  if (auto r = root.find("render")) s.render = parseRender(*r);
+  if (auto sp = root.find("speech")) s.speech = parseSpeech(*sp);
+  return s;
+}
+
+}  // namespace
+
+const Agent* Scene::findAgent(const std::string& n) const {
+  for (const auto& a : agents)
+    if (a.name == n) return &a;
+  return nullptr;
+}
+
+const Agent& Scene::agent(const std::string& n) const {
+  if (const Agent* a = findAgent(n)) return *a;
+  throw Error(file.string() + ": no agent named '" + n + "'");
+}
+
+const Agent& Scene::other(const std::string& n) const {
+  const Agent& a = agent(n);
+  return &a == &agents[0] ? agents[1] : agents[0];
+}
+
+Scene loadScene(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) throw InputError(path.string() + ": no such scene file");
+  return parse(JsonDocument::parseFile(path), path);
+}
+
+Scene loadSceneText(std::string text, std::string fileName) {
+  return parse(JsonDocument::parseText(std::move(text), fileName), fileName);
+}
+
+}  // namespace animconv::scene

@@ -1,0 +1,102 @@
+#pragma once
+// The scene: two agents, their world (what they know and want), the set they stand in and
+// how to render it. Loaded and validated from scenes/*.json (scenes/README.md documents the
+// format, scenes/scene.schema.json describes it). Every later stage reads only this.
+#include <array>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/json_document.h"
+#include "scene/personality.h"
+#include "scene/world.h"
+
+namespace animconv::scene {
+
+using Vec3 = std::array<double, 3>;
+using Color = std::array<double, 3>;  // linear RGB, 0..1
+
+struct FigureSpec {
+  std::string model;                   // a model in models/, e.g. "jack-tall"
+  std::map<std::string, Color> colors; // skin, hair, shirt, trousers, shoes, ...
+};
+
+struct Agent {
+  std::string name;                    // "Gilbert"
+  std::string role;                    // "teller", "customer": selects the gaze tables
+  std::string voice;                   // a Festival voice, e.g. "kal_diphone"
+  FigureSpec figure;
+  Personality personality;
+  double gestureSpace = 1.0;           // scale of the symbolic gesture space (§4.5)
+  Vec3 position{0, 0, 0};              // on the floor, metres; y is up
+  std::optional<double> facingDegrees; // about y; default: facing the other agent
+};
+
+struct Camera {
+  Vec3 position{0, 1.6, 3.2};
+  Vec3 target{0, 1.45, 0};
+  double fovDegrees = 40;              // vertical
+  bool isDefault = true;               // no camera in the scene: the default two-shot
+};
+
+struct Light {
+  std::string kind;                    // "key", "fill", "rim"
+  Vec3 position{0, 0, 0};
+  Color color{1, 1, 1};
+  double intensity = 1;
+  double radius = 0;                   // area light radius for soft shadows; 0 = point
+};
+
+struct Prop {
+  std::string kind;                    // "counter", "check", "box", ...
+  Vec3 position{0, 0, 0};
+  Vec3 size{0.1, 0.1, 0.1};
+  Color color{0.5, 0.5, 0.5};
+  double rotationDegrees = 0;          // about y
+};
+
+struct Stage {
+  Color floorColor{0.35, 0.3, 0.25};
+  Color wallColor{0.6, 0.62, 0.58};
+  double wallDistance = 2.5;           // back wall at z = -wallDistance
+  std::vector<Prop> props;             // the counter, the check on it, ...
+  Camera camera;
+  std::vector<Light> lights;           // empty: the default key, fill and rim
+};
+
+struct RenderSettings {
+  int width = 1280;
+  int height = 720;
+  double fps = 30;
+  int spp = 4;
+  int crf = 20;                        // H.264 constant rate factor
+};
+
+struct SpeechSettings {
+  double turnGap = 0.4;                // silence between turns, seconds
+};
+
+struct Scene {
+  std::string name;                    // "bank": names render/<name>/
+  std::filesystem::path file;          // where it was loaded from
+  uint64_t seed = 1;                   // every random stream derives from it (core/rng.h)
+  std::vector<Agent> agents;           // exactly two
+  World world;
+  Stage stage;
+  RenderSettings render;
+  SpeechSettings speech;
+  std::shared_ptr<const JsonDocument> document;  // the parsed file, for located errors
+
+  const Agent& agent(const std::string& name) const;  // throws Error when unknown
+  const Agent* findAgent(const std::string& name) const;
+  const Agent& other(const std::string& name) const;  // the agent that is not `name`
+};
+
+// Loads and validates; every problem is an Error naming file:line:column and JSON path.
+Scene loadScene(const std::filesystem::path& path);
+Scene loadSceneText(std::string text, std::string fileName);
+
+}  // namespace animconv::scene

@@ -1,0 +1,3 @@
+animconv_library(speech
+  SOURCES timeline.cpp
+  DEPS animconv::core animconv::language)

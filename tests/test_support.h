@@ -1,0 +1,21 @@
+#pragma once
+// Shared by the tests: where the animconv binary is, a scratch folder per test, and a way
+// to run the binary and capture what it prints.
+#include <filesystem>
+#include <string>
+
+namespace animconv::test {
+
+// $ANIMCONV_BIN, set by CTest (cmake/AnimconvHelpers.cmake).
+std::string animconvBinary();
+
+// A fresh, empty folder under $ANIMCONV_TEST_OUT (or the system temp folder).
+std::filesystem::path scratchDir(const std::string& name);
+
+struct CommandResult {
+  int exitCode = -1;
+  std::string output;  // stdout and stderr together
+};
+CommandResult runCommand(const std::string& commandLine);
+
+}  // namespace animconv::test
