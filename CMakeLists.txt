@@ -17,7 +17,8 @@ include(AnimconvHelpers)
 
 # One library per pipeline stage, in pipeline order (DESIGN.md). A stage links only
 # core and the contracts of the stages before it.
-set(ANIMCONV_STAGES core scene dialogue language speech patnet behavior figure motion render video)
+set(ANIMCONV_STAGES core scene dialogue language speech patnet behavior figure motion render video
+    CACHE STRING "The stage libraries to build, in pipeline order (a developer may build a prefix)")
 foreach(stage IN LISTS ANIMCONV_STAGES)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${stage}/CMakeLists.txt)
     add_subdirectory(src/${stage})

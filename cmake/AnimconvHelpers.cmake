@@ -24,7 +24,7 @@ function(animconv_test name)
   animconv_warnings(test_${name})
   catch_discover_tests(test_${name}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    TEST_PREFIX "${name}: "
+    TEST_PREFIX "${name}."
     PROPERTIES LABELS "${name};${ARG_LABELS}"
                ENVIRONMENT "ANIMCONV_BIN=$<TARGET_FILE:animconv>;ANIMCONV_TEST_OUT=${PROJECT_BINARY_DIR}/test-out")
 endfunction()

@@ -1,6 +1,7 @@
 #include "core/json_document.h"
 
 #include <algorithm>
+#include <cctype>
 
 #include "core/atomic_file.h"
 
@@ -20,6 +21,24 @@ std::pair<int, int> lineColumn(const std::string& text, size_t offset) {
     }
   }
   return {line, column};
+}
+
+// The first character of the token that ends at `end` (a string literal or a bare word).
+size_t tokenStart(const std::string& text, size_t end) {
+  if (end >= text.size()) return end;
+  if (text[end] == '"') {
+    size_t i = end;
+    while (i > 0) {
+      --i;
+      if (text[i] == '"' && (i == 0 || text[i - 1] != '\\')) return i;
+    }
+    return end;
+  }
+  size_t i = end;
+  while (i > 0 && (std::isalnum(static_cast<unsigned char>(text[i - 1])) ||
+                   std::string_view("+-.").find(text[i - 1]) != std::string_view::npos))
+    --i;
+  return i;
 }
 
 std::string escapePointerToken(const std::string& key) {
@@ -146,6 +165,13 @@ class Locator {
 
 }  // namespace
 
+static std::string formatNumber(double v) {
+  std::string s = std::to_string(v);
+  s.erase(s.find_last_not_of('0') + 1);
+  if (!s.empty() && s.back() == '.') s.pop_back();
+  return s;
+}
+
 std::string describeJsonType(const Json& v) {
   switch (v.type()) {
     case Json::value_t::null: return "null";
@@ -170,8 +196,9 @@ std::shared_ptr<const JsonDocument> JsonDocument::parseText(std::string text, st
   try {
     doc->json_ = Json::parse(text);
   } catch (const Json::parse_error& e) {
-    // e.byte is the 1-based offset of the character that broke the parse.
-    auto [line, col] = lineColumn(text, e.byte > 0 ? e.byte - 1 : 0);
+    // e.byte is one past the last character of the token that broke the parse; point at
+    // the token's first character, as an editor would.
+    auto [line, col] = lineColumn(text, tokenStart(text, e.byte > 0 ? e.byte - 1 : 0));
     std::string what = e.what();
     auto colon = what.find("syntax error");
     if (colon != std::string::npos) what = what.substr(colon);
@@ -181,7 +208,7 @@ std::shared_ptr<const JsonDocument> JsonDocument::parseText(std::string text, st
   return doc;
 }
 
-JsonNode JsonDocument::root() const { return JsonNode(this, &json_, "", "(root)"); }
+JsonNode JsonDocument::root() const { return JsonNode(this, &json_, "", ""); }
 
 FileLoc JsonDocument::locate(const std::string& pointer) const {
   auto it = locations_.find(pointer);
@@ -195,7 +222,7 @@ JsonNode::JsonNode(const JsonDocument* doc, const Json* value, std::string point
 void JsonNode::fail(const std::string& message) const { throw Error(loc(), path_, message); }
 
 static std::string childPath(const std::string& parent, const std::string& key) {
-  return parent == "(root)" ? key : parent + "." + key;
+  return parent.empty() ? key : parent + "." + key;
 }
 
 bool JsonNode::has(const std::string& key) const {
@@ -279,13 +306,6 @@ double JsonNode::asNumber() const {
   return value_->get<double>();
 }
 
-static std::string formatNumber(double v) {
-  std::string s = std::to_string(v);
-  s.erase(s.find_last_not_of('0') + 1);
-  if (!s.empty() && s.back() == '.') s.pop_back();
-  return s;
-}
-
 double JsonNode::asNumber(double lo, double hi) const {
   double v = asNumber();
   if (v < lo || v > hi)
@@ -296,7 +316,8 @@ double JsonNode::asNumber(double lo, double hi) const {
 
 int64_t JsonNode::asInt(int64_t lo, int64_t hi) const {
   if (!value_->is_number_integer())
-    fail("expected a whole number, found " + describeJsonType(*value_));
+    fail("expected a whole number, found " +
+         (value_->is_number() ? formatNumber(value_->get<double>()) : describeJsonType(*value_)));
   int64_t v = value_->get<int64_t>();
   if (v < lo || v > hi)
     fail("expected a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +

@@ -44,7 +44,7 @@ class JsonNode {
   JsonNode(const JsonDocument* doc, const Json* value, std::string pointer, std::string path);
 
   const Json& json() const { return *value_; }
-  const std::string& path() const { return path_; }        // "agents[1].voice"
+  const std::string& path() const { return path_; }        // "agents[1].voice"; "" at the root
   const std::string& pointer() const { return pointer_; }  // "/agents/1/voice"
   FileLoc loc() const { return doc_->locate(pointer_); }
 

@@ -136,10 +136,10 @@ Scene parse(std::shared_ptr<const JsonDocument> doc, std::filesystem::path file)
       a["name"].fail("duplicate agent name '" + s.agents.back().name + "'");
     names.push_back(s.agents.back().name);
   }
-  s.world = parseWorld(root["world"], names);
   if (auto st = root.find("stage")) s.stage = parseStage(*st);
   if (auto r = root.find("render")) s.render = parseRender(*r);
   if (auto sp = root.find("speech")) s.speech = parseSpeech(*sp);
+  s.world = parseWorld(root["world"], names);  // last: it refers to the agents
   return s;
 }
 

@@ -1,0 +1,1 @@
+animconv_test(cli SOURCES cli_test.cpp DEPS animconv::core)

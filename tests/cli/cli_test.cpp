@@ -1,0 +1,48 @@
+#include <catch2/catch.hpp>
+
+#include "test_support.h"
+
+using namespace animconv;
+
+namespace {
+test::CommandResult runAnimconv(const std::string& args) {
+  return test::runCommand(test::animconvBinary() + " " + args);
+}
+}  // namespace
+
+TEST_CASE("the help lists every subcommand") {
+  auto r = runAnimconv("--help");
+  REQUIRE(r.exitCode == 0);
+  for (const char* cmd : {"run", "plan", "say", "speak", "behave", "animate", "render", "mux", "check"})
+    CHECK(r.output.find(std::string("\n  ") + cmd + " ") != std::string::npos);
+}
+
+TEST_CASE("every subcommand has its own help") {
+  for (const char* cmd : {"run", "plan", "say", "speak", "behave", "animate", "render", "mux", "check"}) {
+    auto r = runAnimconv(std::string(cmd) + " --help");
+    INFO(cmd);
+    CHECK(r.exitCode == 0);
+    CHECK(r.output.find("scene") != std::string::npos);
+  }
+}
+
+TEST_CASE("the version flag prints the version") {
+  auto r = runAnimconv("--version");
+  REQUIRE(r.exitCode == 0);
+  REQUIRE(r.output.rfind("animconv ", 0) == 0);
+}
+
+TEST_CASE("check accepts the bank scene") {
+  auto r = runAnimconv("check scenes/bank.json");
+  REQUIRE(r.exitCode == 0);
+  REQUIRE(r.output.find("valid scene 'bank'") != std::string::npos);
+}
+
+TEST_CASE("a missing scene, an unknown option and a bad option value exit 2") {
+  CHECK(runAnimconv("check scenes/nope.json").exitCode == 2);
+  CHECK(runAnimconv("render scenes/bank.json --bogus").exitCode == 2);
+  auto r = runAnimconv("render scenes/bank.json --resolution 12by7 --out /tmp/animconv-cli-bad-res");
+  CHECK(r.exitCode == 2);
+  CHECK(r.output.find("--resolution: expected WIDTHxHEIGHT") != std::string::npos);
+  CHECK(runAnimconv("").exitCode == 2);
+}
