@@ -1,5 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include <fstream>
+#include <iterator>
+
 #include "scene/scene.h"
 
 using namespace animconv;
@@ -53,4 +56,13 @@ TEST_CASE("an unknown agent is an error") {
 
 TEST_CASE("a missing scene file is an input error") {
   REQUIRE_THROWS_AS(loadScene("scenes/no-such-scene.json"), InputError);
+}
+
+TEST_CASE("every personality parameter is documented in scenes/README.md") {
+  std::ifstream in("scenes/README.md");
+  std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const auto& p : personalityParameters()) {
+    INFO(p.name);
+    CHECK(doc.find(std::string("| `") + p.name + "` |") != std::string::npos);
+  }
 }
