@@ -10,6 +10,15 @@ find_package(Catch2 2 REQUIRED)
 include(Catch)
 find_package(embree 3 REQUIRED)                 # target: embree
 find_package(OpenImageIO REQUIRED)              # OpenImageIO::OpenImageIO
+# Debian 12's OpenImageIO target names /usr/include/opencv4, which exists only with
+# libopencv-dev (not needed here): drop it so CMake does not reject the target.
+foreach(_prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
+  get_target_property(_dirs OpenImageIO::OpenImageIO ${_prop})
+  if(_dirs)
+    list(FILTER _dirs EXCLUDE REGEX "opencv")
+    set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${_prop} "${_dirs}")
+  endif()
+endforeach()
 find_package(OpenEXR REQUIRED)                  # OpenEXR::OpenEXR
 find_package(TinyGLTF REQUIRED)                 # TinyGLTF::TinyGLTF
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libswresample libavutil)
