@@ -14,6 +14,7 @@ const std::vector<PersonalityParameter>& personalityParameters() {
       {"speechRate", 1, 0.5, 2, "speaking rate relative to the voice's own"},
       {"nodAmplitude", 1, 0, 3, "scales head-nod angles"},
       {"gestureRate", 1, 0, 1, "probability that a called-for gesture is performed"},
+      {"frownOnPause", 0.3, 0, 1, "probability of a frown (AU4) on a pause after a continuation phrase (L-H%) (§4.9)"},
   };
   return table;
 }

@@ -28,7 +28,9 @@ FigureSpec parseFigure(const JsonNode& n) {
 }
 
 Agent parseAgent(const JsonNode& n) {
-  n.allowOnly({"name", "role", "voice", "figure", "personality", "gestureSpace", "position", "facing"});
+  // "emblems" and "gaze" are read, with their locations, by the face and gaze generators.
+  n.allowOnly({"name", "role", "voice", "figure", "personality", "gestureSpace", "position", "facing", "emblems",
+               "gaze"});
   Agent a;
   a.name = n["name"].asNonEmptyString();
   a.role = n["role"].asNonEmptyString();

@@ -1,0 +1,82 @@
+#pragma once
+// The GAZE PaT-Net (§4.8, Figure 5), one instance per agent, entered at each phoneme. Its
+// four dialogic functions are sub-networks: planning (short-turn, beginning-of-turn),
+// comment (accent, question, answer), control (end-of-turn, turn-request) and feedback
+// (within-turn, back-channel, continuation). A transition is made on the node whose
+// condition is true; the node's probabilistic arcs (from the dyad model, re-set at each turn
+// change) decide whether its action is performed; every leaf returns to the root.
+// The two agents' nets share a DyadFloor: the listener's back-channel waits for the
+// speaker's within-turn decision, and the speaker's continuation for the back-channel.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "behavior/dyad.h"
+#include "behavior/gaze_segments.h"
+#include "behavior/score.h"
+#include "patnet/net.h"
+#include "patnet/trace.h"
+#include "scene/scene.h"
+
+namespace animconv::behavior {
+
+inline constexpr double kBackChannelDelay = 0.2;   // §4.8: "after a delay (0.2 sec.)"
+inline constexpr double kContinuationDelay = 0.2;  // "the final step ... is reached after some delay"
+
+// What the two nets share: the events, the decisions of the feedback exchange, the output.
+struct DyadFloor {
+  const scene::Scene* scene = nullptr;
+  const DyadModel* model = nullptr;
+  std::vector<GazeEvent> events;
+  struct Feedback {
+    bool decided = false, signalled = false;
+    double signalTime = 0;
+    bool answered = false;               // the listener's back-channel is over
+    double answeredTime = 0;
+  };
+  std::map<size_t, Feedback> feedback;   // by event index of the pause
+  std::map<std::string, std::vector<GazeShift>> gaze;
+  std::map<std::string, std::vector<HeadMove>> head;
+};
+
+class GazeNet : public patnet::Net {
+ public:
+  GazeNet(DyadFloor& floor, std::string agent);
+
+ private:
+  // Conditions (arcs out of the root and into the nodes).
+  const GazeEvent& event() const { return floor_.events[index_]; }
+  bool speaking() const { return event().speaker == agent_; }
+  bool turnChanged() const;
+  bool planningDue() const;
+  bool commentDue() const;
+  bool controlDue() const;
+  bool feedbackDue() const;
+  // Actions.
+  void nextPhoneme();
+  void turnChange();
+  void declareDecision(const std::string& node, double p, const std::string& action);
+  void gazeAt(const std::string& target);
+  void headNod(bool accent);
+
+  DyadFloor& floor_;
+  std::string agent_, other_;
+  size_t index_ = 0;
+  bool started_ = false;
+  int turn_ = -1;
+  bool planned_ = false, commented_ = false, controlled_ = false, fedBack_ = false;
+  std::string decision_;                 // the node whose action is being performed
+};
+
+struct GazeResult {
+  std::map<std::string, std::vector<GazeShift>> gaze;
+  std::map<std::string, std::vector<HeadMove>> head;
+  std::vector<patnet::Transition> trace;
+};
+
+// Runs both agents' gaze nets over the timeline on one scheduler seeded with the scene's
+// seed ("gaze"). Each agent starts looking at the other; a gaze holds until changed.
+GazeResult runGazeNets(const scene::Scene& scene, const speech::Timeline& t, const DyadModel& model);
+
+}  // namespace animconv::behavior

@@ -1,0 +1,38 @@
+#include "behavior/gaze_targets.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "core/error.h"
+
+namespace animconv::behavior {
+
+std::array<double, 3> gazePoint(const scene::Scene& scene, const std::string& agent, const std::string& target) {
+  const scene::Agent& me = scene.agent(agent);
+  const scene::Agent& other = scene.other(agent);
+  const std::array<double, 3> eye{me.position[0], me.position[1] + kEyeHeight, me.position[2]};
+  const std::array<double, 3> otherEye{other.position[0], other.position[1] + kEyeHeight, other.position[2]};
+  if (target == "other") return otherEye;
+  if (target == "up") return {otherEye[0], otherEye[1] + 0.3, otherEye[2]};
+  // The facing direction on the floor: the scene's, or toward the other agent.
+  double heading;
+  if (me.facingDegrees) heading = *me.facingDegrees * std::numbers::pi / 180;
+  else heading = std::atan2(otherEye[0] - eye[0], otherEye[2] - eye[2]);
+  auto aside = [&](double degrees, double distance, double drop) -> std::array<double, 3> {
+    // Positive degrees turn to the looker's left (counter-clockwise seen from above, y up).
+    const double h = heading + degrees * std::numbers::pi / 180;
+    return {eye[0] + distance * std::sin(h), eye[1] - drop, eye[2] + distance * std::cos(h)};
+  };
+  if (target == "away-left") return aside(40, 2.0, 0.2);
+  if (target == "away-right") return aside(-40, 2.0, 0.2);
+  if (target == "down") return aside(0, 1.0, 0.8);
+  throw Error("unknown gaze target '" + target + "'");
+}
+
+double gazeMoveDuration(const std::string& from, const std::string& to) {
+  if (from == to) return 0.1;
+  const bool small = (from == "other" && to == "up") || (from == "up" && to == "other");
+  return small ? 0.2 : 0.35;
+}
+
+}  // namespace animconv::behavior

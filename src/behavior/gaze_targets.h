@@ -1,0 +1,22 @@
+#pragma once
+// Gaze targets as 3D points (§4.10: "supplying the human model with a 3D coordinate at which
+// to look and a time in which to move"). Points come from the agents' positions in the scene
+// and a nominal eye height; "left" and "right" are the looker's own.
+#include <array>
+#include <string>
+
+#include "scene/scene.h"
+
+namespace animconv::behavior {
+
+inline constexpr double kEyeHeight = 1.6;         // metres above the floor
+inline const std::vector<std::string> kGazeTargets = {"other", "up", "away-left", "away-right", "down"};
+
+// The point `agent` looks at for a symbolic target: "other" (the other agent's eyes), "up"
+// (slightly above them), "away-left", "away-right" (40 degrees aside, 2 m off), "down".
+std::array<double, 3> gazePoint(const scene::Scene& scene, const std::string& agent, const std::string& target);
+
+// How long the move to a target takes, seconds: larger shifts take longer.
+double gazeMoveDuration(const std::string& from, const std::string& to);
+
+}  // namespace animconv::behavior

@@ -1,0 +1,42 @@
+#pragma once
+// The viseme set and the phoneme -> viseme table (models/visemes.json, §4.9). Visemes are
+// Preston Blair's mouth shapes as Rhubarb Lip Sync names them: A closed (M B P), B slightly
+// open with the teeth together (K S T EE), C open (EH AE), D wide open (AA), E slightly
+// rounded (AO ER), F puckered (UW OW W), G teeth on lip (F V), H tongue up (L), X rest.
+// The figure carries one morph target per viseme, named viseme_<name>.
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace animconv::behavior {
+
+inline const std::vector<std::string> kVisemes = {"A", "B", "C", "D", "E", "F", "G", "H", "X"};
+
+struct VisemeInfo {
+  double openness = 0;                   // jaw and lip opening, 0 closed .. 1 wide open
+  bool rounded = false;                  // lip rounding, which spreads to neighbours (§4.9)
+};
+
+// A phoneme's characteristic shape and how far its context may change it (§4.9, [29]).
+struct PhonemeShape {
+  std::string viseme;
+  double deformability = 0;              // 0: keeps its own shape; 1: takes its neighbours'
+  double maxOpen = 1;                    // spatial constraint: widest opening it allows
+};
+
+class VisemeTable {
+ public:
+  static VisemeTable load(const std::filesystem::path& file);  // located errors
+  // The shape of a Festival phoneme; an unknown symbol is an Error naming it.
+  const PhonemeShape& shapeOf(const std::string& phoneme) const;
+  const VisemeInfo& viseme(const std::string& name) const;
+  const std::map<std::string, PhonemeShape>& phonemes() const { return phonemes_; }
+
+ private:
+  std::map<std::string, VisemeInfo> visemes_;
+  std::map<std::string, PhonemeShape> phonemes_;
+  std::string file_;
+};
+
+}  // namespace animconv::behavior
