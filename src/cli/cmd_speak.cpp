@@ -1,7 +1,13 @@
 #include "cli/stage_context.h"
+#include "language/utterances.h"
+#include "speech/synthesize.h"
 
 namespace animconv::cli {
 
-void stageSpeak(const StageContext&) { throw StageNotBuilt("speak"); }
+// utterances.json -> speech.wav, turn-NN.wav, speech.json (src/speech/, docs/speech.md).
+void stageSpeak(const StageContext& ctx) {
+  language::Utterances utterances = language::readUtterances(ctx.outDir / "utterances.json");
+  speech::synthesize(ctx.scene, utterances, ctx.outDir);
+}
 
 }  // namespace animconv::cli

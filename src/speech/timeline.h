@@ -59,6 +59,7 @@ struct Turn {
   double start = 0, end = 0;
   std::string wav;                       // its own WAV beside speech.wav: "turn-00.wav"
   std::vector<Phrase> phrases;
+  std::vector<Phoneme> phonemes;         // every phoneme of the turn in order, "pau" for its pauses
 };
 
 struct Timeline {
@@ -77,7 +78,7 @@ void from_json(const nlohmann::json& j, Word& w);
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Phrase, boundary, start, end, nucleus, nuclearStress, words)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Pause, start, end, turn, kind)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Turn, index, speaker, addressee, act, mood, text, start, end,
-                                                wav, phrases)
+                                                wav, phrases, phonemes)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Timeline, scene, sampleRate, duration, wav, turns, pauses)
 
 void writeTimeline(const std::filesystem::path& path, const Timeline& t);

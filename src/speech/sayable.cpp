@@ -1,0 +1,57 @@
+#include "speech/sayable.h"
+
+#include "core/error.h"
+#include "speech/f0_contour.h"
+
+namespace animconv::speech {
+
+namespace {
+
+bool isLetterOrDigit(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+}
+
+// Letters and digits, and the few marks Festival's English text rules read inside a word
+// ("don't", "fifty-dollar", "U.S.", "$50", "80%"). Anything else (other scripts, symbols,
+// control characters) Festival would drop or spell out silently, so it is refused.
+bool isSayableWord(const std::string& text) {
+  bool any = false;
+  for (char c : text) {
+    if (isLetterOrDigit(c)) {
+      any = true;
+      continue;
+    }
+    if (c != '\'' && c != '-' && c != '.' && c != '$' && c != '%') return false;
+  }
+  return any;
+}
+
+}  // namespace
+
+std::string turnName(const language::Utterance& turn) {
+  return "turn " + std::to_string(turn.index) + (turn.speaker.empty() ? "" : " (" + turn.speaker + ")");
+}
+
+void checkSayable(const language::Utterances& utterances) {
+  for (const auto& turn : utterances.turns) {
+    std::string name = "utterances.json: " + turnName(turn);
+    bool anyWord = false;
+    for (size_t p = 0; p < turn.phrases.size(); ++p) {
+      const auto& phrase = turn.phrases[p];
+      if (phrase.words.empty()) throw InputError(name + ": intonational phrase " + std::to_string(p) + " has no words");
+      if (!isKnownBoundary(phrase.boundary))
+        throw InputError(name + ": unknown boundary tone '" + phrase.boundary + "'; expected L-L%, H-H%, L-H% or H-L%");
+      for (const auto& w : phrase.words) {
+        anyWord = true;
+        if (!isSayableWord(w.text))
+          throw InputError(name + ": Festival cannot say the word '" + w.text +
+                           "' (expected letters, digits and ' - . $ %)");
+        if (w.accent && !isKnownAccent(*w.accent))
+          throw InputError(name + ": word '" + w.text + "' has an unknown pitch accent '" + *w.accent + "'");
+      }
+    }
+    if (!anyWord) throw InputError(name + " is empty: it has no words to say");
+  }
+}
+
+}  // namespace animconv::speech

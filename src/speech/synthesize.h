@@ -1,0 +1,23 @@
+#pragma once
+// The speak stage (§4.1): utterances.json -> speech.wav, turn-NN.wav and speech.json, the
+// one clock every later stage synchronizes to.
+#include <filesystem>
+
+#include "language/utterances.h"
+#include "scene/scene.h"
+#include "speech/timeline.h"
+
+namespace animconv::speech {
+
+// Speaks every turn with its speaker's voice and personality, writes the WAVs and
+// speech.json into outDir (each atomically, and only once every turn was spoken), and
+// returns the timeline. Bad input (an unknown voice, an empty or unsayable turn) is an
+// InputError naming it; nothing is written then.
+Timeline synthesize(const scene::Scene& scene, const language::Utterances& utterances,
+                    const std::filesystem::path& outDir);
+
+// The timeline's sample rate: both diphone voices speak at 16 kHz; any other voice is
+// resampled to it.
+constexpr int kSpeechSampleRate = 16000;
+
+}  // namespace animconv::speech
