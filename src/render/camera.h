@@ -1,0 +1,26 @@
+#pragma once
+// The pinhole camera: the scene's camera when it names one, otherwise a two-shot that frames
+// both agents from the waist up, so their faces, hands and the counter read at 1280x720.
+#include <glm/vec3.hpp>
+
+#include "scene/scene.h"
+
+namespace animconv::render {
+
+struct CameraRig {
+  glm::vec3 eye{0.0f}, forward{0, 0, -1}, right{1, 0, 0}, up{0, 1, 0};
+  float tanHalfFov = 0.36f;   // vertical
+  float aspect = 16.0f / 9.0f;
+
+  static CameraRig lookAt(glm::vec3 eye, glm::vec3 target, float fovDegrees, float aspect);
+  // The direction through the film point (sx, sy) in [0,1]^2, (0,0) the top left corner.
+  glm::vec3 direction(float sx, float sy) const;
+};
+
+// The two-shot: perpendicular to the line between the agents, on the side away from the back
+// wall, far enough that both figures (tops at `figureTop`) and their gesture space fit.
+CameraRig defaultTwoShot(const scene::Scene& scene, float figureTop, float aspect);
+
+CameraRig cameraFor(const scene::Scene& scene, float figureTop, float aspect);
+
+}  // namespace animconv::render

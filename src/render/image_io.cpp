@@ -1,0 +1,63 @@
+#include "render/image_io.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <memory>
+
+#include <Imath/half.h>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "render/shading.h"
+
+namespace animconv::render {
+
+namespace OIIO = OIIO_NAMESPACE;
+
+void writeImage(const std::filesystem::path& path, const Image& image, const ImageMetadata& metadata) {
+  const bool exr = path.extension() == ".exr";
+  AtomicFile file(path);
+  // The temporary name hides the extension, so the format is named explicitly.
+  auto out = OIIO::ImageOutput::create(exr ? "openexr" : "png");
+  if (!out) throw Error("OpenImageIO: no " + std::string(exr ? "EXR" : "PNG") + " writer: " + OIIO::geterror());
+  OIIO::ImageSpec spec(image.width, image.height, 3, exr ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
+  for (const auto& [key, value] : metadata) spec.attribute(key, value);
+  if (exr) {
+    spec.attribute("compression", "zip");
+    spec.attribute("oiio:ColorSpace", "Linear");
+  } else {
+    spec.attribute("png:compressionLevel", 2);  // fast: frames are many and the muxer re-encodes them
+    spec.attribute("oiio:ColorSpace", "sRGB");
+  }
+  if (!out->open(file.tempPath().string(), spec))
+    throw Error("cannot write " + path.string() + ": " + out->geterror());
+  bool ok;
+  const size_t n = image.rgb.size();
+  if (exr) {
+    std::vector<Imath::half> px(n);
+    for (size_t i = 0; i < n; ++i) px[i] = Imath::half(image.rgb[i]);
+    ok = out->write_image(OIIO::TypeDesc::HALF, px.data());
+  } else {
+    std::vector<uint8_t> px(n);
+    for (size_t i = 0; i < n; ++i) px[i] = encodeSrgb8(image.rgb[i]);
+    ok = out->write_image(OIIO::TypeDesc::UINT8, px.data());
+  }
+  if (!ok || !out->close()) throw Error("cannot write " + path.string() + ": " + out->geterror());
+  file.commit();
+}
+
+ImageMetadata readImageMetadata(const std::filesystem::path& path) {
+  ImageMetadata m;
+  if (!std::filesystem::exists(path)) return m;
+  auto in = OIIO::ImageInput::open(path.string());
+  if (!in) {
+    OIIO::geterror();  // clear the message: an unreadable frame is simply rendered again
+    return m;
+  }
+  for (const auto& p : in->spec().extra_attribs)
+    if (p.type() == OIIO::TypeDesc::STRING) m[p.name().string()] = p.get_string();
+  in->close();
+  return m;
+}
+
+}  // namespace animconv::render

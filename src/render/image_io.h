@@ -1,0 +1,20 @@
+#pragma once
+// Frames on disk through OpenImageIO: 8-bit sRGB PNG (a fast compression level) or half-float
+// linear EXR, chosen by the extension, written atomically. The PNG carries which animation
+// and which settings it shows, so an interrupted render can skip the frames it finished.
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "render/integrator.h"
+
+namespace animconv::render {
+
+using ImageMetadata = std::map<std::string, std::string>;  // "animconv:hash" -> "..."
+
+void writeImage(const std::filesystem::path& path, const Image& image, const ImageMetadata& metadata);
+
+// The string attributes of an image file; empty when the file is missing or unreadable.
+ImageMetadata readImageMetadata(const std::filesystem::path& path);
+
+}  // namespace animconv::render

@@ -1,0 +1,49 @@
+#pragma once
+// Ray tracing one frame: tiles in parallel (a plain tbb::parallel_for over 16x16 tiles, as
+// pbrt-v4 does), each tile traced as a wavefront: its primary rays as one coherent Embree
+// stream, then its shadow and ambient-occlusion rays as occlusion streams, then shading.
+#include <embree3/rtcore.h>
+
+#include <atomic>
+#include <cstdint>
+#include <mutex>
+#include <vector>
+
+#include "render/camera.h"
+#include "render/lights.h"
+#include "render/render_scene.h"
+
+namespace animconv::render {
+
+struct FrameSettings {
+  int width = 1280;
+  int height = 720;
+  int spp = 4;
+  int aoSamples = 1;            // ambient-occlusion rays per pixel sample
+  float aoDistance = 0.5f;      // metres: occluders farther than this do not darken
+  bool rayStreams = true;       // rtcIntersect1M/rtcOccluded1M; false: one ray at a time
+  uint64_t seed = 1;            // the scene's seed
+};
+
+// Linear RGB, row after row from the top.
+struct Image {
+  int width = 0, height = 0;
+  std::vector<float> rgb;
+};
+
+struct RayCounts {
+  std::atomic<uint64_t> primary{0}, occlusion{0};
+  uint64_t total() const { return primary.load() + occlusion.load(); }
+};
+
+// Every ray a frame traced, as it was before tracing (for the raw-Embree measurement).
+struct RayLog {
+  std::mutex mutex;
+  std::vector<RTCRay> primary, occlusion;
+};
+
+Image renderFrame(const RenderScene& scene, const CameraRig& camera, const LightRig& lights,
+                  const FrameSettings& settings, int64_t frame, RayCounts* counts = nullptr,
+                  RayLog* log = nullptr);
+
+}  // namespace animconv::render

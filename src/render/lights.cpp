@@ -1,0 +1,39 @@
+#include "render/lights.h"
+
+#include <glm/geometric.hpp>
+
+namespace animconv::render {
+
+namespace {
+glm::vec3 vec(const scene::Vec3& v) {
+  return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
+}
+}  // namespace
+
+LightRig lightsFor(const scene::Scene& scene) {
+  std::vector<scene::Light> lights = scene.stage.lights;
+  if (lights.empty()) {
+    // Three-point lighting: a warm key high at the front left, a cool weaker fill from the
+    // front right, and a rim from behind and above that separates the figures from the wall.
+    lights.push_back({"key", {-1.6, 3.2, 3.0}, {1.0, 0.95, 0.88}, 1.05, 0.45});
+    lights.push_back({"fill", {2.4, 1.6, 2.6}, {0.80, 0.88, 1.0}, 0.30, 0.0});
+    lights.push_back({"rim", {0.6, 2.8, -1.6}, {1.0, 0.97, 0.92}, 0.45, 0.0});
+  }
+  const glm::vec3 centre = 0.5f * (vec(scene.agents[0].position) + vec(scene.agents[1].position)) +
+                           glm::vec3(0, 1.3f, 0);
+  LightRig rig;
+  for (const auto& l : lights) {
+    RenderLight r;
+    r.position = vec(l.position);
+    r.irradiance = vec(l.color) * static_cast<float>(l.intensity);
+    r.radius = static_cast<float>(l.radius);
+    r.castsShadow = l.kind == "key";
+    const glm::vec3 d = r.position - centre;
+    r.referenceDistance2 = std::max(glm::dot(d, d), 1e-4f);
+    rig.lights.push_back(r);
+  }
+  rig.ambient = glm::vec3(0.20f, 0.21f, 0.23f);
+  return rig;
+}
+
+}  // namespace animconv::render

@@ -1,0 +1,39 @@
+#pragma once
+// A triangle mesh as the renderer keeps it: positions, smooth vertex normals and a material,
+// in the mesh's own frame. One mesh becomes one Embree geometry.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace animconv::render {
+
+// How a surface reflects light; chosen from the material's part name (ANIMATION_GLB.md).
+struct Material {
+  std::string name;              // "skin", "iris", "counter", ...
+  glm::vec3 albedo{0.5f};        // linear diffuse colour
+  float specular = 0.04f;        // strength of the soft highlight
+  float shininess = 16.0f;       // Blinn-Phong exponent: low = soft, high = a glint
+  float checkPattern = 0.0f;     // 1: the printed lines of a bank check (prop "check")
+};
+
+struct MorphTarget {
+  std::vector<glm::vec3> positionDeltas;  // empty or one per vertex
+  std::vector<glm::vec3> normalDeltas;    // empty or one per vertex
+};
+
+struct Mesh {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;         // one per vertex, unit length
+  std::vector<uint32_t> indices;          // three per triangle
+  std::vector<glm::vec3> uvw;             // optional: local coordinates for procedural patterns
+  Material material;
+  std::vector<MorphTarget> targets;       // blend shapes (the face), empty for rigid segments
+};
+
+// Angle-weighted smooth normals from the triangles, for meshes that carry none.
+std::vector<glm::vec3> smoothNormals(const std::vector<glm::vec3>& positions,
+                                     const std::vector<uint32_t>& indices);
+
+}  // namespace animconv::render

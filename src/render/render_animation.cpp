@@ -1,0 +1,124 @@
+#include "render/render_animation.h"
+
+#include <tbb/task_arena.h>
+
+#include <chrono>
+#include <cstdio>
+
+#include <fmt/core.h>
+
+#include "core/error.h"
+#include "core/progress.h"
+#include "core/rng.h"
+#include "render/animation_clip.h"
+#include "render/camera.h"
+#include "render/image_io.h"
+#include "render/integrator.h"
+#include "render/lights.h"
+#include "render/render_scene.h"
+#include "render/set_builder.h"
+
+namespace animconv::render {
+
+namespace {
+
+constexpr const char* kRendererVersion = "animconv-render 1";
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void appendVec(std::string& s, const scene::Vec3& v) { s += fmt::format("{},{},{};", v[0], v[1], v[2]); }
+
+}  // namespace
+
+std::filesystem::path framePath(const std::filesystem::path& dir, int64_t frame, const std::string& ext) {
+  return dir / (fmt::format("{:05d}", frame) + ext);
+}
+
+std::string renderSettingsKey(const scene::Scene& scene, int width, int height, int spp) {
+  std::string s = fmt::format("{} {}x{} spp{} seed{};", kRendererVersion, width, height, spp, scene.seed);
+  const auto& st = scene.stage;
+  appendVec(s, st.floorColor);
+  appendVec(s, st.wallColor);
+  s += fmt::format("{};", st.wallDistance);
+  for (const auto& p : st.props) {
+    s += p.kind + ";";
+    appendVec(s, p.position), appendVec(s, p.size), appendVec(s, p.color);
+    s += fmt::format("{};", p.rotationDegrees);
+  }
+  appendVec(s, st.camera.position), appendVec(s, st.camera.target);
+  s += fmt::format("{};{};", st.camera.fovDegrees, st.camera.isDefault);
+  for (const auto& l : st.lights) {
+    s += l.kind + ";";
+    appendVec(s, l.position), appendVec(s, l.color);
+    s += fmt::format("{};{};", l.intensity, l.radius);
+  }
+  for (const auto& a : scene.agents) appendVec(s, a.position);
+  return fmt::format("{}x{} spp{} {:016x}", width, height, spp, hashName(s));
+}
+
+RenderReport renderAnimation(const RenderJob& job) {
+  const auto start = std::chrono::steady_clock::now();
+  const scene::Scene& scene = *job.scene;
+  const AnimationClip clip = AnimationClip::load(job.animation);
+  if (!clip.sceneName.empty() && clip.sceneName != scene.name)
+    std::fprintf(stderr, "animconv: warning: %s was animated for scene '%s', rendering it in '%s'\n",
+                 job.animation.string().c_str(), clip.sceneName.c_str(), scene.name.c_str());
+  int64_t first = 0, last = clip.frameCount - 1;
+  if (job.frames) {
+    if (job.frames->first > last)
+      throw InputError(fmt::format("--frames {}:{}: the animation has frames 0 to {} only", job.frames->first,
+                                   job.frames->second, last));
+    first = job.frames->first;
+    last = std::min(last, job.frames->second);
+  }
+
+  FrameSettings settings;
+  settings.width = job.width;
+  settings.height = job.height;
+  settings.spp = job.spp;
+  settings.seed = scene.seed;
+  const std::string settingsKey = renderSettingsKey(scene, job.width, job.height, job.spp);
+  const ImageMetadata metadata = {{"animconv:hash", clip.hash}, {"animconv:settings", settingsKey},
+                                  {"Software", kRendererVersion}};
+  auto upToDate = [&](int64_t f) {
+    const ImageMetadata m = readImageMetadata(framePath(job.framesDir, f, job.extension));
+    auto hash = m.find("animconv:hash"), key = m.find("animconv:settings");
+    return hash != m.end() && key != m.end() && hash->second == clip.hash && key->second == settingsKey;
+  };
+
+  RenderReport report;
+  RayCounts rays;
+  tbb::task_arena arena(job.threads > 0 ? job.threads : tbb::task_arena::automatic);
+  arena.execute([&] {
+    RenderScene world(clip, buildSet(scene.stage));
+    glm::vec3 lo, hi;
+    world.figureBounds(clip.pose(0), lo, hi);
+    const float figureTop = hi.y > lo.y ? hi.y : 1.8f;
+    const float aspect = static_cast<float>(job.width) / static_cast<float>(job.height);
+    const CameraRig camera = cameraFor(scene, figureTop, aspect);  // fixed for the whole clip
+    const LightRig lights = lightsFor(scene);
+    ProgressReporter progress("render", last - first + 1, job.quiet);
+    for (int64_t f = first; f <= last; ++f) {
+      if (upToDate(f)) {
+        ++report.skipped;
+        progress.update();
+        continue;
+      }
+      const auto t0 = std::chrono::steady_clock::now();
+      world.update(clip.pose(f));
+      report.updateSeconds += secondsSince(t0);
+      writeImage(framePath(job.framesDir, f, job.extension),
+                 renderFrame(world, camera, lights, settings, f, &rays), metadata);
+      ++report.rendered;
+      progress.update();
+    }
+    progress.done();
+  });
+  report.rays = rays.total();
+  report.seconds = secondsSince(start);
+  return report;
+}
+
+}  // namespace animconv::render

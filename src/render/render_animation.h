@@ -1,0 +1,42 @@
+#pragma once
+// The render stage: every frame of animation.glb in the scene's set, written as
+// frames/NNNNN.png. A frame already on disk that shows this animation with these settings
+// (its metadata says so) is skipped, so a killed render resumes where it stopped.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "scene/scene.h"
+
+namespace animconv::render {
+
+struct RenderJob {
+  const scene::Scene* scene = nullptr;
+  std::filesystem::path animation;                    // animation.glb
+  std::filesystem::path framesDir;                    // <run>/frames
+  int width = 1280, height = 720, spp = 4;
+  std::optional<std::pair<int64_t, int64_t>> frames;  // inclusive; clamped to the clip
+  int threads = 0;                                    // 0: all cores
+  bool quiet = false;
+  std::string extension = ".png";                     // or ".exr" (linear half float)
+};
+
+struct RenderReport {
+  int64_t rendered = 0, skipped = 0;
+  double seconds = 0, updateSeconds = 0;              // whole run; scene updates alone
+  uint64_t rays = 0;
+};
+
+RenderReport renderAnimation(const RenderJob& job);
+
+// frames/00042.png
+std::filesystem::path framePath(const std::filesystem::path& framesDir, int64_t frame,
+                                const std::string& extension = ".png");
+
+// What a frame's pixels depend on besides the animation: size, samples, set, camera, lights
+// and seed, hashed into the metadata that decides whether a frame can be skipped.
+std::string renderSettingsKey(const scene::Scene& scene, int width, int height, int spp);
+
+}  // namespace animconv::render

@@ -1,0 +1,135 @@
+// animconv-render-bench: on one frame of an animation, in one run, the raw Embree limit
+// (rays per second of bare rtcIntersect1M/rtcOccluded1M on the frame's scene, with the very
+// rays the renderer traced, no shading), the renderer's own rays per second and their ratio,
+// seconds per frame and the share of it spent updating the scene. scripts/bench.d/60-render.
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "core/error.h"
+#include "render/animation_clip.h"
+#include "render/camera.h"
+#include "render/integrator.h"
+#include "render/lights.h"
+#include "render/render_scene.h"
+#include "render/set_builder.h"
+#include "scene/scene.h"
+
+using namespace animconv;
+using namespace animconv::render;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Bare Embree on a batch of logged rays, in chunks of a tile's size, over the same threads.
+double traceRaw(const RenderScene& scene, const RayLog& log, bool streams) {
+  const size_t chunk = 1024;
+  std::vector<RTCRayHit> primary(log.primary.size());
+  for (size_t i = 0; i < primary.size(); ++i) {
+    primary[i].ray = log.primary[i];
+    primary[i].hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    primary[i].hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  }
+  std::vector<RTCRay> occlusion = log.occlusion;
+  const auto t0 = Clock::now();
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, (primary.size() + chunk - 1) / chunk, 1), [&](auto r) {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    for (size_t c = r.begin(); c != r.end(); ++c) {
+      const size_t b = c * chunk, n = std::min(chunk, primary.size() - b);
+      if (streams) rtcIntersect1M(scene.scene(), &ctx, &primary[b], static_cast<unsigned>(n), sizeof(RTCRayHit));
+      else for (size_t i = b; i < b + n; ++i) rtcIntersect1(scene.scene(), &ctx, &primary[i]);
+    }
+  });
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, (occlusion.size() + chunk - 1) / chunk, 1), [&](auto r) {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+    for (size_t c = r.begin(); c != r.end(); ++c) {
+      const size_t b = c * chunk, n = std::min(chunk, occlusion.size() - b);
+      if (streams) rtcOccluded1M(scene.scene(), &ctx, &occlusion[b], static_cast<unsigned>(n), sizeof(RTCRay));
+      else for (size_t i = b; i < b + n; ++i) rtcOccluded1(scene.scene(), &ctx, &occlusion[i]);
+    }
+  });
+  return since(t0);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: animconv-render-bench SCENE ANIMATION.glb [FRAME|-1 [WIDTH HEIGHT SPP [THREADS]]]\n");
+    return 2;
+  }
+  try {
+    const scene::Scene sc = scene::loadScene(argv[1]);
+    const AnimationClip clip = AnimationClip::load(argv[2]);
+    FrameSettings s;
+    const int64_t asked = argc > 3 ? std::atoll(argv[3]) : -1;  // -1: the middle of the clip
+    const int64_t frame = asked >= 0 ? std::min<int64_t>(asked, clip.frameCount - 1) : clip.frameCount / 2;
+    if (argc > 6) s.width = std::atoi(argv[4]), s.height = std::atoi(argv[5]), s.spp = std::atoi(argv[6]);
+    const int threads = argc > 7 ? std::atoi(argv[7]) : 0;
+    s.seed = sc.seed;
+    tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+    arena.execute([&] {
+      auto t0 = Clock::now();
+      RenderScene world(clip, buildSet(sc.stage));
+      const double buildSeconds = since(t0);
+      glm::vec3 lo, hi;
+      world.figureBounds(clip.pose(0), lo, hi);
+      const CameraRig camera = cameraFor(sc, hi.y, static_cast<float>(s.width) / static_cast<float>(s.height));
+      const LightRig lights = lightsFor(sc);
+
+      // The scene update, averaged over the frames before the measured one.
+      const int updates = static_cast<int>(std::min<int64_t>(10, frame + 1));
+      t0 = Clock::now();
+      for (int64_t f = frame - updates + 1; f <= frame; ++f) world.update(clip.pose(f));
+      const double update = since(t0) / updates;
+
+      RayLog log;
+      renderFrame(world, camera, lights, s, frame, nullptr, &log);  // warm up and record the rays
+      double best = 1e30, single = 0, stream = 0;
+      uint64_t rays = 0;
+      for (bool streams : {true, false}) {
+        s.rayStreams = streams;
+        RayCounts counts;
+        t0 = Clock::now();
+        world.update(clip.pose(frame));
+        renderFrame(world, camera, lights, s, frame, &counts);
+        const double seconds = since(t0);
+        (streams ? stream : single) = seconds;
+        best = std::min(best, seconds);
+        rays = counts.total();
+      }
+      const double rawStream = traceRaw(world, log, true), rawSingle = traceRaw(world, log, false);
+      const double raw = std::min(rawStream, rawSingle);
+      const auto total = static_cast<double>(log.primary.size() + log.occlusion.size());
+      std::printf("render frame: %lld of %lld at %dx%d, %d spp, %zu instances, %zu morphing meshes\n",
+                  static_cast<long long>(frame), static_cast<long long>(clip.frameCount), s.width, s.height, s.spp,
+                  world.instanceCount(), world.morphMeshCount());
+      std::printf("render scene build (once): %.3f s\n", buildSeconds);
+      std::printf("render rays per frame: %.0f rays\n", total);
+      std::printf("render raw embree limit: %.2f Mrays/s (streams %.2f, single rays %.2f)\n", total / raw / 1e6,
+                  total / rawStream / 1e6, total / rawSingle / 1e6);
+      std::printf("render renderer rays/s: %.2f Mrays/s (streams %.2f, single rays %.2f)\n",
+                  static_cast<double>(rays) / best / 1e6, static_cast<double>(rays) / stream / 1e6,
+                  static_cast<double>(rays) / single / 1e6);
+      std::printf("render ratio to embree limit: %.2f (goal >= 0.7)\n", raw / best);
+      std::printf("render seconds per frame: %.3f s (streams %.3f, single rays %.3f)\n", best, stream, single);
+      std::printf("render scene update: %.4f s per frame, %.2f %% of a frame (goal < 5 %%)\n", update,
+                  100.0 * update / best);
+    });
+  } catch (const Error& e) {
+    std::fprintf(stderr, "animconv-render-bench: %s\n", e.what());
+    return e.isInputError() ? 2 : 1;
+  }
+  return 0;
+}

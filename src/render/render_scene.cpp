@@ -1,0 +1,209 @@
+#include "render/render_scene.h"
+
+#include <cstring>
+#include <map>
+#include <mutex>
+#include <string>
+#include <stdexcept>
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include "core/error.h"
+
+namespace animconv::render {
+
+namespace {
+
+// Embree reports errors through a callback that must not throw; the message is kept and
+// thrown after the call that caused it (checkDevice).
+std::mutex gEmbreeErrorMutex;
+std::string gEmbreeError;
+void onEmbreeError(void*, RTCError code, const char* message) {
+  std::lock_guard<std::mutex> lock(gEmbreeErrorMutex);
+  if (code != RTC_ERROR_NONE && gEmbreeError.empty()) gEmbreeError = message ? message : "unknown error";
+}
+
+void checkDevice() {
+  std::lock_guard<std::mutex> lock(gEmbreeErrorMutex);
+  if (gEmbreeError.empty()) return;
+  std::string message = "Embree: " + gEmbreeError;
+  gEmbreeError.clear();
+  throw Error(message);
+}
+
+void fillVertices(RTCGeometry g, const std::vector<glm::vec3>& p, bool create) {
+  float* v = create ? static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                                  3 * sizeof(float), p.size()))
+                    : static_cast<float*>(rtcGetGeometryBufferData(g, RTC_BUFFER_TYPE_VERTEX, 0));
+  std::memcpy(v, p.data(), p.size() * sizeof(glm::vec3));
+}
+
+}  // namespace
+
+RenderScene::RenderScene(const AnimationClip& clip, std::vector<Mesh> setMeshes) {
+  device_ = rtcNewDevice(nullptr);
+  if (!device_) throw Error("Embree: cannot create a device");
+  rtcSetDeviceErrorFunction(device_, onEmbreeError, nullptr);
+  top_ = rtcNewScene(device_);
+  rtcSetSceneFlags(top_, RTC_SCENE_FLAG_DYNAMIC);
+  rtcSetSceneBuildQuality(top_, RTC_BUILD_QUALITY_LOW);
+
+  // A rigid mesh is shared by every node that shows it; a morphing mesh gets an object per
+  // node, since each node carries its own weights.
+  std::map<int, int> rigidObjectOfMesh;
+  for (int node : clip.order) {
+    const ClipNode& n = clip.nodes[static_cast<size_t>(node)];
+    if (n.mesh < 0) continue;
+    const ClipMesh& m = clip.meshes[static_cast<size_t>(n.mesh)];
+    if (m.primitives.empty()) continue;
+    if (m.targetCount > 0) {
+      addInstance(addObject(m.primitives, true), node);
+    } else {
+      auto it = rigidObjectOfMesh.find(n.mesh);
+      if (it == rigidObjectOfMesh.end()) it = rigidObjectOfMesh.emplace(n.mesh, addObject(m.primitives, false)).first;
+      addInstance(it->second, node);
+    }
+  }
+  if (!setMeshes.empty()) addInstance(addObject(std::move(setMeshes), false), -1);
+  update(clip.pose(0));
+  checkDevice();
+}
+
+RenderScene::~RenderScene() {
+  for (auto& o : objects_) rtcReleaseScene(o.scene);
+  if (top_) rtcReleaseScene(top_);
+  if (device_) rtcReleaseDevice(device_);
+}
+
+int RenderScene::addObject(std::vector<Mesh> meshes, bool morphing) {
+  Object o;
+  o.scene = rtcNewScene(device_);
+  o.morphing = morphing;
+  if (morphing) rtcSetSceneFlags(o.scene, RTC_SCENE_FLAG_DYNAMIC);
+  rtcSetSceneBuildQuality(o.scene, morphing ? RTC_BUILD_QUALITY_LOW : RTC_BUILD_QUALITY_HIGH);
+  for (auto& mesh : meshes) {
+    RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+    if (morphing) rtcSetGeometryBuildQuality(g, RTC_BUILD_QUALITY_REFIT);
+    fillVertices(g, mesh.positions, true);
+    auto* idx = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                3 * sizeof(uint32_t), mesh.indices.size() / 3));
+    std::memcpy(idx, mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t));
+    rtcCommitGeometry(g);
+    rtcAttachGeometry(o.scene, g);
+    rtcReleaseGeometry(g);  // the scene keeps its reference
+    o.geometries.push_back(g);
+    if (morphing) {
+      o.current.push_back(mesh.positions);
+      o.currentNormals.push_back(mesh.normals);
+    }
+  }
+  o.meshes = std::move(meshes);
+  rtcCommitScene(o.scene);
+  objects_.push_back(std::move(o));
+  return static_cast<int>(objects_.size() - 1);
+}
+
+void RenderScene::addInstance(int object, int node) {
+  Instance inst;
+  inst.object = object;
+  inst.node = node;
+  inst.geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_INSTANCE);
+  rtcSetGeometryInstancedScene(inst.geometry, objects_[static_cast<size_t>(object)].scene);
+  rtcSetGeometryTransform(inst.geometry, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, &inst.toWorld[0][0]);
+  rtcCommitGeometry(inst.geometry);
+  const unsigned id = rtcAttachGeometry(top_, inst.geometry);
+  if (id != instances_.size()) throw Error("Embree: unexpected instance id");
+  rtcReleaseGeometry(inst.geometry);  // the scene keeps its reference
+  instances_.push_back(inst);
+}
+
+size_t RenderScene::morphMeshCount() const {
+  size_t n = 0;
+  for (const auto& o : objects_) n += o.morphing ? 1 : 0;
+  return n;
+}
+
+// Blends the morph targets on the CPU (glTF 2.0 §3.7.2.2: base + sum of weight * delta).
+void RenderScene::morph(Object& o, const std::vector<float>& weights) {
+  for (size_t g = 0; g < o.meshes.size(); ++g) {
+    const Mesh& mesh = o.meshes[g];
+    auto& p = o.current[g];
+    auto& n = o.currentNormals[g];
+    p = mesh.positions;
+    n = mesh.normals;
+    bool normalDeltas = false;
+    for (size_t t = 0; t < mesh.targets.size() && t < weights.size(); ++t) {
+      const float w = weights[t];
+      if (w == 0.0f) continue;
+      const auto& target = mesh.targets[t];
+      for (size_t i = 0; i < target.positionDeltas.size(); ++i) p[i] += w * target.positionDeltas[i];
+      for (size_t i = 0; i < target.normalDeltas.size(); ++i) n[i] += w * target.normalDeltas[i];
+      normalDeltas = normalDeltas || !target.normalDeltas.empty();
+    }
+    if (normalDeltas)
+      for (auto& v : n) {
+        const float len = glm::length(v);
+        v = len > 0 ? v / len : glm::vec3(0, 1, 0);
+      }
+    else if (!mesh.targets.empty())
+      n = smoothNormals(p, mesh.indices);
+    fillVertices(o.geometries[g], p, false);
+    rtcUpdateGeometryBuffer(o.geometries[g], RTC_BUFFER_TYPE_VERTEX, 0);
+    rtcCommitGeometry(o.geometries[g]);
+  }
+  rtcCommitScene(o.scene);  // a refit: the geometries were created with RTC_BUILD_QUALITY_REFIT
+}
+
+void RenderScene::update(const Pose& pose) {
+  for (auto& inst : instances_) {
+    if (inst.node >= 0) {
+      inst.toWorld = pose.world[static_cast<size_t>(inst.node)];
+      Object& o = objects_[static_cast<size_t>(inst.object)];
+      if (o.morphing) morph(o, pose.weights[static_cast<size_t>(inst.node)]);
+    }
+    inst.normalToWorld = glm::transpose(glm::inverse(glm::mat3(inst.toWorld)));
+    rtcSetGeometryTransform(inst.geometry, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, &inst.toWorld[0][0]);
+    rtcCommitGeometry(inst.geometry);
+  }
+  rtcCommitScene(top_);
+  checkDevice();
+}
+
+SurfaceHit RenderScene::surface(const RTCRayHit& rh) const {
+  const Instance& inst = instances_[rh.hit.instID[0]];
+  const Object& o = objects_[static_cast<size_t>(inst.object)];
+  const Mesh& mesh = o.meshes[rh.hit.geomID];
+  const auto& pos = o.morphing ? o.current[rh.hit.geomID] : mesh.positions;
+  const auto& nrm = o.morphing ? o.currentNormals[rh.hit.geomID] : mesh.normals;
+  const uint32_t* tri = &mesh.indices[3 * static_cast<size_t>(rh.hit.primID)];
+  const float u = rh.hit.u, v = rh.hit.v, w = 1.0f - u - v;
+  SurfaceHit s;
+  s.position = glm::vec3(rh.ray.org_x, rh.ray.org_y, rh.ray.org_z) +
+               rh.ray.tfar * glm::vec3(rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z);
+  const glm::vec3 n = w * nrm[tri[0]] + u * nrm[tri[1]] + v * nrm[tri[2]];
+  const glm::vec3 ng = glm::cross(pos[tri[1]] - pos[tri[0]], pos[tri[2]] - pos[tri[0]]);
+  s.normal = inst.normalToWorld * n;
+  s.geometric = inst.normalToWorld * ng;
+  const float ln = glm::length(s.normal), lg = glm::length(s.geometric);
+  s.geometric = lg > 0 ? s.geometric / lg : glm::vec3(0, 1, 0);
+  s.normal = ln > 0 ? s.normal / ln : s.geometric;
+  if (!mesh.uvw.empty()) s.uvw = w * mesh.uvw[tri[0]] + u * mesh.uvw[tri[1]] + v * mesh.uvw[tri[2]];
+  s.material = &mesh.material;
+  return s;
+}
+
+void RenderScene::figureBounds(const Pose& pose, glm::vec3& lo, glm::vec3& hi) const {
+  lo = glm::vec3(1e30f), hi = glm::vec3(-1e30f);
+  for (const auto& inst : instances_) {
+    if (inst.node < 0) continue;
+    const glm::mat4& m = pose.world[static_cast<size_t>(inst.node)];
+    for (const auto& mesh : objects_[static_cast<size_t>(inst.object)].meshes)
+      for (const auto& p : mesh.positions) {
+        const glm::vec3 q = glm::vec3(m * glm::vec4(p, 1.0f));
+        lo = glm::min(lo, q), hi = glm::max(hi, q);
+      }
+  }
+}
+
+}  // namespace animconv::render

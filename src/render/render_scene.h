@@ -1,0 +1,74 @@
+#pragma once
+// The Embree scene of one animation: every rigid segment's mesh is built once as its own
+// Embree scene and placed by an instance (RTC_GEOMETRY_TYPE_INSTANCE) in a dynamic top-level
+// scene; a frame only sets the instances' transforms, refits the morphing face meshes
+// (RTC_BUILD_QUALITY_REFIT) and commits. Nothing is rebuilt from scratch per frame.
+#include <embree3/rtcore.h>
+
+#include <memory>
+#include <vector>
+
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+
+#include "render/animation_clip.h"
+#include "render/mesh.h"
+
+namespace animconv::render {
+
+// What a ray hit, in world space.
+struct SurfaceHit {
+  glm::vec3 position{0.0f};
+  glm::vec3 normal{0, 1, 0};      // smooth, interpolated from the vertex normals
+  glm::vec3 geometric{0, 1, 0};   // the triangle's own normal
+  glm::vec3 uvw{0.0f};
+  const Material* material = nullptr;
+};
+
+class RenderScene {
+ public:
+  RenderScene(const AnimationClip& clip, std::vector<Mesh> setMeshes);
+  ~RenderScene();
+  RenderScene(const RenderScene&) = delete;
+  RenderScene& operator=(const RenderScene&) = delete;
+
+  // Moves the instances and refits the face meshes to `pose`, then commits the top level.
+  void update(const Pose& pose);
+
+  RTCScene scene() const { return top_; }
+  SurfaceHit surface(const RTCRayHit& hit) const;
+
+  // World bounds of the figures (all animated meshes) at `pose`: the camera frames them.
+  void figureBounds(const Pose& pose, glm::vec3& lo, glm::vec3& hi) const;
+
+  size_t instanceCount() const { return instances_.size(); }
+  size_t morphMeshCount() const;
+
+ private:
+  struct Object {
+    RTCScene scene = nullptr;
+    std::vector<Mesh> meshes;                     // one per Embree geometry (geomID order)
+    std::vector<RTCGeometry> geometries;
+    bool morphing = false;
+    std::vector<std::vector<glm::vec3>> current;  // morphed positions (morphing objects)
+    std::vector<std::vector<glm::vec3>> currentNormals;
+  };
+  struct Instance {
+    int object = -1;
+    int node = -1;                                // -1: the set, at the origin
+    RTCGeometry geometry = nullptr;
+    glm::mat4 toWorld{1.0f};
+    glm::mat3 normalToWorld{1.0f};
+  };
+
+  int addObject(std::vector<Mesh> meshes, bool morphing);
+  void addInstance(int object, int node);
+  void morph(Object& object, const std::vector<float>& weights);
+
+  RTCDevice device_ = nullptr;
+  RTCScene top_ = nullptr;
+  std::vector<Object> objects_;
+  std::vector<Instance> instances_;               // index = geomID in the top-level scene
+};
+
+}  // namespace animconv::render

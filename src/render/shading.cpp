@@ -1,0 +1,69 @@
+#include "render/shading.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include <glm/geometric.hpp>
+
+namespace animconv::render {
+
+Material materialForPart(const std::string& part, glm::vec3 color) {
+  struct Reflectance {
+    float specular, shininess;
+  };
+  // Skin and cloth get broad, faint highlights; varnish and shoes a tighter sheen; the eyes a
+  // strong narrow one, which reads as the highlight that makes a face look alive.
+  static const std::map<std::string, Reflectance> table = {
+      {"skin", {0.05f, 14.0f}},      {"lips", {0.10f, 28.0f}},   {"hair", {0.04f, 10.0f}},
+      {"brows", {0.02f, 8.0f}},      {"shirt", {0.02f, 6.0f}},   {"trousers", {0.02f, 6.0f}},
+      {"shoes", {0.12f, 40.0f}},     {"eye-white", {0.5f, 150.0f}}, {"iris", {0.9f, 120.0f}},
+      {"counter", {0.08f, 40.0f}},   {"floor", {0.04f, 14.0f}},  {"wall", {0.01f, 4.0f}},
+      {"check", {0.02f, 8.0f}},      {"box", {0.03f, 10.0f}},    {"panel", {0.03f, 10.0f}},
+      {"baseboard", {0.05f, 20.0f}},
+  };
+  Material m;
+  m.name = part;
+  m.albedo = glm::clamp(color, glm::vec3(0.0f), glm::vec3(1.0f));
+  if (auto it = table.find(part); it != table.end()) {
+    m.specular = it->second.specular;
+    m.shininess = it->second.shininess;
+  }
+  m.checkPattern = part == "check" ? 1.0f : 0.0f;
+  return m;
+}
+
+glm::vec3 reflectLight(const Material& m, glm::vec3 albedo, glm::vec3 n, glm::vec3 v, glm::vec3 l) {
+  const float ndotl = glm::dot(n, l);
+  if (ndotl <= 0.0f) return glm::vec3(0.0f);
+  const glm::vec3 h = glm::normalize(l + v);
+  const float ndoth = std::max(glm::dot(n, h), 0.0f);
+  // Normalized Blinn-Phong: the highlight's energy stays put as it narrows.
+  const float spec = m.specular * (m.shininess + 8.0f) / 8.0f * std::pow(ndoth, m.shininess);
+  return (albedo + glm::vec3(spec)) * ndotl;
+}
+
+float checkPrint(glm::vec3 uvw) {
+  if (uvw.y < 0.5f) return 1.0f;  // only the top face is printed
+  const float x = uvw.x, z = uvw.z;
+  auto line = [&](float zc, float x0, float x1) {
+    return z > zc - 0.025f && z < zc + 0.025f && x > x0 && x < x1;
+  };
+  const bool ink = line(0.30f, 0.08f, 0.62f) || line(0.55f, 0.08f, 0.80f) || line(0.80f, 0.55f, 0.92f) ||
+                   (x > 0.70f && x < 0.92f && z > 0.22f && z < 0.42f);
+  return ink ? 0.45f : 1.0f;
+}
+
+glm::vec3 background(glm::vec3 dir) {
+  const float t = std::clamp(0.5f + 0.5f * dir.y, 0.0f, 1.0f);
+  return glm::mix(glm::vec3(0.02f, 0.02f, 0.025f), glm::vec3(0.08f, 0.09f, 0.11f), t);
+}
+
+uint8_t encodeSrgb8(float x) {
+  if (!(x > 0.0f)) return 0;
+  if (x > 0.8f) x = 0.8f + 0.2f * (1.0f - std::exp(-(x - 0.8f) / 0.2f));
+  const float s = x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
+  return static_cast<uint8_t>(std::clamp(std::lround(s * 255.0f), 0L, 255L));
+}
+
+}  // namespace animconv::render
