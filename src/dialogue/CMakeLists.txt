@@ -1,0 +1,3 @@
+animconv_library(dialogue
+  SOURCES dialogue.cpp beliefs.cpp planner.cpp agent.cpp plan_dialogue.cpp
+  DEPS animconv::scene)

@@ -1,0 +1,268 @@
+#include "dialogue/agent.h"
+
+#include <algorithm>
+
+#include "core/error.h"
+
+namespace animconv::dialogue {
+
+namespace {
+
+std::string keyOf(const std::string& what, const Atom& a) {
+  std::string k = what;
+  for (const auto& s : a) k += " " + s;
+  return k;
+}
+
+std::string keyOf(const std::string& what, const Step& s) {
+  std::string k = what + " " + s.action->name;
+  for (const auto& [p, v] : s.arguments()) k += " " + p + "=" + v;
+  return k;
+}
+
+Content achieveContent(const std::string& agent, const Atom& state) {
+  Content c;
+  c.kind = "achieve";
+  c.agent = agent;
+  c.atoms = {state};
+  return c;
+}
+
+Content doContent(const Step& s) {
+  Content c;
+  c.kind = "do";
+  c.agent = s.actor();
+  c.action = s.action->name;
+  c.arguments = s.arguments();
+  return c;
+}
+
+Content wrap(const std::string& kind, Content inner, const std::string& agent = "") {
+  Content c;
+  c.kind = kind;
+  c.agent = agent;
+  c.parts = {std::move(inner)};
+  return c;
+}
+
+Turn makeTurn(const Mind& m, const std::string& act, Content content) {
+  Turn t;
+  t.speaker = m.self;
+  t.addressee = m.other;
+  t.act = act;
+  t.content = std::move(content);
+  return t;
+}
+
+bool mentions(const std::vector<Atom>& atoms, const std::string& name) {
+  for (const auto& a : atoms)
+    if (std::find(a.begin() + 1, a.end(), name) != a.end()) return true;
+  return false;
+}
+
+// The effect of the other's step that a later step needs: what the proposal asks them to
+// bring about ("get the check made out to you"), §2.1.
+Atom effectNeededLater(const Plan& p, size_t i) {
+  const Step& s = p.steps[i];
+  for (const auto& e : s.action->effects) {
+    Atom g = substitute(e, s.binding);
+    for (size_t j = i + 1; j < p.steps.size(); ++j)
+      for (const auto& pre : p.steps[j].action->preconditions)
+        if (substitute(pre, p.steps[j].binding) == g) return g;
+  }
+  return substitute(s.action->effects.front(), s.binding);
+}
+
+Turn answerQuestion(Mind& m, const Turn& q) {
+  Query query{q.content.atoms, q.content.types};
+  Proof p = m.beliefs.ask(query);
+  Content a;
+  a.kind = "answer";
+  a.parts = {q.content};
+  if (p.truth == Truth::True) {
+    a.binding = p.binding;
+    a.atoms = p.evidence;
+  } else if (p.truth == Truth::False) {
+    a.polarity = false;
+    a.atoms = p.evidence;
+  } else if (mentions(query.atoms, m.self)) {
+    a.polarity = false;  // an agent knows what it has: what it does not believe is not so
+  } else {
+    a.known = false;
+  }
+  return makeTurn(m, "answer", a);
+}
+
+void adoptRequestedGoal(Mind& m, const Turn& request, Decision& d) {
+  const Content& achieve = request.content.parts.at(0);
+  Goal g{achieve.atoms.at(0), request.speaker};
+  m.goals.push_back(g);
+  d.events.push_back(Event{-1, "adopt-goal", m.self, g.state, "", {}, g.helping});
+}
+
+Turn respondToProposal(Mind& m, const scene::World& w, const Turn& proposal, Decision& d) {
+  const Content& plan = proposal.content;
+  Content accept;
+  accept.kind = "accept";
+  for (const Content& step : plan.parts) {
+    if (step.kind != "achieve" || step.agent != m.self) continue;
+    if (planFor(w, m.beliefs, step.atoms.at(0)).status == Plan::Status::Impossible)
+      return makeTurn(m, "inform", wrap("cannot", step));
+    accept.parts.push_back(step);
+  }
+  for (const Content& step : accept.parts) {
+    m.goals.push_back(Goal{step.atoms.at(0), ""});
+    d.events.push_back(Event{-1, "adopt-goal", m.self, step.atoms.at(0), "", {}, ""});
+  }
+  m.agreed = plan.parts;
+  return makeTurn(m, "accept", accept);
+}
+
+void dropGoal(Mind& m, Decision& d, const std::string& type) {
+  d.events.push_back(Event{-1, type, m.self, m.goals.back().state, "", {}, m.goals.back().helping});
+  m.goals.pop_back();
+}
+
+Event perform(Mind& m, const scene::World& w, const Step& s) {
+  Event e{-1, "perform", m.self, {}, s.action->name, s.arguments(), ""};
+  for (const Atom& a : effectsOf(w, e)) m.learn(a);
+  return e;
+}
+
+// One goal after another, the most recent first, until one gives a dialogue act or waits.
+void pursueGoals(Mind& m, const scene::World& w, Decision& d) {
+  for (int guard = 0; guard < 32 && !m.goals.empty(); ++guard) {
+    Goal g = m.goals.back();
+    bool helping = !g.helping.empty();
+    if (m.beliefs.ask(Query{{g.state}, {}}).truth == Truth::True) {
+      dropGoal(m, d, "achieve-goal");
+      continue;
+    }
+    Plan p = planFor(w, m.beliefs, g.state);
+    if (p.status == Plan::Status::NeedsInfo &&
+        std::find(m.asked.begin(), m.asked.end(), p.missing) != m.asked.end())
+      p.status = Plan::Status::Impossible;  // asked already and still not known
+    if (p.status == Plan::Status::Impossible) {
+      Content goal = achieveContent(helping ? g.helping : m.self, g.state);
+      d.turn = makeTurn(m, "inform", wrap("cannot", helping ? wrap("help", goal, m.self) : goal));
+      dropGoal(m, d, "drop-goal");
+      return;
+    }
+    if (p.status == Plan::Status::NeedsInfo) {
+      m.asked.push_back(p.missing);
+      Content q;
+      q.kind = "query";
+      q.atoms = p.missing.atoms;
+      q.types = p.missing.types;
+      d.turn = makeTurn(m, "ask", q);
+      return;
+    }
+    if (p.steps.empty()) continue;
+    const Step& first = p.steps.front();
+    // Whoever does the last step plans the rest: ask them for help (§2.1).
+    if (!helping && p.steps.back().actor() == m.other) {
+      if (m.stated.insert(keyOf("request", g.state)).second) {
+        d.turn = makeTurn(m, "request", wrap("help", achieveContent(m.self, g.state), m.other));
+        return;
+      }
+      if (m.agreed.empty()) return;  // the helper is still planning
+    }
+    if (helping && m.stated.insert(keyOf("propose", g.state)).second) {
+      Content seq;
+      seq.kind = "sequence";
+      for (size_t i = 0; i < p.steps.size(); ++i)
+        seq.parts.push_back(p.steps[i].actor() == m.other ? achieveContent(m.other, effectNeededLater(p, i))
+                                                          : wrap("can", doContent(p.steps[i])));
+      d.turn = makeTurn(m, "propose", seq);
+      return;
+    }
+    if (helping && m.agreed.empty()) return;  // waiting for the answer to the proposal
+    // State each step the other is to do once their goal is agreed (§2.1: every step explicit).
+    if (helping)
+      for (const Step& s : p.steps)
+        if (s.actor() == m.other && m.stated.insert(keyOf("explain", s)).second) {
+          d.turn = makeTurn(m, "inform", wrap("can", doContent(s)));
+          return;
+        }
+    if (first.actor() == m.self) {
+      d.events.push_back(perform(m, w, first));
+      continue;
+    }
+    if (!helping && m.stated.insert(keyOf("wait", first)).second) {
+      d.turn = makeTurn(m, "inform", wrap("wait-for", doContent(first), m.self));
+      return;
+    }
+    return;  // the other's step comes next
+  }
+}
+
+}  // namespace
+
+std::vector<Atom> effectsOf(const scene::World& w, const Event& e) {
+  for (const auto& a : w.actions) {
+    if (a.name != e.action) continue;
+    std::vector<Atom> out;
+    for (const auto& eff : a.effects) out.push_back(substitute(eff, e.arguments));
+    return out;
+  }
+  throw Error("unknown action '" + e.action + "'");
+}
+
+Decision decide(Mind& m, const scene::World& w) {
+  Decision d;
+  if (!m.heard.empty()) {
+    const Turn& last = m.heard.back();
+    if (last.addressee == m.self && m.respondedTo < last.index) {
+      m.respondedTo = last.index;
+      const std::string& kind = last.content.kind;
+      if (last.act == "ask") {
+        d.turn = answerQuestion(m, last);
+        return d;
+      }
+      if (last.act == "request") adoptRequestedGoal(m, last, d);
+      if (last.act == "propose") {
+        d.turn = respondToProposal(m, w, last, d);
+        return d;
+      }
+      if (last.act == "inform" && kind == "wait-for" && last.content.parts.at(0).agent == m.self) {
+        Content allRight;
+        allRight.kind = "accept";
+        d.turn = makeTurn(m, "accept", allRight);
+        return d;
+      }
+      if (last.act == "inform" && kind == "cannot") {
+        // The helper cannot help: the goals it was to help with are given up.
+        while (!m.goals.empty() && m.goals.back().helping.empty()) dropGoal(m, d, "drop-goal");
+        return d;
+      }
+    }
+  }
+  pursueGoals(m, w, d);
+  return d;
+}
+
+void hear(Mind& m, const Turn& t) {
+  m.heard.push_back(t);
+  const Content& c = t.content;
+  if (t.act == "answer" && c.known) {
+    Query q{c.parts.at(0).atoms, c.parts.at(0).types};
+    if (c.polarity) {
+      for (const Atom& a : q.atoms) m.learn(substitute(a, c.binding));
+      for (const Atom& a : c.atoms) m.learn(a);
+    } else if (!c.atoms.empty()) {
+      for (const Atom& a : c.atoms) m.learn(a);
+    } else {
+      m.beliefs.refute(q);
+      m.aboutOther.refute(q);
+    }
+  }
+  if (t.act == "accept" && !c.parts.empty()) {
+    for (auto it = m.heard.rbegin(); it != m.heard.rend(); ++it)
+      if (it->act == "propose") {
+        m.agreed = it->content.parts;
+        break;
+      }
+  }
+}
+
+}  // namespace animconv::dialogue

@@ -1,0 +1,37 @@
+#pragma once
+// The planner each agent runs on its own beliefs (§4.1): backward chaining from a goal
+// through the plan library's action schemas. A precondition the agent holds true is used;
+// one it cannot establish and no action achieves is what it needs to find out (a question);
+// one it holds false closes that way. The search is bounded in depth and in nodes.
+#include <string>
+#include <vector>
+
+#include "dialogue/beliefs.h"
+
+namespace animconv::dialogue {
+
+struct Step {
+  const scene::ActionSchema* action = nullptr;
+  Binding binding;
+  std::string actor() const { return binding.at(action->actor); }
+  std::map<std::string, std::string> arguments() const;  // the bound parameters
+};
+
+struct Plan {
+  enum class Status { Complete, NeedsInfo, Impossible };
+  Status status = Status::Impossible;
+  std::vector<Step> steps;   // in the order they are to be done
+  Query missing;             // NeedsInfo: what the agent must find out first
+  Atom achieved;             // Complete: the ground atom the last step brings about
+};
+
+inline constexpr int kMaxPlanDepth = 6;
+inline constexpr int kMaxPlanNodes = 4000;
+
+Plan planFor(const scene::World& world, const Beliefs& beliefs, const Atom& goal);
+
+// The preconditions of an action that a question about `pre` asks at the same time: the
+// modifiers (adjectives, prepositions) on its one new variable, "a blank check".
+Query questionFor(const scene::World& world, const scene::ActionSchema& action, const Binding& b, size_t pre);
+
+}  // namespace animconv::dialogue

@@ -1,0 +1,63 @@
+#include "language/realize.h"
+
+#include <cctype>
+
+#include "language/turn_plan.h"
+
+namespace animconv::language {
+
+namespace {
+
+// Sentence-initial capital; the comma after a particle, the final stop or question mark.
+void punctuate(std::vector<IntonationalPhrase>& phrases, const TurnPlan& plan) {
+  if (phrases.empty() || phrases.front().words.empty()) return;
+  std::string& first = phrases.front().words.front().text;
+  first[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(first[0])));
+  for (size_t i = 0; i < phrases.size(); ++i) {
+    if (phrases[i].words.empty()) continue;
+    bool last = i + 1 == phrases.size();
+    std::string& mark = phrases[i].words.back().punctuation;
+    if (last) mark = plan.mood == "question" ? "?" : ".";
+    else if (plan.phrases[i].role == PhraseRole::Particle) mark = ",";
+  }
+}
+
+std::string textOf(const std::vector<IntonationalPhrase>& phrases) {
+  std::string text;
+  for (const auto& p : phrases)
+    for (const auto& w : p.words) text += (text.empty() ? "" : " ") + w.text + w.punctuation;
+  return text;
+}
+
+}  // namespace
+
+Utterances realize(const scene::Scene& scene, const dialogue::Dialogue& d) {
+  Utterances u;
+  u.scene = scene.name;
+  DiscourseModel model;
+  for (const auto& turn : d.turns) {
+    Grammar g(scene, model, turn.speaker, turn.addressee);
+    TurnPlan plan = sayTurn(g, turn);
+    assignInformationStructure(plan, turn.act, model);
+    Utterance utt;
+    utt.index = turn.index;
+    utt.speaker = turn.speaker;
+    utt.addressee = turn.addressee;
+    utt.act = turn.act;
+    utt.mood = plan.mood;
+    utt.phrases = placeIntonation(plan);
+    punctuate(utt.phrases, plan);
+    utt.text = textOf(utt.phrases);
+    u.turns.push_back(std::move(utt));
+    model.endTurn();
+  }
+  return u;
+}
+
+std::string transcript(const Utterances& u) {
+  std::string out;
+  for (const auto& t : u.turns) out += t.speaker + ": " + t.text + "\n";
+  return out;
+}
+
+}  // namespace animconv::language

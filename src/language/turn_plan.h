@@ -1,0 +1,31 @@
+#pragma once
+// A turn on its way from logical form to utterance: its words grouped into intonational
+// phrases, each phrase with the part it plays in the turn. sayTurn builds it (sentences.cpp),
+// assignInformationStructure marks theme/rheme and focus (information_structure.cpp),
+// placeIntonation adds pitch accents, nuclear stress, boundary tones and pauses (intonation.cpp).
+#include "language/grammar.h"
+
+namespace animconv::language {
+
+enum class PhraseRole {
+  Particle,      // "Yes", "No", "All right": a complete response of its own
+  Continuation,  // a step the turn goes on from: "Get the check made out to you for fifty dollars"
+  Connective,    // "and then" between steps (§4.8)
+  Final,         // the last phrase of the turn
+};
+
+struct PhrasePlan {
+  Tokens tokens;
+  PhraseRole role = PhraseRole::Final;
+};
+
+struct TurnPlan {
+  std::vector<PhrasePlan> phrases;
+  std::string mood;  // "question", "statement", "command"
+};
+
+TurnPlan sayTurn(Grammar& g, const dialogue::Turn& t);
+void assignInformationStructure(TurnPlan& plan, const std::string& act, const DiscourseModel& model);
+std::vector<IntonationalPhrase> placeIntonation(TurnPlan& plan);
+
+}  // namespace animconv::language
