@@ -1,7 +1,18 @@
+#include "behavior/behave.h"
+#include "behavior/bml.h"
 #include "cli/stage_context.h"
+#include "speech/timeline.h"
 
 namespace animconv::cli {
 
-void stageBehave(const StageContext&) { throw StageNotBuilt("behave"); }
+// Reads speech.json, writes score.json and bml/turn-NN.xml (and trace/ with --trace).
+void stageBehave(const StageContext& ctx) {
+  const speech::Timeline timeline = speech::readTimeline(ctx.outDir / "speech.json");
+  behavior::BehaveOptions options;
+  if (ctx.trace) options.traceDir = ctx.outDir / "trace";
+  const behavior::Score score = behavior::behave(ctx.scene, timeline, options);
+  behavior::writeBml(ctx.outDir / "bml", score, timeline);
+  behavior::writeScore(ctx.outDir / "score.json", score);
+}
 
 }  // namespace animconv::cli

@@ -1,0 +1,36 @@
+#include "behavior/behave.h"
+
+#include "behavior/face_model_files.h"
+#include "behavior/gesture_generator.h"
+#include "patnet/trace.h"
+
+namespace animconv::behavior {
+
+static AgentScore& agentScore(Score& score, const std::string& name) {
+  for (auto& a : score.agents)
+    if (a.agent == name) return a;
+  return score.agents.emplace_back(AgentScore{name, {}, {}, {}, {}, {}});
+}
+
+// Gestures (§4.2-4.4): parse-net, gest-nets and beat-nets.
+static void addGestures(Score& score, const scene::Scene& scene, const speech::Timeline& timeline,
+                        const BehaveOptions& options) {
+  const GestureDictionary dictionary =
+      loadGestureDictionary(options.gestureDictionary.value_or(modelFile(scene, "gestures.json")));
+  const GestureLimits limits = loadGestureLimits(options.motionLimits.value_or(modelFile(scene, "motion-limits.json")));
+  GestureResult result = generateGestures(scene, timeline, dictionary, limits);
+  for (auto& [agent, gestures] : result.gestures) agentScore(score, agent).gestures = std::move(gestures);
+  if (options.traceDir) patnet::writeTrace(*options.traceDir / "gestures.tsv", result.trace);
+}
+
+Score behave(const scene::Scene& scene, const speech::Timeline& timeline, const BehaveOptions& options) {
+  Score score;
+  score.scene = timeline.scene.empty() ? scene.name : timeline.scene;
+  score.fps = scene.render.fps;
+  score.duration = timeline.duration;
+  for (const auto& agent : scene.agents) agentScore(score, agent.name);
+  addGestures(score, scene, timeline, options);
+  return score;
+}
+
+}  // namespace animconv::behavior

@@ -1,0 +1,23 @@
+#pragma once
+// The behave stage (§4.2-4.10): every agent's timed behaviour on the speech clock. Each
+// generator (gestures, and face, gaze, head) adds its part of the Score.
+#include <filesystem>
+#include <optional>
+
+#include "behavior/score.h"
+#include "scene/scene.h"
+#include "speech/timeline.h"
+
+namespace animconv::behavior {
+
+struct BehaveOptions {
+  // Data files; by default models/gestures.json and models/motion-limits.json (face_model_files.h).
+  std::optional<std::filesystem::path> gestureDictionary;
+  std::optional<std::filesystem::path> motionLimits;
+  // When set, each PaT-Net scheduler writes its transitions there (gestures.tsv, ...).
+  std::optional<std::filesystem::path> traceDir;
+};
+
+Score behave(const scene::Scene& scene, const speech::Timeline& timeline, const BehaveOptions& options);
+
+}  // namespace animconv::behavior

@@ -1,0 +1,31 @@
+#include "behavior/gesture_board.h"
+
+#include <fmt/format.h>
+
+namespace animconv::behavior {
+
+size_t GestureBoard::add(const PlannedGesture& plan) {
+  Gesture g;
+  g.id = fmt::format("{}-{}", agent, gestures.size());
+  g.type = plan.call.type;
+  g.conceptName = plan.call.conceptName;
+  g.hands = plan.hands;
+  g.words = plan.words;
+  g.trajectory = plan.trajectory;
+  g.phases = plan.phases;
+  g.foreshortened = plan.foreshortened;
+  g.aborted = plan.aborted;
+  g.coarticulated = plan.coarticulated;
+  g.reason = plan.reason;
+  gestures.push_back(std::move(g));
+  live.push_back(false);
+  return gestures.size() - 1;
+}
+
+const Gesture* GestureBoard::liveGesture() const {
+  for (size_t i = gestures.size(); i-- > 0;)
+    if (live[i]) return &gestures[i];
+  return nullptr;
+}
+
+}  // namespace animconv::behavior

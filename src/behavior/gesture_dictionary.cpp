@@ -1,0 +1,99 @@
+#include "behavior/gesture_dictionary.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include "core/json_document.h"
+
+namespace animconv::behavior {
+
+const GesturePrototype* GestureDictionary::find(const std::string& conceptName) const {
+  auto it = gestures.find(conceptName);
+  return it == gestures.end() ? nullptr : &it->second;
+}
+
+// "forward-up": one or two words of kDirections joined by '-'.
+static std::string parseDirection(const JsonNode& node) {
+  const std::string text = node.asNonEmptyString();
+  std::stringstream parts(text);
+  std::string part;
+  int n = 0;
+  while (std::getline(parts, part, '-')) {
+    ++n;
+    if (std::find(kDirections.begin(), kDirections.end(), part) == kDirections.end() || n > 2)
+      node.fail("expected one or two of forward, back, up, down, left, right, in, out joined by '-'");
+  }
+  if (n == 0) node.fail("expected a direction");
+  return text;
+}
+
+HandPose parseHandPose(const JsonNode& node) {
+  node.allowOnly({"height", "distance", "lateral", "fingers", "palm", "handshape"});
+  HandPose p;
+  if (auto v = node.find("height")) p.height = v->asEnum(kHeights);
+  if (auto v = node.find("distance")) p.distance = v->asEnum(kDistances);
+  if (auto v = node.find("lateral")) p.lateral = v->asEnum(kLaterals);
+  if (auto v = node.find("fingers")) p.fingers = parseDirection(*v);
+  if (auto v = node.find("palm")) p.palm = parseDirection(*v);
+  if (auto v = node.find("handshape")) p.handshape = v->asNonEmptyString();
+  return p;
+}
+
+static GesturePrototype parsePrototype(const std::string& name, const JsonNode& node,
+                                       const std::vector<std::string>& types) {
+  node.allowOnly({"type", "hands", "meaning", "strokeDuration", "strokePeak", "preparation", "relaxation",
+                  "trajectory"});
+  GesturePrototype g;
+  g.conceptName = name;
+  g.type = node["type"].asEnum(types);
+  g.hands = node["hands"].asEnum({"left", "right", "both"});
+  g.meaning = node.get("meaning", std::string());
+  g.strokeDuration = node.get("strokeDuration", 0.5, 0.02, 5.0);
+  g.strokePeak = node.get("strokePeak", 0.5, 0.0, 1.0);
+  if (auto v = node.find("preparation")) g.preparation = v->asNumber(0.02, 5.0);
+  if (auto v = node.find("relaxation")) g.relaxation = v->asNumber(0.02, 5.0);
+  const JsonNode keys = node["trajectory"];
+  if (keys.size() == 0) keys.fail("expected at least one pose");
+  double last = -1;
+  for (const JsonNode& k : keys.items()) {
+    k.allowOnly({"at", "left", "right"});
+    StrokeKey key;
+    key.at = k["at"].asNumber(0.0, 1.0);
+    if (key.at <= last) k["at"].fail("expected 'at' to increase along the trajectory");
+    last = key.at;
+    if (auto v = k.find("left")) key.left = parseHandPose(*v);
+    if (auto v = k.find("right")) key.right = parseHandPose(*v);
+    const bool needsLeft = g.hands != "right", needsRight = g.hands != "left";
+    if ((!needsLeft && key.left) || (!needsRight && key.right))
+      k.fail("poses a hand the gesture does not use (hands: " + g.hands + ")");
+    g.trajectory.push_back(std::move(key));
+  }
+  // The first and last poses place every hand the gesture uses: preparation and relaxation
+  // need to know where each hand goes.
+  for (const StrokeKey* key : {&g.trajectory.front(), &g.trajectory.back()}) {
+    if ((g.hands != "right" && !key->left) || (g.hands != "left" && !key->right))
+      keys.fail("expected the first and last poses to place every hand the gesture uses (hands: " + g.hands + ")");
+  }
+  return g;
+}
+
+GestureDictionary parseGestureDictionary(const JsonNode& root) {
+  root.allowOnly({"$schema", "description", "timing", "gestures", "beat"});
+  GestureDictionary d;
+  if (auto timing = root.find("timing")) {
+    timing->allowOnly({"strokeAnticipation", "maxHold"});
+    d.strokeAnticipation = timing->get("strokeAnticipation", d.strokeAnticipation, 0.0, 0.1);
+    d.maxHold = timing->get("maxHold", d.maxHold, 0.0, 10.0);
+  }
+  for (const auto& [name, node] : root["gestures"].members())
+    d.gestures.emplace(name, parsePrototype(name, node, {"iconic", "metaphoric", "deictic"}));
+  d.beat = parsePrototype("beat", root["beat"], {"beat"});
+  return d;
+}
+
+GestureDictionary loadGestureDictionary(const std::filesystem::path& path) {
+  auto doc = JsonDocument::parseFile(path);
+  return parseGestureDictionary(doc->root());
+}
+
+}  // namespace animconv::behavior

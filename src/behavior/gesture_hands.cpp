@@ -1,0 +1,66 @@
+#include "behavior/gesture_hands.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace animconv::behavior {
+
+bool usesLeft(const std::string& hands) { return hands != "right"; }
+bool usesRight(const std::string& hands) { return hands != "left"; }
+
+HandState restHands(const GestureLimits& limits) { return HandState{limits.restLeft, limits.restRight}; }
+
+static double lookup(const std::map<std::string, double>& table, const std::string& word) {
+  auto it = table.find(word);
+  return it == table.end() ? 0.0 : it->second;
+}
+
+double travelMetres(const HandPose& a, const HandPose& b, const GestureLimits& limits, double scale) {
+  const double dx = lookup(limits.laterals, a.lateral) - lookup(limits.laterals, b.lateral);
+  const double dy = lookup(limits.heights, a.height) - lookup(limits.heights, b.height);
+  const double dz = lookup(limits.distances, a.distance) - lookup(limits.distances, b.distance);
+  return scale * std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+double travelTo(const HandState& from, const StrokeKey& key, const std::string& hands, const GestureLimits& limits,
+                double scale) {
+  double d = 0;
+  if (usesLeft(hands) && key.left) d = std::max(d, travelMetres(from.left, *key.left, limits, scale));
+  if (usesRight(hands) && key.right) d = std::max(d, travelMetres(from.right, *key.right, limits, scale));
+  return d;
+}
+
+double strokePathMetres(const std::vector<StrokeKey>& keys, const std::string& hands, const GestureLimits& limits,
+                        double scale) {
+  if (keys.empty()) return 0;
+  HandState at{keys.front().left.value_or(HandPose{}), keys.front().right.value_or(HandPose{})};
+  double longest = 0;
+  for (size_t i = 1; i < keys.size(); ++i) {
+    longest = std::max(longest, travelTo(at, keys[i], hands, limits, scale));
+    at = handsAfter(at, keys[i]);
+  }
+  return longest;
+}
+
+static std::string stepWord(const std::vector<std::string>& scale, const std::string& from, const std::string& to) {
+  auto a = std::find(scale.begin(), scale.end(), from), b = std::find(scale.begin(), scale.end(), to);
+  if (a == scale.end() || b == scale.end() || a == b) return from;
+  return a < b ? *(a + 1) : *(a - 1);
+}
+
+HandPose stepToward(const HandPose& pose, const HandPose& toward) {
+  HandPose p = pose;
+  p.height = stepWord(kHeights, pose.height, toward.height);
+  p.distance = stepWord(kDistances, pose.distance, toward.distance);
+  p.lateral = stepWord(kLaterals, pose.lateral, toward.lateral);
+  return p;
+}
+
+HandState handsAfter(const HandState& before, const StrokeKey& key) {
+  HandState s = before;
+  if (key.left) s.left = *key.left;
+  if (key.right) s.right = *key.right;
+  return s;
+}
+
+}  // namespace animconv::behavior

@@ -1,0 +1,36 @@
+#pragma once
+// Symbolic gesture specification (§4.2): which words of a turn call for a gesture, and of
+// which type. Representational gestures (iconic for concrete content, metaphoric for
+// abstract, deictic for spatializeable) go with rhematic elements and hearer-new
+// references whose concept is in the dictionary; beats go with such items when their
+// content cannot be represented spatially, and with discourse-new definite references. At
+// most one representational gesture is made per intonational phrase.
+#include <string>
+#include <vector>
+
+#include "behavior/gesture_dictionary.h"
+#include "speech/timeline.h"
+
+namespace animconv::behavior {
+
+struct GestureCall {
+  std::string type;                      // iconic, metaphoric, deictic, beat
+  std::string conceptName;
+  int turn = 0, phrase = 0;
+  std::vector<int> words;                // indices into the phrase's words
+  int anchorWord = -1;                   // the word whose accented syllable times the stroke
+  const GesturePrototype* prototype = nullptr;
+  std::string rule;                      // the rule that called for it, for the trace and docs
+};
+
+// The rules, one function each.
+std::string representationalType(const std::string& semanticClass);  // "" for none
+bool callsForRepresentation(const speech::Word& w);   // rhematic and accented, or hearer-new
+bool isDiscourseNewDefinite(const speech::Word& w);   // "fifty dollars": new to the discourse only
+
+std::vector<GestureCall> specifyGestures(const speech::Turn& turn, const GestureDictionary& dictionary);
+
+// The instant the accented (or, for beats, the stressed) syllable's vowel begins.
+double anchorVowel(const speech::Phrase& phrase, int word);
+
+}  // namespace animconv::behavior
