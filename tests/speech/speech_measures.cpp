@@ -1,0 +1,33 @@
+#include "speech_measures.h"
+
+#include <algorithm>
+#include <cctype>
+
+namespace animconv::test {
+
+TurnEnding turnEnding(const std::vector<PitchFrame>& track, const speech::Turn& turn) {
+  std::vector<PitchFrame> voiced = voicedBetween(track, turn.start, turn.end);
+  TurnEnding e;
+  size_t last = std::min<size_t>(20, voiced.size());  // 20 frames of 10 ms
+  e.endMedian = medianF0(std::vector<PitchFrame>(voiced.end() - static_cast<std::ptrdiff_t>(last), voiced.end()));
+  e.bodyMedian = medianF0(voicedBetween(track, turn.start, turn.end - 0.3));
+  return e;
+}
+
+double wordPeak(const std::vector<PitchFrame>& track, const speech::Word& word) {
+  return peakF0(voicedBetween(track, word.start, word.end));
+}
+
+bool isContentWord(const speech::Word& word) { return word.conceptName.has_value(); }
+
+language::Word makeWord(const std::string& text, const std::string& conceptName, const std::string& accent) {
+  language::Word w;
+  w.text = text;
+  w.lemma = text;
+  for (char& c : w.lemma) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (!conceptName.empty()) w.conceptName = conceptName;
+  if (!accent.empty()) w.accent = accent;
+  return w;
+}
+
+}  // namespace animconv::test

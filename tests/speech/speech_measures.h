@@ -1,0 +1,31 @@
+#pragma once
+// Measurements of spoken turns shared by the speech tests: how a turn ends (rising or
+// falling) and how high each word's F0 peak is, taken from the audio with the pitch tracker.
+#include <string>
+#include <vector>
+
+#include "language/utterances.h"
+#include "pitch_tracker.h"
+#include "speech/timeline.h"
+
+namespace animconv::test {
+
+struct TurnEnding {
+  double endMedian = 0;     // median F0 over the last 200 ms of voicing
+  double bodyMedian = 0;    // median F0 of the turn before its last 300 ms
+  double ratio() const { return bodyMedian > 0 ? endMedian / bodyMedian : 0; }
+};
+TurnEnding turnEnding(const std::vector<PitchFrame>& track, const speech::Turn& turn);
+
+// The F0 peak of a word, from the audio.
+double wordPeak(const std::vector<PitchFrame>& track, const speech::Word& word);
+
+// A content word: one that realizes a lexicon concept (a noun, verb or adjective), not a
+// pronoun or function word.
+bool isContentWord(const speech::Word& word);
+
+// A word for hand-built utterances.
+language::Word makeWord(const std::string& text, const std::string& conceptName = "",
+                        const std::string& accent = "");
+
+}  // namespace animconv::test

@@ -1,0 +1,156 @@
+// The speak stage on hand-built utterances: a yes/no question and a statement, spoken by
+// Festival with the contour of their ToBI labels, measured in the audio.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "pitch_tracker.h"
+#include "scene/scene.h"
+#include "speech/synthesize.h"
+#include "speech_measures.h"
+#include "test_support.h"
+
+using namespace animconv;
+using test::makeWord;
+
+namespace {
+
+language::Utterances questionAndAnswer() {
+  language::Utterances u;
+  u.scene = "bank";
+  language::Utterance q;
+  q.index = 0;
+  q.speaker = "Gilbert";
+  q.addressee = "George";
+  q.act = "ask";
+  q.mood = "question";
+  q.text = "Do you have a blank check?";
+  language::IntonationalPhrase qp;
+  qp.words = {makeWord("Do"), makeWord("you"), makeWord("have", "have"), makeWord("a"),
+              makeWord("blank", "blank"), makeWord("check", "check", "H*")};
+  qp.words.back().punctuation = "?";
+  qp.boundary = "H-H%";
+  qp.nucleus = 5;
+  q.phrases = {qp};
+
+  language::Utterance a;
+  a.index = 1;
+  a.speaker = "George";
+  a.addressee = "Gilbert";
+  a.act = "answer";
+  a.mood = "statement";
+  a.text = "Yes, I have a blank check.";
+  language::IntonationalPhrase yes;
+  yes.words = {makeWord("Yes", "", "H*")};
+  yes.words[0].punctuation = ",";
+  yes.boundary = "L-H%";
+  yes.nucleus = 0;
+  yes.pauseAfter = 0.2;
+  language::IntonationalPhrase rest;
+  rest.words = {makeWord("I"), makeWord("have", "have", "H*"), makeWord("a"), makeWord("blank", "blank"),
+                makeWord("check", "check")};
+  rest.words.back().punctuation = ".";
+  rest.boundary = "L-L%";
+  rest.nucleus = 1;
+  a.phrases = {yes, rest};
+  u.turns = {q, a};
+  return u;
+}
+
+scene::Scene bankScene() { return scene::loadScene("scenes/bank.json"); }
+
+}  // namespace
+
+TEST_CASE("a yes/no question ends rising, a statement falling", "[speech]") {
+  auto dir = test::scratchDir("speech-synthetic-ending");
+  speech::Timeline t = speech::synthesize(bankScene(), questionAndAnswer(), dir);
+  auto track = test::trackPitch(test::readWav(dir / "speech.wav"));
+  REQUIRE(t.turns.size() == 2);
+  auto q = test::turnEnding(track, t.turns[0]);
+  INFO("question: end " << q.endMedian << " Hz, body " << q.bodyMedian << " Hz");
+  CHECK(q.ratio() >= 1.10);
+  auto s = test::turnEnding(track, t.turns[1]);
+  INFO("statement: end " << s.endMedian << " Hz, body " << s.bodyMedian << " Hz");
+  CHECK(s.ratio() < 0.95);
+}
+
+TEST_CASE("the accented word has the phrase's highest F0 peak", "[speech]") {
+  auto dir = test::scratchDir("speech-synthetic-accent");
+  speech::Timeline t = speech::synthesize(bankScene(), questionAndAnswer(), dir);
+  auto track = test::trackPitch(test::readWav(dir / "speech.wav"));
+  for (const auto& turn : t.turns)
+    for (const auto& phrase : turn.phrases) {
+      if (phrase.nucleus < 0) continue;
+      const auto& nucleus = phrase.words[size_t(phrase.nucleus)];
+      double peak = test::wordPeak(track, nucleus);
+      for (const auto& w : phrase.words) {
+        if (&w == &nucleus || !test::isContentWord(w)) continue;
+        INFO(turn.text << ": " << nucleus.text << " " << peak << " Hz vs " << w.text << " " << test::wordPeak(track, w) << " Hz");
+        CHECK(peak > test::wordPeak(track, w));
+      }
+    }
+}
+
+TEST_CASE("the timeline agrees with the audio: silent pauses, equal durations", "[speech]") {
+  auto dir = test::scratchDir("speech-synthetic-timing");
+  speech::Timeline t = speech::synthesize(bankScene(), questionAndAnswer(), dir);
+  auto audio = test::readWav(dir / "speech.wav");
+  CHECK(audio.sampleRate == t.sampleRate);
+  CHECK(std::abs(audio.duration() - t.duration) <= 0.010);
+  REQUIRE(t.pauses.size() >= 2);  // the turn gap and the pause after "Yes,"
+  for (const auto& p : t.pauses) {
+    INFO(p.kind << " pause " << p.start << ".." << p.end);
+    CHECK(test::rmsBetween(audio, p.start, p.end) < 50);
+  }
+  // Each turn's own WAV is its stretch of speech.wav.
+  for (const auto& turn : t.turns) {
+    auto own = test::readWav(dir / turn.wav);
+    CHECK(std::abs(own.duration() - (turn.end - turn.start)) <= 0.010);
+  }
+  // Words, syllables and phonemes in order, inside their turn; accents and nuclei on the clock.
+  double last = 0;
+  for (const auto& turn : t.turns)
+    for (const auto& phrase : turn.phrases) {
+      CHECK(phrase.start >= turn.start);
+      CHECK(phrase.end <= turn.end + 1e-9);
+      for (const auto& w : phrase.words) {
+        CHECK(w.start >= last - 1e-9);
+        CHECK(w.end > w.start);
+        last = w.end;
+        REQUIRE_FALSE(w.syllables.empty());
+        for (const auto& s : w.syllables) {
+          CHECK(s.vowelStart >= s.start - 1e-9);
+          CHECK(s.vowelEnd <= s.end + 1e-9);
+          CHECK_FALSE(s.phonemes.empty());
+        }
+        if (w.accent) {
+          REQUIRE(w.accentPeak);
+          CHECK(*w.accentPeak >= w.start);
+          CHECK(*w.accentPeak <= w.end);
+        }
+      }
+      REQUIRE(phrase.nuclearStress);
+      const auto& n = phrase.words[size_t(phrase.nucleus)];
+      CHECK(*phrase.nuclearStress >= n.start);
+      CHECK(*phrase.nuclearStress < n.end);
+    }
+  // "check" is spoken with Festival's phones.
+  const auto& check = t.turns[0].phrases[0].words.back();
+  REQUIRE(check.syllables.size() == 1);
+  std::string phones;
+  for (const auto& p : check.syllables[0].phonemes) phones += p.symbol + " ";
+  CHECK(phones == "ch eh k ");
+}
+
+TEST_CASE("the same utterances give the same bytes", "[speech]") {
+  auto a = test::scratchDir("speech-determinism-a"), b = test::scratchDir("speech-determinism-b");
+  speech::synthesize(bankScene(), questionAndAnswer(), a);
+  speech::synthesize(bankScene(), questionAndAnswer(), b);
+  for (const char* f : {"speech.wav", "turn-00.wav", "turn-01.wav", "speech.json"}) {
+    INFO(f);
+    CHECK(readFile(a / f) == readFile(b / f));
+  }
+}
