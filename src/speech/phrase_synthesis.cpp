@@ -128,9 +128,11 @@ SpokenPhrase speakPhrase(FestivalEngine& festival, const language::IntonationalP
     return std::min(samples.size(), static_cast<size_t>(std::llround(std::max(0.0, t) * sampleRate)));
   };
   size_t cutStart = sampleAt(fp.segments[first].start), cutEnd = sampleAt(fp.segments[last - 1].end);
-  double t0 = static_cast<double>(cutStart) / sampleRate;
-  double duration = static_cast<double>(cutEnd - cutStart) / sampleRate;
-  auto local = [&](double t) { return std::clamp(t - t0, 0.0, duration); };
+  // Every time on the timeline is a whole sample, so the WAV and the timeline agree exactly.
+  auto local = [&](double t) {
+    auto s = static_cast<double>(sampleAt(t)) - static_cast<double>(cutStart);
+    return std::clamp(s, 0.0, static_cast<double>(cutEnd - cutStart)) / sampleRate;
+  };
 
   SpokenPhrase out;
   out.samples.assign(samples.begin() + static_cast<std::ptrdiff_t>(cutStart),
