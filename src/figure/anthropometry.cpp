@@ -105,7 +105,7 @@ BodyLandmarks bodyLandmarks(const FigureParams& p) {
   b.eyeY = H - 0.455f * b.headHeight;
   b.eyeX = 0.0185f * H * hs;
   b.eyeRadius = 0.0068f * H * hs;
-  b.eyeZ = b.headCentreZ + 0.78f * b.headHalfDepth;
+  b.eyeZ = b.headCentreZ + 0.83f * b.headHalfDepth;
   b.mouthY = b.chinY + 0.255f * b.headHeight;
   b.mouthZ = b.headCentreZ + 0.90f * b.headHalfDepth;
   b.mouthHalfWidth = 0.0145f * H * hs;

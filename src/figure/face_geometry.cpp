@@ -115,9 +115,9 @@ float FaceFrame::featuredZ(float x, float y, float z) const {
   float out = z + front * dz;
   // Eye sockets: the skin sits behind the front of each eyeball.
   for (const glm::vec3& c : eye) {
-    const float q = std::hypot((x - c.x) / (1.55f * r), (y - c.y) / (1.25f * r));
-    const float w = (1.0f - smoothstep(0.75f, 1.3f, q)) * front;
-    if (w > 0.0f) out = out + w * (std::min(out, c.z + 0.25f * r) - out);
+    const float q = std::hypot((x - c.x) / (1.45f * r), (y - c.y) / (1.1f * r));
+    const float w = (1.0f - smoothstep(0.6f, 1.2f, q)) * front;
+    if (w > 0.0f) out = out + w * (std::min(out, c.z + 0.45f * r) - out);
   }
   return out;
 }

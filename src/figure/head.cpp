@@ -49,6 +49,40 @@ MeshPart headSkin(const FaceFrame& face) {
   return skin;
 }
 
+// Hair: the skull's surface pushed out a few millimetres above a hairline and sunk under the
+// skin below it, so the hairline is a clean curve: high on the forehead, down to the temples,
+// behind the ears, low at the nape.
+MeshPart hairCap(const FaceFrame& face) {
+  constexpr int kAround = 96, kRings = 60;
+  const BodyLandmarks& b = *face.body;
+  const glm::vec3 centre(0.0f, b.headCentreY, b.headCentreZ);
+  auto hairline = [](float theta) {  // height fraction of the hairline round the head
+    const float c = std::cos(theta), s = std::fabs(std::sin(theta));
+    const float front = 0.80f - 0.05f * s * s, back = 0.30f;
+    const float t = 0.5f * (1.0f - c);  // 0 ahead, 1 behind
+    return front + (back - front) * smoothstep(0.25f, 0.85f, t) + 0.06f * std::exp(-std::pow((t - 0.5f) / 0.09f, 2.0f));
+  };
+  std::vector<std::vector<glm::vec3>> rings;
+  for (int i = 1; i < kRings; ++i) {
+    const float v = 0.2f + 0.8f * float(i) / float(kRings);
+    std::vector<glm::vec3> ring;
+    for (int k = 0; k < kAround; ++k) {
+      const float theta = 2.0f * kPi * float(k) / float(kAround);
+      glm::vec3 p = face.baseSurface(v, theta);
+      const float cover = smoothstep(-0.015f, 0.015f, v - hairline(theta));
+      const float thickness = (3.5f + 3.0f * smoothstep(0.7f, 1.0f, v)) * face.mm;
+      // Below the hairline the cap shrinks well inside the skull, clear of the mouth's recess.
+      const glm::vec3 out = glm::normalize(p - centre);
+      const glm::vec3 hidden = centre + (p - centre) * 0.75f;
+      ring.push_back(hidden + cover * (p + out * thickness - hidden));
+    }
+    rings.push_back(std::move(ring));
+  }
+  const glm::vec3 bottom = centre - glm::vec3(0.0f, 0.2f * b.headHeight, 0.0f);  // inside the skull
+  const glm::vec3 top = face.baseSurface(1.0f, 0.0f) + glm::vec3(0.0f, 4.0f * face.mm, 0.0f);
+  return ringSurface(rings, bottom, top, "hair");
+}
+
 // A lip: a tube from one mouth corner to the other, fullest at the middle.
 MeshPart lip(const FaceFrame& face, bool upper) {
   constexpr int kSections = 28, kAround = 16;
@@ -93,9 +127,7 @@ Segment faceSegment(const BodyLandmarks& b, const FaceFrame& face) {
   addFaceTargets(skin, face, FacePart::Skin);
   s.parts.push_back(std::move(skin));
 
-  MeshPart hair = superellipsoid({0.0f, b.headCentreY + 0.13f * b.headHeight, b.headCentreZ - 0.10f * b.headHalfDepth},
-                                 {1.05f * b.headHalfWidth, 0.43f * b.headHeight, 0.99f * b.headHalfDepth}, 2.2f, 2.3f, 56, 28,
-                                 "hair");
+  MeshPart hair = hairCap(face);
   addFaceTargets(hair, face, FacePart::Static);
   s.parts.push_back(std::move(hair));
 
@@ -113,7 +145,7 @@ Segment faceSegment(const BodyLandmarks& b, const FaceFrame& face) {
   s.parts.push_back(std::move(inside));
 
   MeshPart teeth = ellipsoid({0.0f, face.mouthY + 2.6f * face.mm, mz - 2.6f * face.mm}, kZ, kX, 1.3f * face.mm,
-                             0.62f * face.mouthHalfWidth, 2.6f * face.mm, 24, 4, "teeth");
+                             0.46f * face.mouthHalfWidth, 2.6f * face.mm, 24, 4, "teeth");
   addFaceTargets(teeth, face, FacePart::Static);
   s.parts.push_back(std::move(teeth));
   return s;
@@ -161,7 +193,7 @@ std::vector<std::vector<glm::vec3>> lidRings(const glm::vec3& c, float r, float 
 
 MeshPart eyelidShell(const glm::vec3& c, float r, bool upper) {
   const float fixedEdge = upper ? 64.0f : -58.0f;
-  const float open = upper ? 27.0f : -27.0f, closed = upper ? -19.0f : -23.0f;
+  const float open = upper ? 20.0f : -21.0f, closed = upper ? -16.0f : -19.0f;
   const float radius = upper ? 1.18f : 1.13f, thickness = upper ? 0.06f : 0.05f;
   glm::vec3 a, b, a2, b2;
   const auto openRings = lidRings(c, r, fixedEdge, open, radius, thickness, a, b);
@@ -223,7 +255,7 @@ Segment jaw(const FaceFrame& face) {
   Segment s{"temporomandibular", {}, false};
   const float mz = face.mouthFrontZ(0.0f);
   s.parts.push_back(ellipsoid({0.0f, face.mouthY - 2.8f * face.mm, mz - 3.0f * face.mm}, kZ, kX, 1.3f * face.mm,
-                              0.58f * face.mouthHalfWidth, 2.4f * face.mm, 24, 4, "teeth"));
+                              0.44f * face.mouthHalfWidth, 2.4f * face.mm, 24, 4, "teeth"));
   return s;
 }
 

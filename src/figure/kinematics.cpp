@@ -10,7 +10,7 @@ namespace animconv::figure {
 
 Pose restPose(const FigureModel& figure) {
   Pose p;
-  for (const Joint& j : figure.joints) p.rotations.push_back(j.restRotation);
+  p.rotations.assign(figure.joints.size(), glm::dquat(1.0, 0.0, 0.0, 0.0));
   if (!figure.joints.empty()) p.rootTranslation = figure.joints[0].restTranslation;
   return p;
 }
@@ -20,7 +20,7 @@ std::vector<glm::dmat4> forwardKinematics(const FigureModel& figure, const Pose&
   for (size_t i = 0; i < figure.joints.size(); ++i) {
     const Joint& j = figure.joints[i];
     const glm::dvec3 t = j.parent < 0 ? pose.rootTranslation : j.restTranslation;
-    const glm::dquat r = i < pose.rotations.size() ? pose.rotations[i] : j.restRotation;
+    const glm::dquat r = i < pose.rotations.size() ? j.restRotation * pose.rotations[i] : j.restRotation;
     const glm::dmat4 local = glm::translate(glm::dmat4(1.0), t) * glm::mat4_cast(r);
     world[i] = j.parent < 0 ? local : world[size_t(j.parent)] * local;
   }

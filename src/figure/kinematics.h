@@ -9,8 +9,8 @@
 
 namespace animconv::figure {
 
-// A pose: one local rotation per joint (replacing the rest rotation; identity = rest) and
-// the root's translation (its rest translation when the pose is fresh).
+// A pose: one rotation per joint relative to its rest rotation (the node's rotation is
+// restRotation * rotation; identity = rest) and the root's translation.
 struct Pose {
   std::vector<glm::dquat> rotations;
   glm::dvec3 rootTranslation{0.0};
@@ -18,7 +18,7 @@ struct Pose {
 
 Pose restPose(const FigureModel& figure);
 
-// World (figure-frame) transforms, one per joint: parent * T(rest translation) * R(local).
+// World (figure-frame) transforms, one per joint: parent * T(rest translation) * R(rest) * R(pose).
 std::vector<glm::dmat4> forwardKinematics(const FigureModel& figure, const Pose& pose);
 
 // Local rotation from Euler XYZ degrees (x applied first: q = qz * qy * qx) and back, the

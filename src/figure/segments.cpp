@@ -20,9 +20,9 @@ Segment pelvis(const BodyLandmarks& b) {
   const float y0 = b.crotchY - 0.01f * H, y1 = 0.612f * H;
   auto t = [&](float y) { return (y * H - y0) / (y1 - y0); };
   addPart(s, loft({0, y0, 0}, {0, y1, 0}, kX,
-                  {{t(0.472f), 0.80f * hw, 0.85f * hd, 2.6f, 0.0f},
-                   {t(0.500f), 0.97f * hw, 0.98f * hd, 2.6f, 0.0f},
-                   {t(0.530f), hw, hd, 2.6f, 0.0f},
+                  {{t(0.472f), 0.55f * hw, 0.62f * hd, 2.4f, 0.0f},
+                   {t(0.500f), 0.86f * hw, 0.86f * hd, 2.6f, 0.0f},
+                   {t(0.530f), 0.98f * hw, 0.96f * hd, 2.6f, 0.0f},
                    {t(0.565f), 0.93f * hw, 0.96f * hd, 2.6f, -0.2f * b.bellyDepth},
                    {t(0.605f), b.waistHalfWidth, 0.95f * hd + 0.5f * b.bellyDepth, 2.4f, -0.5f * b.bellyDepth}},
                   0.45f, 40, "trousers"));

@@ -1,0 +1,83 @@
+// The committed models/*.glb: up to date with their generator, valid glTF by the Khronos
+// validator, closed smooth surfaces standing on the floor.
+#include <map>
+
+#include <catch2/catch.hpp>
+
+#include <glm/geometric.hpp>
+
+#include "core/atomic_file.h"
+#include "figure/figure_model.h"
+#include "figure/generator.h"
+#include "figure/kinematics.h"
+#include "gltf_reading.h"
+#include "test_support.h"
+
+using namespace animconv;
+using namespace animconv::figure;
+
+TEST_CASE("the committed models are what the generator writes (regenerate with scripts/make-models)") {
+  const auto dir = test::scratchDir("figure-regenerated");
+  const auto written = writeFigureModels("models/figures.json", dir);
+  REQUIRE(written.size() == 2);
+  for (const auto& path : written) {
+    INFO("stale: models/" << path.filename().string() << " differs from the generator's output; run scripts/make-models");
+    CHECK(readFile(path) == readFile("models" / path.filename()));
+  }
+}
+
+TEST_CASE("the committed models pass the Khronos glTF validator with no errors") {
+  REQUIRE_FALSE(test::runCommand("node --version").exitCode);
+  INFO("the validator is installed by scripts/setup (npm install in scripts/node)");
+  REQUIRE(std::filesystem::is_directory("scripts/node/node_modules/gltf-validator"));
+  const auto r = test::runCommand("node scripts/node/validate-gltf.js models/jack-tall.glb models/jack-stout.glb");
+  INFO(r.output);
+  CHECK(r.exitCode == 0);
+  CHECK_THAT(r.output, Catch::Contains("jack-tall.glb: 0 errors") && Catch::Contains("jack-stout.glb: 0 errors"));
+}
+
+TEST_CASE("every segment is a closed, consistently oriented surface with unit normals") {
+  const FigureModel f = loadFigureModel("models/jack-stout.glb");
+  size_t primitives = 0;
+  for (const tinygltf::Mesh& mesh : f.gltf.meshes)
+    for (const tinygltf::Primitive& p : mesh.primitives) {
+      const auto idx = test::readIndices(f.gltf, p.indices);
+      std::map<std::pair<uint32_t, uint32_t>, int> directed;
+      for (size_t t = 0; t + 2 < idx.size(); t += 3)
+        for (int k = 0; k < 3; ++k) ++directed[{idx[t + k], idx[t + (k + 1) % 3]}];
+      bool closed = true;
+      for (const auto& [edge, count] : directed)
+        if (count != 1 || directed.count({edge.second, edge.first}) != 1) closed = false;
+      INFO(mesh.name << " / " << f.gltf.materials[size_t(p.material)].name);
+      CHECK(closed);
+      for (const glm::vec3& n : test::readVec3(f.gltf, p.attributes.at("NORMAL"))) {
+        if (std::fabs(glm::length(n) - 1.0f) > 1e-4f) {
+          CHECK(glm::length(n) == Approx(1.0f));
+          break;
+        }
+      }
+      ++primitives;
+    }
+  CHECK(primitives > 60);
+}
+
+TEST_CASE("the figures stand on the floor and are as tall as their stature") {
+  for (const char* model : {"models/jack-tall.glb", "models/jack-stout.glb"}) {
+    const FigureModel f = loadFigureModel(model);
+    const auto world = forwardKinematics(f, restPose(f));
+    float lo = 1e9f, hi = -1e9f;
+    for (size_t j = 0; j < f.joints.size(); ++j) {
+      const tinygltf::Node& node = f.gltf.nodes[size_t(f.joints[j].node)];
+      if (node.mesh < 0) continue;
+      for (const tinygltf::Primitive& p : f.gltf.meshes[size_t(node.mesh)].primitives)
+        for (const glm::vec3& v : test::readVec3(f.gltf, p.attributes.at("POSITION"))) {
+          const float y = float((world[j] * glm::dvec4(glm::dvec3(v), 1.0)).y);
+          lo = std::min(lo, y);
+          hi = std::max(hi, y);
+        }
+    }
+    INFO(model);
+    CHECK(lo == Approx(0.0).margin(0.003));
+    CHECK(hi == Approx(f.height).margin(0.012));
+  }
+}
