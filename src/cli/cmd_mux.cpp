@@ -1,7 +1,41 @@
+// animconv mux: frames/NNNNN.png + speech.wav -> <scene>.mp4, with <scene>.srt and score.png
+// beside it (docs/video.md).
+#include <fmt/core.h>
+
+#include "behavior/score.h"
 #include "cli/stage_context.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "speech/timeline.h"
+#include "video/clip.h"
+#include "video/mux.h"
+#include "video/score_picture.h"
+#include "video/subtitles.h"
 
 namespace animconv::cli {
 
-void stageMux(const StageContext&) { throw StageNotBuilt("mux"); }
+namespace fs = std::filesystem;
+
+void stageMux(const StageContext& ctx) {
+  const speech::Timeline timeline = speech::readTimeline(ctx.outDir / "speech.json");
+  const video::ClipRange clip = video::clipRange(timeline.duration, ctx.scene.render.fps, ctx.frames);
+
+  video::MuxRequest request;
+  request.framesDir = ctx.outDir / "frames";
+  request.wav = ctx.outDir / timeline.wav;
+  request.output = ctx.outDir / (ctx.scene.name + ".mp4");
+  request.clip = clip;
+  request.crf = ctx.scene.render.crf;
+  request.quiet = ctx.quiet;
+  video::muxClip(request);
+
+  writeFileAtomic(ctx.outDir / (ctx.scene.name + ".srt"),
+                  video::srtText(video::subtitleCues(timeline), clip.start(), clip.end()));
+  const behavior::Score score = behavior::readScore(ctx.outDir / "score.json");
+  video::writeScorePicture(ctx.outDir / "score.png", video::layoutScore(score, timeline));
+
+  // Only after the MP4 is complete: until then the frames are what a resumed run starts from.
+  if (ctx.discardFrames) fs::remove_all(request.framesDir);
+}
 
 }  // namespace animconv::cli

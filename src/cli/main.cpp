@@ -3,12 +3,15 @@
 #include <fmt/core.h>
 
 #include <charconv>
+#include <chrono>
 #include <cstdio>
 #include <thread>
 
+#include "cli/run_report.h"
 #include "cli/stage_context.h"
 #include "core/error.h"
 #include "core/progress.h"
+#include "video/mp4_info.h"
 
 namespace animconv::cli {
 namespace {
@@ -90,14 +93,42 @@ int runStage(const StageInfo& stage, const Options& o) {
   return kExitOk;
 }
 
-// Every stage in order; stops at the first stage not built and names the rest.
+// Seconds since `t0` on the steady clock.
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The run's result as the MP4 holds it, with every stage's time; printed as one line and
+// kept in run.json beside the MP4.
+RunReport reportRun(const StageContext& ctx, std::vector<StageTiming> stages, double wallSeconds) {
+  RunReport report;
+  report.output = ctx.outDir / (ctx.scene.name + ".mp4");
+  const video::Mp4Info info = video::readMp4Info(report.output);
+  report.duration = info.duration;
+  report.frames = info.frames;
+  report.width = info.width;
+  report.height = info.height;
+  report.wallSeconds = wallSeconds;
+  report.stages = std::move(stages);
+  writeRunReport(ctx.outDir / "run.json", report);
+  return report;
+}
+
+// Every stage in order, each timed; stops at the first stage not built and names the rest.
+// Every stage writes its outputs under temporary names, so an interrupted run leaves only
+// complete files, and the render stage skips the frames already rendered: running again
+// resumes.
 int runPipeline(const Options& o) {
+  const auto wallStart = std::chrono::steady_clock::now();
   StageContext ctx = makeContext(o);
   const auto& stages = pipelineStages();
+  std::vector<StageTiming> timings;
   for (size_t i = 0; i < stages.size(); ++i) {
     try {
       if (!ctx.quiet) fmt::print(stderr, "animconv: {}\n", stages[i].name);
+      const auto stageStart = std::chrono::steady_clock::now();
       stages[i].run(ctx);
+      timings.push_back({stages[i].name, secondsSince(stageStart)});
     } catch (const StageNotBuilt&) {
       std::string rest;
       for (size_t j = i; j < stages.size(); ++j) rest += (rest.empty() ? "" : ", ") + std::string(stages[j].name);
@@ -105,6 +136,8 @@ int runPipeline(const Options& o) {
       return kExitNotBuilt;
     }
   }
+  const RunReport report = reportRun(ctx, std::move(timings), secondsSince(wallStart));
+  fmt::print(stderr, "{}\n", summaryLine(report));
   return kExitOk;
 }
 
@@ -141,7 +174,10 @@ int main(int argc, char** argv) {
     addCommonOptions(cmd, o);
     std::string name = stage.name;
     if (name == "render") addRenderOptions(cmd, o);
-    if (name == "mux") cmd->add_flag("--discard-frames", o.discardFrames, "Delete frames/ after a successful mux");
+    if (name == "mux") {
+      cmd->add_flag("--discard-frames", o.discardFrames, "Delete frames/ after a successful mux");
+      cmd->add_option("--frames", o.frames, "Only frames FIRST:LAST (inclusive), with their stretch of the speech");
+    }
     if (name == "behave") cmd->add_flag("--trace", o.trace, "Write the PaT-Nets' transitions to trace/");
     const StageInfo* info = &stage;
     cmd->callback([&o, &exitCode, info] { exitCode = runStage(*info, o); });
