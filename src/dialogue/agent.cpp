@@ -138,6 +138,15 @@ void pursueGoals(Mind& m, const scene::World& w, Decision& d) {
       dropGoal(m, d, "achieve-goal");
       continue;
     }
+    // Whoever does the step that brings the goal about plans the rest: ask them for help (§2.1).
+    if (!helping && m.agreed.empty()) {
+      std::optional<Step> top = achievingStep(w, m.beliefs, g.state);
+      if (top && top->actor() == m.other) {
+        if (m.stated.insert(keyOf("request", g.state)).second)
+          d.turn = makeTurn(m, "request", wrap("help", achieveContent(m.self, g.state), m.other));
+        return;  // the helper is planning
+      }
+    }
     Plan p = planFor(w, m.beliefs, g.state);
     if (p.status == Plan::Status::NeedsInfo &&
         std::find(m.asked.begin(), m.asked.end(), p.missing) != m.asked.end())
@@ -159,14 +168,6 @@ void pursueGoals(Mind& m, const scene::World& w, Decision& d) {
     }
     if (p.steps.empty()) continue;
     const Step& first = p.steps.front();
-    // Whoever does the last step plans the rest: ask them for help (§2.1).
-    if (!helping && p.steps.back().actor() == m.other) {
-      if (m.stated.insert(keyOf("request", g.state)).second) {
-        d.turn = makeTurn(m, "request", wrap("help", achieveContent(m.self, g.state), m.other));
-        return;
-      }
-      if (m.agreed.empty()) return;  // the helper is still planning
-    }
     if (helping && m.stated.insert(keyOf("propose", g.state)).second) {
       Content seq;
       seq.kind = "sequence";
@@ -241,9 +242,30 @@ Decision decide(Mind& m, const scene::World& w) {
   return d;
 }
 
-void hear(Mind& m, const Turn& t) {
+// "I can withdraw fifty dollars for you" says that the step's preconditions hold, but for
+// those the steps before it in the same plan bring about.
+void learnWhatCanMeans(Mind& m, const scene::World& w, const Content& can, const std::vector<Atom>& broughtAbout) {
+  const Content& step = can.parts.at(0);
+  for (const auto& a : w.actions) {
+    if (a.name != step.action) continue;
+    for (const auto& pre : a.preconditions) {
+      Atom g = substitute(pre, step.arguments);
+      if (isGround(g) && std::find(broughtAbout.begin(), broughtAbout.end(), g) == broughtAbout.end()) m.learn(g);
+    }
+  }
+}
+
+void hear(Mind& m, const scene::World& w, const Turn& t) {
   m.heard.push_back(t);
   const Content& c = t.content;
+  if (t.act == "inform" && c.kind == "can") learnWhatCanMeans(m, w, c, {});
+  if (t.act == "propose") {
+    std::vector<Atom> broughtAbout;
+    for (const Content& part : c.parts) {
+      if (part.kind == "achieve") broughtAbout.push_back(part.atoms.at(0));
+      if (part.kind == "can") learnWhatCanMeans(m, w, part, broughtAbout);
+    }
+  }
   if (t.act == "answer" && c.known) {
     Query q{c.parts.at(0).atoms, c.parts.at(0).types};
     if (c.polarity) {

@@ -20,7 +20,7 @@ struct Decision {
 };
 
 Decision decide(Mind& m, const scene::World& w);
-void hear(Mind& m, const Turn& t);
+void hear(Mind& m, const scene::World& w, const Turn& t);
 // The ground effects of a performed action.
 std::vector<Atom> effectsOf(const scene::World& w, const Event& perform);
 

@@ -67,7 +67,7 @@ Dialogue planDialogue(const scene::Scene& s) {
       }
       if (dec.turn) {
         dec.turn->index = static_cast<int>(d.turns.size());
-        for (Mind& m : minds) hear(m, *dec.turn);
+        for (Mind& m : minds) hear(m, truth, *dec.turn);
         d.turns.push_back(*dec.turn);
         anything = true;
         break;

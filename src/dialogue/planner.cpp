@@ -23,10 +23,26 @@ std::set<std::string> variablesOf(const Atom& a) {
   return out;
 }
 
-bool achievable(const scene::World& w, const std::string& predicate) {
-  for (const auto& a : w.actions)
+// Every bound parameter has a value of its declared type (a card is not a ticket).
+bool typed(const scene::World& w, const scene::ActionSchema& a, const Binding& b) {
+  for (const auto& [param, value] : b) {
+    auto t = a.types.find(param);
+    if (t == a.types.end() || t->second == "thing" || t->second == "agent") continue;
+    if (scene::isNumber(value)) continue;
+    const scene::Entity* e = w.findEntity(value);
+    if (!e || e->conceptName != t->second) return false;
+  }
+  return true;
+}
+
+// An action already being planned higher up is not used again (no circular plans).
+bool achievable(const scene::World& w, const std::string& predicate,
+                const std::vector<const scene::ActionSchema*>& active) {
+  for (const auto& a : w.actions) {
+    if (std::find(active.begin(), active.end(), &a) != active.end()) continue;
     for (const auto& e : a.effects)
       if (e[0] == predicate) return true;
+  }
   return false;
 }
 
@@ -46,10 +62,13 @@ class Search {
     }
     Plan best = impossible;
     for (const auto& action : world_.actions) {
+      if (std::find(active_.begin(), active_.end(), &action) != active_.end()) continue;
       for (const auto& effect : action.effects) {
         Binding b;
-        if (!match(effect, g, b)) continue;
+        if (!match(effect, g, b) || !typed(world_, action, b)) continue;
+        active_.push_back(&action);
         Plan p = precondition(action, b, 0, {}, depth);
+        active_.pop_back();
         if (p.status == Plan::Status::Complete) {
           p.achieved = substitute(effect, p.steps.back().binding);
           return p;
@@ -64,7 +83,7 @@ class Search {
   // Establishes preconditions i.. of the action under binding b, after the steps so far.
   Plan precondition(const scene::ActionSchema& action, const Binding& b, size_t i, std::vector<Step> steps,
                     int depth) {
-    if (++nodes_ > kMaxPlanNodes) return Plan{};
+    if (++nodes_ > kMaxPlanNodes || !typed(world_, action, b)) return Plan{};
     if (i == action.preconditions.size()) {
       Plan done;
       done.status = Plan::Status::Complete;
@@ -85,16 +104,20 @@ class Search {
     }
     if (!ways.empty()) return best;
     if (beliefs_.ask(q).truth == Truth::False) {
-      if (!achievable(world_, pre[0])) return Plan{};
+      if (!achievable(world_, pre[0], active_)) return Plan{};
     }
-    if (achievable(world_, pre[0])) {
+    if (achievable(world_, pre[0], active_)) {
       Plan sub = goal(pre, depth + 1);
       if (sub.status != Plan::Status::Complete) return sub;
       Binding next = b;
-      if (!match(pre, sub.achieved, next)) return Plan{};
+      if (!match(pre, sub.achieved, next) || !typed(world_, action, next)) return Plan{};
       steps.insert(steps.end(), sub.steps.begin(), sub.steps.end());
       return precondition(action, next, i + 1, steps, depth);
     }
+    return needs(q);
+  }
+
+  static Plan needs(const Query& q) {
     Plan ask;
     ask.status = Plan::Status::NeedsInfo;
     ask.missing = q;
@@ -103,6 +126,7 @@ class Search {
 
   const scene::World& world_;
   const Beliefs& beliefs_;
+  std::vector<const scene::ActionSchema*> active_;
   int nodes_ = 0;
 };
 
@@ -123,6 +147,26 @@ Query questionFor(const scene::World& world, const scene::ActionSchema& action, 
   for (const auto& v : vars)
     if (auto it = action.types.find(v); it != action.types.end()) q.types[v] = it->second;
   return q;
+}
+
+std::optional<Step> achievingStep(const scene::World& world, const Beliefs& beliefs, const Atom& goal) {
+  for (const auto& action : world.actions)
+    for (const auto& effect : action.effects) {
+      Binding b;
+      if (!match(effect, goal, b)) continue;
+      if (!b.count(action.actor)) {
+        Query q;
+        for (const auto& pre : action.preconditions)
+          if (variablesOf(pre) == std::set<std::string>{action.actor}) q.atoms.push_back(pre);
+        q.types[action.actor] = "agent";
+        if (q.atoms.empty()) continue;
+        auto ways = beliefs.solve(q, 1);
+        if (ways.empty()) continue;
+        b.insert(ways.front().binding.begin(), ways.front().binding.end());
+      }
+      return Step{&action, b};
+    }
+  return std::nullopt;
 }
 
 Plan planFor(const scene::World& world, const Beliefs& beliefs, const Atom& goal) {

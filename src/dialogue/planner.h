@@ -3,6 +3,7 @@
 // through the plan library's action schemas. A precondition the agent holds true is used;
 // one it cannot establish and no action achieves is what it needs to find out (a question);
 // one it holds false closes that way. The search is bounded in depth and in nodes.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,11 @@ inline constexpr int kMaxPlanDepth = 6;
 inline constexpr int kMaxPlanNodes = 4000;
 
 Plan planFor(const scene::World& world, const Beliefs& beliefs, const Atom& goal);
+
+// The action that would bring the goal about and who would do it, found from the
+// preconditions on its actor alone ("teller ?teller"): what an agent knows of a plan whose
+// details are another's business.
+std::optional<Step> achievingStep(const scene::World& world, const Beliefs& beliefs, const Atom& goal);
 
 // The preconditions of an action that a question about `pre` asks at the same time: the
 // modifiers (adjectives, prepositions) on its one new variable, "a blank check".

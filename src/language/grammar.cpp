@@ -172,7 +172,8 @@ Tokens Grammar::verbWords(const std::string& conceptName, const std::string& for
 }
 
 Tokens Grammar::subject(const std::string& term, Mood mood, const std::string& modal, const std::string& verbConcept,
-                        Tokens& verbGroup) {
+                        Tokens& verbGroup, const std::vector<Atom>& description,
+                        const std::map<std::string, std::string>& types) {
   Tokens out;
   bool third = isThirdPerson(term);
   bool be = verbConcept.empty();
@@ -182,24 +183,24 @@ Tokens Grammar::subject(const std::string& term, Mood mood, const std::string& m
   switch (mood) {
     case Mood::Question: {
       out.push_back(word(be ? beForm() : doForm(), TokenKind::Function, be ? "be" : "do"));
-      append(out, nounPhrase(term, false));
+      append(out, nounPhrase(term, false, description, types));
       if (!be) verbGroup = verbWords(verbConcept, "verb", false);
       return out;
     }
     case Mood::Negative:
-      append(out, nounPhrase(term, false));
+      append(out, nounPhrase(term, false, description, types));
       out.push_back(word(be ? beForm() : doForm(), TokenKind::Function, be ? "be" : "do"));
       out.push_back(word("not"));
       if (!be) verbGroup = verbWords(verbConcept, "verb", false);
       return out;
     case Mood::Modal:
-      append(out, nounPhrase(term, false));
+      append(out, nounPhrase(term, false, description, types));
       out.push_back(word(modal));
       if (be) out.push_back(word("be"));
       else verbGroup = verbWords(verbConcept, "verb", false);
       return out;
     default:
-      append(out, nounPhrase(term, false));
+      append(out, nounPhrase(term, false, description, types));
       if (be) out.push_back(word(finite, TokenKind::Function, "be"));
       else verbGroup = verbWords(verbConcept, finite, false);
       return out;

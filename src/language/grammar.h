@@ -65,7 +65,7 @@ class Grammar {
 
  private:
   Tokens subject(const std::string& term, Mood mood, const std::string& modal, const std::string& verbConcept,
-                 Tokens& verbGroup);
+                 Tokens& verbGroup, const std::vector<Atom>& description, const std::map<std::string, std::string>& types);
   Tokens verbWords(const std::string& conceptName, const std::string& form, bool particleTakesObject);
   Token contentWord(const std::string& text, const std::string& conceptName, const std::string& lemma);
   bool hearerKnows(const std::string& entity) const;

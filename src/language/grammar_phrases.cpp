@@ -22,7 +22,8 @@ int roleIndex(const std::vector<std::string>& roles, const std::string& role) {
   return it == roles.end() ? -1 : static_cast<int>(it - roles.begin());
 }
 
-bool isPreposition(const std::string& role) { return role != "subject" && role != "object"; }
+// "-" marks an argument the frame leaves unsaid (the payer of "the ticket paid with the card").
+bool isPreposition(const std::string& role) { return role != "subject" && role != "object" && role != "-"; }
 
 }  // namespace
 
@@ -36,7 +37,7 @@ Tokens Grammar::clause(const Atom& atom, Mood mood, const std::vector<Atom>& des
   auto np = [&](const std::string& term) { return nounPhrase(term, true, description, types, p.unit); };
   Tokens out, verbGroup;
   if (!p.verb.empty() && !p.passive) {
-    out = subject(arg("subject"), mood, modal, p.verb, verbGroup);
+    out = subject(arg("subject"), mood, modal, p.verb, verbGroup, description, types);
     size_t verb = out.size();
     append(out, verbGroup);
     size_t objectBegin = out.size();
@@ -51,10 +52,10 @@ Tokens Grammar::clause(const Atom& atom, Mood mood, const std::vector<Atom>& des
     if (!arg("object").empty()) append(out, np(arg("object")));
     markObject(out, verb, objectBegin, out.size());
   } else if (p.passive) {
-    out = subject(arg("object"), mood, modal, "", verbGroup);
+    out = subject(arg("object"), mood, modal, "", verbGroup, description, types);
     append(out, verbWords(p.verb, "participle", false));
   } else {
-    out = subject(arg("subject"), mood, modal, "", verbGroup);
+    out = subject(arg("subject"), mood, modal, "", verbGroup, description, types);
     if (!p.adjective.empty()) {
       const auto& e = world_.entry(p.adjective);
       out.push_back(contentWord(e.form("adjective"), p.adjective, e.form("adjective")));

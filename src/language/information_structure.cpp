@@ -68,10 +68,11 @@ void focusProjectsFromTheObject(TurnPlan& plan) {
 // in contrast to it: theme focus ("get the CHECK made out", after "the account contains ...").
 void contrastiveThemeFocus(TurnPlan& plan, const DiscourseModel& model) {
   bool previousHadEntities = !model.previousReferents.empty();
+  std::set<std::string> seen;  // the contrast is drawn once, at the turn's first mention
   for (auto& p : plan.phrases)
     for (auto& t : p.tokens) {
-      if (t.word.info != "theme" || t.kind != TokenKind::Content || !t.word.referent || t.newReferent) continue;
-      if (t.word.status && *t.word.status != "old") continue;
+      if (t.kind != TokenKind::Content || !t.word.referent || !seen.insert(*t.word.referent).second) continue;
+      if (t.word.info != "theme" || t.newReferent || (t.word.status && *t.word.status != "old")) continue;
       if (previousHadEntities && !model.previousReferents.count(*t.word.referent)) t.word.focus = true;
     }
 }

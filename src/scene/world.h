@@ -36,7 +36,8 @@ struct Entity {
 using Atom = std::vector<std::string>;
 
 // How a predicate is said (the grammar's frame for it). `roles` gives each argument's
-// grammatical role: "subject", "object", or a preposition ("to", "for").
+// grammatical role: "subject", "object", a preposition ("to", "for"), or "-" for an
+// argument left unsaid.
 //   verb:        "the account contains eighty dollars"  (a lexicon concept with a verb form)
 //   passive:     the verb's participle: "the check made out to you for fifty dollars"
 //   adjective:   a property said as a modifier: "a blank check"

@@ -1,0 +1,3 @@
+animconv_test(dialogue
+  SOURCES test_dialogue.cpp test_second_world.cpp test_cli.cpp
+  DEPS animconv::dialogue animconv::language animconv::scene)
