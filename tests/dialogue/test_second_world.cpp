@@ -45,7 +45,6 @@ TEST_CASE("the train world is planned and said by the same rules") {
 }
 
 TEST_CASE("in the train world a card too low for the fare ends the plan") {
-  auto s = animconv::test::bankWith([](nlohmann::json&) {}, "unused");
   nlohmann::json j;
   {
     std::ifstream in("scenes/train.json");

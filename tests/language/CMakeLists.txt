@@ -1,0 +1,3 @@
+animconv_test(language
+  SOURCES test_intonation.cpp
+  DEPS animconv::dialogue animconv::language animconv::scene)
