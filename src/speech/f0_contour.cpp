@@ -37,12 +37,20 @@ constexpr double kRangeDeviations = 4.0;
 constexpr double kHigh = 100, kLow = 0;
 constexpr double kDownstepped = 70;          // !H*: their Downstep_Factor 0.70
 constexpr double kLeadingLow = 20;           // the L of L+H*
-constexpr double kHighBoundary = 120;        // H-H%
+// H-H%: the H% after an H- phrase accent is upstepped above the topline (Pierrehumbert 1980);
+// JMD use 120, which a pitch tracker hears as a plateau after a high nucleus, not a question rise.
+constexpr double kHighBoundary = 140;
 constexpr double kLowBoundary = -20;         // L-L%
 constexpr double kContinuationRise = 40;     // the H% of L-H%
-// nuclearProminence: the nuclear accent's high target when a high boundary follows it, so the
-// nucleus stays the most prominent point of the phrase (its H above the final rise).
-constexpr double kNuclearAboveHighBoundary = 130;
+// nuclearProminence: the nuclear accent is the phrase's most prominent, its H above the other
+// accents' and, when a high boundary follows it, above the final rise.
+constexpr double kNuclearHigh = 115;
+constexpr double kNuclearAboveHighBoundary = 150;
+// valleys: between two high targets more than kValleyGap apart F0 sags to kValleyDip (JMD's
+// Valley_Dip, Pierrehumbert's sagging transition between H tones): one valley halfway when they
+// are less than 2 x kValleyGap apart, else one kValleyGap after the first and one before the second.
+constexpr double kValleyDip = 75;
+constexpr double kValleyGap = 0.25;
 // phraseOnset: an unaccented phrase start sits in the lower middle of the range (JMD's start-tone
 // rule starts at 50 and moves toward the next accent's first tone).
 constexpr double kOnsetLevel = 40;
@@ -136,6 +144,10 @@ void boundaryTones(const ContourPhrase& phrase, std::vector<Tone>& tones) {
   if (b == "H-H%") {
     tones.push_back({voicedPoint(s, 100), kHighBoundary, false, last});
   } else if (b == "L-L%") {
+    // The L- phrase accent completes the fall before the L% (placed as L-H%'s L-), so the
+    // phrase ends on a low stretch rather than a fall into its last instant.
+    bool far = last - lastAccented(phrase) > 2;
+    tones.push_back({voicedPoint(s, far ? 0 : 50), kLow, false, last});
     tones.push_back({voicedPoint(s, 100), kLowBoundary, false, last});
   } else if (b == "L-H%") {
     // The L- phrase accent: at the start of the last syllable when the nucleus is far back,
@@ -150,14 +162,48 @@ void boundaryTones(const ContourPhrase& phrase, std::vector<Tone>& tones) {
   }
 }
 
-// nuclearProminence: with a high boundary after a nucleus that is not on the last syllable, the
-// nuclear H is raised above the boundary's height.
+// nuclearProminence: the nucleus (the phrase's last accent) has its H above the other accents';
+// with a high boundary after a nucleus that is not on the last syllable, above the boundary too.
 void nuclearProminence(const ContourPhrase& phrase, std::vector<Tone>& tones) {
-  if (phrase.boundary != "H-H%" && phrase.boundary != "H-L%") return;
   int nucleus = lastAccented(phrase);
-  if (nucleus < 0 || nucleus + 1 == static_cast<int>(phrase.syllables.size())) return;
+  if (nucleus < 0) return;
+  bool highAfter = (phrase.boundary == "H-H%" || phrase.boundary == "H-L%") &&
+                   nucleus + 1 < static_cast<int>(phrase.syllables.size());
   for (Tone& t : tones)
-    if (t.syllable == nucleus && t.level >= kHigh) t.level = kNuclearAboveHighBoundary;
+    if (t.syllable == nucleus && t.level >= kHigh && t.level < kHighBoundary)
+      t.level = highAfter ? kNuclearAboveHighBoundary : kNuclearHigh;
+}
+
+// valleys: the sag between two high targets (JMD's valley rule).
+void valleys(std::vector<Tone>& tones) {
+  std::vector<Tone> added;
+  for (size_t k = 0; k + 1 < tones.size(); ++k) {
+    const Tone &a = tones[k], &b = tones[k + 1];
+    double gap = b.time - a.time;
+    if (a.level < kHigh || b.level < kHigh || gap <= kValleyGap) continue;
+    if (gap < 2 * kValleyGap) {
+      added.push_back({a.time + gap / 2, kValleyDip, false, -1});
+    } else {
+      added.push_back({a.time + kValleyGap, kValleyDip, false, -1});
+      added.push_back({b.time - kValleyGap, kValleyDip, false, -1});
+    }
+  }
+  tones.insert(tones.end(), added.begin(), added.end());
+  std::stable_sort(tones.begin(), tones.end(), [](const Tone& x, const Tone& y) { return x.time < y.time; });
+}
+
+// onsetPlateau: the unaccented stretch before the first accent stays at the onset's level and
+// rises only in the kValleyGap before the accent's first tone (the rise of an H belongs to its
+// accented syllable, Pierrehumbert 1980), rather than ramping from the phrase's first syllable.
+void onsetPlateau(std::vector<Tone>& tones) {
+  if (tones.size() < 2 || tones[0].syllable != 0 || tones[0].starred) return;
+  size_t next = 1;
+  while (next < tones.size() && tones[next].syllable == 0 && !tones[next].starred) ++next;
+  if (next >= tones.size()) return;
+  const Tone& last = tones[next - 1];
+  double hold = tones[next].time - kValleyGap;
+  if (hold - last.time > kMinTargetSpacing)
+    tones.insert(tones.begin() + static_cast<std::ptrdiff_t>(next), Tone{hold, last.level, false, -1});
 }
 
 // Targets in time order, none before the phrase's first voicing, none closer than
@@ -207,6 +253,8 @@ Contour tobiContour(const ContourPhrase& phrase, const PitchRange& range) {
   boundaryTones(phrase, tones);
   nuclearProminence(phrase, tones);
   tones = orderTones(std::move(tones), phrase.syllables.front().voicedStart);
+  valleys(tones);
+  onsetPlateau(tones);
 
   // The contour is held flat before the first and after the last target, across the
   // utterance's edge pauses, so Festival has F0 defined everywhere.

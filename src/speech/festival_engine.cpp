@@ -101,7 +101,10 @@ bool FestivalEngine::analyse(const std::string& text, double durationStretch, Fe
     seg.end = s->F("end");
     previousEnd = seg.end;
     seg.vowel = ffeature(s, "ph_vc").String() == "+";
-    seg.voiced = seg.vowel || ffeature(s, "ph_cvox").String() == "+";
+    // Voiced, for placing tones: vowels and the sonorant consonants (nasals, liquids,
+    // approximants), whose F0 is heard; voiced stops and fricatives carry little of it.
+    std::string ctype = ffeature(s, "ph_ctype").String().str();
+    seg.voiced = seg.vowel || (ffeature(s, "ph_cvox").String() == "+" && (ctype == "n" || ctype == "l" || ctype == "r"));
     s->set("animconv_index", index);
     out.segments.push_back(seg);
   }

@@ -16,7 +16,7 @@ struct FestivalSegment {
   std::string symbol;      // Festival's phone name ("pau" for silence)
   double start = 0, end = 0;
   bool vowel = false;      // ph_vc
-  bool voiced = false;     // a vowel or a voiced consonant (ph_cvox)
+  bool voiced = false;     // a vowel or a voiced sonorant consonant (ph_cvox, ph_ctype n/l/r)
   int syllable = -1;       // index in FestivalPhrase::syllables; -1 for pau
 };
 

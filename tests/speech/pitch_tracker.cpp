@@ -31,7 +31,9 @@ std::vector<PitchFrame> trackPitch(const Audio& audio) {
     double energy = 0;
     for (int n = 0; n < window; ++n) energy += double(x[size_t(b + n)]) * x[size_t(b + n)];
     f.rms = std::sqrt(energy / window);
-    if (f.rms > 150) {
+    int crossings = 0;  // noise (fricatives, bursts) crosses zero often; voicing rarely
+    for (int n = 1; n < window; ++n) crossings += (x[size_t(b + n)] >= 0) != (x[size_t(b + n - 1)] >= 0);
+    if (f.rms > 150 && crossings < window / 8) {
       std::vector<double> r(size_t(maxLag + 2), 0.0);
       for (int lag = minLag; lag <= maxLag + 1; ++lag) {
         double xy = 0, yy = 0;
@@ -42,20 +44,29 @@ std::vector<PitchFrame> trackPitch(const Audio& audio) {
         }
         r[size_t(lag)] = xy / std::sqrt(energy * yy + 1e-9);
       }
-      double best = 0;
-      for (int lag = minLag; lag <= maxLag; ++lag) best = std::max(best, r[size_t(lag)]);
+      int bestLag = minLag;
+      for (int lag = minLag; lag <= maxLag; ++lag)
+        if (r[size_t(lag)] > r[size_t(bestLag)]) bestLag = lag;
+      double best = r[size_t(bestLag)];
       if (best > 0.6) {
-        // The shortest lag whose local peak is nearly as good as the best: a period, not a
-        // multiple of it (octave errors downward).
-        for (int lag = minLag + 1; lag <= maxLag; ++lag) {
-          if (r[size_t(lag)] >= 0.9 * best && r[size_t(lag)] >= r[size_t(lag - 1)] && r[size_t(lag)] >= r[size_t(lag + 1)]) {
-            double a = r[size_t(lag - 1)], m = r[size_t(lag)], z = r[size_t(lag + 1)];
-            double denom = a - 2 * m + z;
-            double shift = std::abs(denom) > 1e-12 ? 0.5 * (a - z) / denom : 0;
-            f.f0 = rate / (lag + shift);
+        // The best lag may be a multiple of the period (a subharmonic): take a submultiple
+        // whose peak is nearly as good.
+        int lag = bestLag;
+        for (int k = 4; k >= 2; --k) {
+          int l = static_cast<int>(std::lround(static_cast<double>(bestLag) / k));
+          if (l <= minLag) continue;
+          int peak = l;  // the local peak near bestLag / k
+          for (int d = -2; d <= 2; ++d)
+            if (l + d > minLag && l + d < maxLag && r[size_t(l + d)] > r[size_t(peak)]) peak = l + d;
+          if (r[size_t(peak)] >= 0.95 * best) {
+            lag = peak;
             break;
           }
         }
+        double a = r[size_t(lag - 1)], m = r[size_t(lag)], z = r[size_t(lag + 1)];
+        double denom = a - 2 * m + z;
+        double shift = std::abs(denom) > 1e-12 ? 0.5 * (a - z) / denom : 0;
+        f.f0 = rate / (lag + shift);
       }
     }
     out.push_back(f);

@@ -22,7 +22,7 @@ struct Audio {
 Audio readWav(const std::filesystem::path& path);
 
 // 10 ms hop, 40 ms window, 60..400 Hz; a frame is voiced when its normalized autocorrelation
-// peak is above 0.6 and it is not near silence.
+// peak is above 0.6, it is not near silence and it crosses zero less than once in 8 samples.
 std::vector<PitchFrame> trackPitch(const Audio& audio);
 
 // Statistics over the voiced frames of a track.

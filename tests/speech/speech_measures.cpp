@@ -8,8 +8,12 @@ namespace animconv::test {
 TurnEnding turnEnding(const std::vector<PitchFrame>& track, const speech::Turn& turn) {
   std::vector<PitchFrame> voiced = voicedBetween(track, turn.start, turn.end);
   TurnEnding e;
-  size_t last = std::min<size_t>(20, voiced.size());  // 20 frames of 10 ms
-  e.endMedian = medianF0(std::vector<PitchFrame>(voiced.end() - static_cast<std::ptrdiff_t>(last), voiced.end()));
+  auto lastFrames = [&](size_t n) {  // frames of 10 ms
+    n = std::min(n, voiced.size());
+    return medianF0(std::vector<PitchFrame>(voiced.end() - static_cast<std::ptrdiff_t>(n), voiced.end()));
+  };
+  e.endMedian = lastFrames(20);
+  e.finalMedian = lastFrames(5);
   e.bodyMedian = medianF0(voicedBetween(track, turn.start, turn.end - 0.3));
   return e;
 }

@@ -12,8 +12,13 @@ namespace animconv::test {
 
 struct TurnEnding {
   double endMedian = 0;     // median F0 over the last 200 ms of voicing
+  double finalMedian = 0;   // median F0 over the last 50 ms of voicing: where the turn lands
   double bodyMedian = 0;    // median F0 of the turn before its last 300 ms
+  // A question rises: ratio() >= 1.10. A statement falls: finalRatio() <= 0.90 (its L-L% lands
+  // below the turn; measured over the last 50 ms because a nucleus on the last syllable puts
+  // the accent's peak and the fall inside the last 200 ms).
   double ratio() const { return bodyMedian > 0 ? endMedian / bodyMedian : 0; }
+  double finalRatio() const { return bodyMedian > 0 ? finalMedian / bodyMedian : 0; }
 };
 TurnEnding turnEnding(const std::vector<PitchFrame>& track, const speech::Turn& turn);
 

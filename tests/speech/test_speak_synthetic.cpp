@@ -73,8 +73,8 @@ TEST_CASE("a yes/no question ends rising, a statement falling", "[speech]") {
   INFO("question: end " << q.endMedian << " Hz, body " << q.bodyMedian << " Hz");
   CHECK(q.ratio() >= 1.10);
   auto s = test::turnEnding(track, t.turns[1]);
-  INFO("statement: end " << s.endMedian << " Hz, body " << s.bodyMedian << " Hz");
-  CHECK(s.ratio() < 0.95);
+  INFO("statement: final " << s.finalMedian << " Hz, body " << s.bodyMedian << " Hz");
+  CHECK(s.finalRatio() <= 0.90);
 }
 
 TEST_CASE("the accented word has the phrase's highest F0 peak", "[speech]") {
