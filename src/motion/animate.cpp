@@ -1,0 +1,98 @@
+#include "motion/animate.h"
+
+#include <memory>
+
+#include "core/error.h"
+#include "core/progress.h"
+#include "core/rng.h"
+#include "core/time.h"
+#include "figure/figure_model.h"
+#include "motion/animation_glb.h"
+#include "motion/figure_skeleton.h"
+#include "motion/model_files.h"
+
+namespace animconv::motion {
+
+namespace {
+
+struct AgentParts {
+  figure::FigureModel figure;
+  Skeleton skeleton;
+  Placement placement;
+};
+
+}  // namespace
+
+AnimateResult animate(const scene::Scene& scene, const behavior::Score& score, const AnimateOptions& options) {
+  if (!(score.duration > 0)) throw InputError("score.json: duration must be positive, found " + std::to_string(score.duration));
+  const double fps = scene.render.fps;
+  const int64_t frames = frameCount(score.duration, fps);
+
+  const HandshapeLibrary handshapes = HandshapeLibrary::load(findModelFile(scene, "handshapes.json"));
+  const MotionLimits limits = loadMotionLimits(findModelFile(scene, "motion-limits.json"));
+  const auto visemeJaw = jawDegreesFromVisemes(findModelFile(scene, "visemes.json"));
+
+  std::vector<std::unique_ptr<AgentParts>> parts;
+  for (const auto& a : scene.agents) {
+    auto p = std::make_unique<AgentParts>();
+    p->figure = figure::loadFigureModel(findModelFile(scene, a.figure.model + ".glb"));
+    p->skeleton = skeletonFromFigure(p->figure);
+    p->placement.position = Vec3(a.position[0], a.position[1], a.position[2]);
+    const auto& other = scene.other(a.name);
+    // Facing the other agent unless the scene says otherwise.
+    p->placement.yawDegrees = a.facingDegrees ? *a.facingDegrees
+                                              : facingYawDegrees(p->placement.position,
+                                                                 Vec3(other.position[0], other.position[1], other.position[2]));
+    parts.push_back(std::move(p));
+  }
+
+  std::vector<AgentTrack> tracks;
+  std::vector<std::unique_ptr<AgentMotion>> motions;
+  for (size_t i = 0; i < scene.agents.size(); ++i) {
+    const auto& a = scene.agents[i];
+    const AgentParts& self = *parts[i];
+    const AgentParts& other = *parts[1 - i];
+    AgentSetup setup;
+    setup.skeleton = &self.skeleton;
+    setup.score = &score.agent(a.name);
+    setup.handshapes = &handshapes;
+    setup.jawDegrees = self.figure.jawOpeningDegrees.empty() ? visemeJaw : self.figure.jawOpeningDegrees;
+    setup.limits = limits;
+    setup.placement = self.placement;
+    setup.gestureSpace = a.gestureSpace;
+    setup.otherEyes = other.placement.toWorld(eyeCentre(other.skeleton));
+    setup.breathingPhase = Rng(scene.seed, "motion/breathing/" + a.name).uniform();
+    motions.push_back(std::make_unique<AgentMotion>(std::move(setup)));
+
+    AgentTrack track;
+    track.name = a.name;
+    track.figure = &self.figure;
+    track.placement = self.placement;
+    for (const auto& [k, c] : a.figure.colors) track.colors[k] = c;
+    tracks.push_back(std::move(track));
+  }
+
+  ProgressReporter progress("animate", frames * static_cast<int64_t>(motions.size()), options.quiet);
+  for (size_t i = 0; i < motions.size(); ++i) {
+    tracks[i].frames.reserve(static_cast<size_t>(frames));
+    for (int64_t f = 0; f < frames; ++f) {
+      tracks[i].frames.push_back(motions[i]->at(frameTime(f, fps)));
+      progress.update();
+    }
+  }
+  progress.done();
+
+  AnimationInfo info;
+  info.fps = fps;
+  info.frameCount = frames;
+  info.duration = score.duration;
+  info.scene = scene.name;
+  AnimateResult r;
+  r.glb = buildAnimationGlb(tracks, info);
+  r.frameCount = frames;
+  r.fps = fps;
+  r.hash = animationHash(r.glb);
+  return r;
+}
+
+}  // namespace animconv::motion

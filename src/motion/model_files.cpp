@@ -1,0 +1,21 @@
+#include "motion/model_files.h"
+
+#include <cstdlib>
+#include <vector>
+
+#include "core/error.h"
+
+namespace animconv::motion {
+
+std::filesystem::path findModelFile(const scene::Scene& scene, const std::string& name) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> candidates;
+  if (const char* env = std::getenv("ANIMCONV_MODELS")) candidates.push_back(fs::path(env) / name);
+  candidates.push_back(fs::path("models") / name);
+  if (!scene.file.empty()) candidates.push_back(scene.file.parent_path() / ".." / "models" / name);
+  for (const auto& c : candidates)
+    if (fs::is_regular_file(c)) return c;
+  throw InputError("models/" + name + ": not found (looked in $ANIMCONV_MODELS, ./models and the scene's ../models)");
+}
+
+}  // namespace animconv::motion
