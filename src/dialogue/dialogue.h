@@ -41,7 +41,8 @@ struct Content {
 };
 
 // What changed in a mind: "adopt-goal" (with `helping` when the goal is another's),
-// "achieve-goal", "drop-goal", "believe", "perform".
+// "achieve-goal", "drop-goal", "perform" (an action done, between turns), "believe" (a
+// belief an act gave the agent: afterTurn is that act's turn).
 struct Event {
   int afterTurn = -1;          // -1: before the first turn
   std::string type;

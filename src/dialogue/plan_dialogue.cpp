@@ -67,7 +67,13 @@ Dialogue planDialogue(const scene::Scene& s) {
       }
       if (dec.turn) {
         dec.turn->index = static_cast<int>(d.turns.size());
-        for (Mind& m : minds) hear(m, truth, *dec.turn);
+        // Every act updates both agents' beliefs: the new ones are part of the record.
+        for (Mind& m : minds) {
+          size_t before = m.beliefs.atoms().size();
+          hear(m, truth, *dec.turn);
+          for (size_t i = before; i < m.beliefs.atoms().size(); ++i)
+            d.events.push_back(Event{dec.turn->index, "believe", m.self, m.beliefs.atoms()[i], "", {}, ""});
+        }
         d.turns.push_back(*dec.turn);
         anything = true;
         break;

@@ -36,9 +36,10 @@ TEST_CASE("the train world is planned and said by the same rules") {
   CHECK(u.turns[1].phrases[0].boundary == "H-H%");
   const auto& proposal = u.turns[5];
   REQUIRE(proposal.phrases.size() == 3);
-  CHECK(proposal.phrases[0].words[1].text == "ticket");
-  CHECK(proposal.phrases[0].words[1].accent == "L+H*");
-  CHECK(proposal.phrases[0].words[2].accent == "H*");
+  CHECK(proposal.phrases[0].words[2].text == "ticket");
+  CHECK(proposal.phrases[0].words[2].accent == "L+H*");
+  CHECK(proposal.phrases[0].words[3].text == "paid");
+  CHECK(proposal.phrases[0].words[3].accent == "H*");
   CHECK(proposal.phrases[1].words[1].accent == "H*");
   CHECK(findWord(proposal, "give")->accent == "H*");
   CHECK(findWord(u.turns[0], "ticket")->status == "discourse-new-hearer-old");
