@@ -41,7 +41,7 @@ TEST_CASE("every segment is a closed, consistently oriented surface with unit no
   size_t primitives = 0;
   for (const tinygltf::Mesh& mesh : f.gltf.meshes)
     for (const tinygltf::Primitive& p : mesh.primitives) {
-      const auto idx = test::readIndices(f.gltf, p.indices);
+      const auto idx = gltfread::readIndices(f.gltf, p.indices);
       std::map<std::pair<uint32_t, uint32_t>, int> directed;
       for (size_t t = 0; t + 2 < idx.size(); t += 3)
         for (int k = 0; k < 3; ++k) ++directed[{idx[t + k], idx[t + (k + 1) % 3]}];
@@ -50,7 +50,7 @@ TEST_CASE("every segment is a closed, consistently oriented surface with unit no
         if (count != 1 || directed.count({edge.second, edge.first}) != 1) closed = false;
       INFO(mesh.name << " / " << f.gltf.materials[size_t(p.material)].name);
       CHECK(closed);
-      for (const glm::vec3& n : test::readVec3(f.gltf, p.attributes.at("NORMAL"))) {
+      for (const glm::vec3& n : gltfread::readVec3(f.gltf, p.attributes.at("NORMAL"))) {
         if (std::fabs(glm::length(n) - 1.0f) > 1e-4f) {
           CHECK(glm::length(n) == Approx(1.0f));
           break;
@@ -70,7 +70,7 @@ TEST_CASE("the figures stand on the floor and are as tall as their stature") {
       const tinygltf::Node& node = f.gltf.nodes[size_t(f.joints[j].node)];
       if (node.mesh < 0) continue;
       for (const tinygltf::Primitive& p : f.gltf.meshes[size_t(node.mesh)].primitives)
-        for (const glm::vec3& v : test::readVec3(f.gltf, p.attributes.at("POSITION"))) {
+        for (const glm::vec3& v : gltfread::readVec3(f.gltf, p.attributes.at("POSITION"))) {
           const float y = float((world[j] * glm::dvec4(glm::dvec3(v), 1.0)).y);
           lo = std::min(lo, y);
           hi = std::max(hi, y);

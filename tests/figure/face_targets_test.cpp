@@ -17,20 +17,20 @@ struct Offsets {
 
 Offsets targetOf(const FigureModel& f, const std::string& joint, const std::string& material, const std::string& target) {
   const auto t = std::find(f.targetNames.begin(), f.targetNames.end(), target) - f.targetNames.begin();
-  const tinygltf::Primitive& p = test::primitiveOf(f.gltf, f.joint(joint).node, material);
-  return {test::readVec3(f.gltf, p.attributes.at("POSITION")), test::readVec3(f.gltf, p.targets.at(size_t(t)).at("POSITION"))};
+  const tinygltf::Primitive& p = gltfread::primitiveOf(f.gltf, f.joint(joint).node, material);
+  return {gltfread::readVec3(f.gltf, p.attributes.at("POSITION")), gltfread::readVec3(f.gltf, p.targets.at(size_t(t)).at("POSITION"))};
 }
 
 // The vertical gap between the lips along the mouth's centre line, at a weight of 1.
 float mouthOpening(const FigureModel& f, const std::string& target) {
   const Offsets o = targetOf(f, "skullbase", "lips", target);
-  float mid = 0.0f;
-  for (const auto& p : o.rest) mid += p.y / float(o.rest.size());
+  // The primitive holds the upper lip's vertices, then as many of the lower lip's.
+  const size_t half = o.rest.size() / 2;
   float upperLow = 1e9f, lowerHigh = -1e9f;
   for (size_t i = 0; i < o.rest.size(); ++i) {
     if (std::fabs(o.rest[i].x) > 0.004f) continue;
     const glm::vec3 p = o.rest[i] + o.offset[i];
-    if (o.rest[i].y > mid) upperLow = std::min(upperLow, p.y);
+    if (i < half) upperLow = std::min(upperLow, p.y);
     else lowerHigh = std::max(lowerHigh, p.y);
   }
   return upperLow - lowerHigh;

@@ -3,7 +3,7 @@
 #include <cstring>
 #include <stdexcept>
 
-namespace animconv::figure::test {
+namespace animconv::figure::gltfread {
 
 namespace {
 const unsigned char* dataOf(const tinygltf::Model& m, const tinygltf::Accessor& a) {
@@ -44,4 +44,4 @@ const tinygltf::Primitive& primitiveOf(const tinygltf::Model& m, int node, const
   throw std::runtime_error("no primitive of material " + material);
 }
 
-}  // namespace animconv::figure::test
+}  // namespace animconv::figure::gltfread

@@ -28,7 +28,9 @@ TEST_CASE("the rest pose stands upright, arms down, facing +Z, the left side at 
   CHECK(positionOf(f, world, "l_talocrural").y < 0.12);
   CHECK(positionOf(f, world, "l_eyeball_joint").y == Approx(f.eyeHeight).margin(1e-4));
   CHECK(positionOf(f, world, "l_eyeball_joint").z > positionOf(f, world, "skullbase").z);  // eyes in front
-  CHECK(glm::distance(lShoulder, lWrist) == Approx(f.joint("l_shoulder").segmentLength + f.joint("l_elbow").segmentLength));
+  // segmentLength is written to 0.1 mm.
+  CHECK(glm::distance(lShoulder, lWrist) ==
+        Approx(f.joint("l_shoulder").segmentLength + f.joint("l_elbow").segmentLength).margin(2e-4));
 }
 
 TEST_CASE("flexing the elbow turns the forearm forward about the elbow, keeping its length") {
@@ -38,8 +40,10 @@ TEST_CASE("flexing the elbow turns the forearm forward about the elbow, keeping 
   const auto world = forwardKinematics(f, pose);
   const glm::dvec3 elbow = positionOf(f, world, "l_elbow");
   const glm::dvec3 wrist = positionOf(f, world, "l_radiocarpal");
-  CHECK(glm::distance(elbow, wrist) == Approx(f.joint("l_elbow").segmentLength).epsilon(1e-9));
-  CHECK(wrist.z - elbow.z == Approx(f.joint("l_elbow").segmentLength).epsilon(1e-6));  // forward
+  const double forearm = glm::length(f.joint("l_radiocarpal").restTranslation);
+  CHECK(glm::distance(elbow, wrist) == Approx(forearm).epsilon(1e-9));
+  CHECK(wrist.z - elbow.z == Approx(forearm).epsilon(1e-9));  // forward
+  CHECK(f.joint("l_elbow").segmentLength == Approx(forearm).margin(1e-4));
   CHECK(wrist.y == Approx(elbow.y).margin(1e-9));
   // Moving the root carries the whole figure.
   pose.rootTranslation += glm::dvec3(1.0, 0.0, 0.0);
