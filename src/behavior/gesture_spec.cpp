@@ -12,15 +12,15 @@ std::string representationalType(const std::string& semanticClass) {
 }
 
 bool callsForRepresentation(const speech::Word& w) {
-  if (!w.conceptName && !w.referent) return false;
+  if ((!w.conceptName && !w.referent) || w.status == "old") return false;
   if (w.status == "hearer-new") return true;  // first mention, new to the hearer
   // A rhematic element that is not a known reference: "help", "withdraw".
   return !w.status && w.info == "rheme" && (w.accent || w.focus);
 }
 
-bool isDiscourseNewDefinite(const speech::Word& w) {
-  return (w.conceptName || w.referent) && w.status == "discourse-new-hearer-old";
-}
+bool isDiscourseNewDefinite(const speech::Word& w) { return w.status == "discourse-new-hearer-old"; }
+
+bool isProminent(const speech::Word& w) { return w.accent || w.focus; }
 
 static std::string conceptOf(const speech::Word& w) { return w.conceptName.value_or(w.referent.value_or(w.text)); }
 
@@ -51,8 +51,12 @@ WordCall wordCall(const speech::Word& w, const GestureDictionary& d) {
       return {type, w.status == "hearer-new" ? "hearer-new reference with " + w.semanticClass + " content"
                                              : "rhematic element with " + w.semanticClass + " content",
               p};
-    if (!type.empty() && !p) return {"beat", "no gesture in the dictionary represents '" + conceptOf(w) + "'", &d.beat};
-    return {"beat", "content that cannot be represented spatially", &d.beat};
+    // New but not representable: a beat where the word is prominent ("a BLANK check"); an
+    // unaccented new verb ("do you have") gets nothing.
+    if (isProminent(w)) {
+      if (!type.empty()) return {"beat", "no gesture in the dictionary represents '" + conceptOf(w) + "'", &d.beat};
+      return {"beat", "content that cannot be represented spatially", &d.beat};
+    }
   }
   if (isDiscourseNewDefinite(w)) return {"beat", "discourse-new definite reference", &d.beat};
   return {};
@@ -70,7 +74,8 @@ int anchorOf(const speech::Phrase& phrase, const std::vector<int>& words) {
 bool sameCall(const speech::Word& a, const speech::Word& b, const std::string& type) {
   if (type != "beat") return a.conceptName == b.conceptName;
   // A beat marks a reference once: "fifty dollars" is one reference.
-  return (a.referent && a.referent == b.referent) || (a.conceptName && a.conceptName == b.conceptName);
+  return (a.referent && a.referent == b.referent) || (a.conceptName && a.conceptName == b.conceptName) ||
+         (isDiscourseNewDefinite(a) && isDiscourseNewDefinite(b));
 }
 
 // At most one representational gesture per intonational phrase (§4.2): the one on the

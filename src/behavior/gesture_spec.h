@@ -25,8 +25,9 @@ struct GestureCall {
 
 // The rules, one function each.
 std::string representationalType(const std::string& semanticClass);  // "" for none
-bool callsForRepresentation(const speech::Word& w);   // rhematic and accented, or hearer-new
+bool callsForRepresentation(const speech::Word& w);   // hearer-new, or rhematic and accented; never old
 bool isDiscourseNewDefinite(const speech::Word& w);   // "fifty dollars": new to the discourse only
+bool isProminent(const speech::Word& w);              // accented or in focus
 
 std::vector<GestureCall> specifyGestures(const speech::Turn& turn, const GestureDictionary& dictionary);
 

@@ -1,0 +1,50 @@
+#pragma once
+// Hand-made speech timelines for the gesture tests: words with the annotations the say stage
+// gives them, laid end to end with one stressed syllable each, so a test can place a
+// nuclear stress exactly where it needs it (to force a foreshortening or an abort).
+#include <string>
+#include <vector>
+
+#include "speech/timeline.h"
+
+namespace animconv::test {
+
+struct SynWord {
+  std::string text;
+  std::string conceptName;               // "" for none
+  std::string accent;                    // "" for none
+  std::string status;                    // "" for none
+  std::string semanticClass = "none";
+  std::string info = "rheme";
+  std::string referent;
+  double duration = 0.28;
+};
+
+struct SynPhrase {
+  std::vector<SynWord> words;
+  std::string boundary = "L-L%";
+  double pauseAfter = 0.2;
+};
+
+struct SynTurn {
+  std::string speaker, addressee;
+  std::vector<SynPhrase> phrases;
+  double gapBefore = 0.4;                // silence before the turn
+};
+
+// The vowel of a word's one syllable starts this far into the word.
+inline constexpr double kVowelOffset = 0.35;
+
+speech::Timeline makeTimeline(const std::vector<SynTurn>& turns, double start = 0);
+
+// The paper's bank dialogue (§2.1) annotated as the say stage annotates it.
+std::vector<SynTurn> bankDialogue();
+
+// Where a word is: the first word with this text in the given turn.
+struct WordAt {
+  int phrase = -1, word = -1;
+  const speech::Word* w = nullptr;
+};
+WordAt findWord(const speech::Timeline& t, int turn, const std::string& text);
+
+}  // namespace animconv::test
