@@ -46,7 +46,7 @@ CameraRig defaultTwoShot(const scene::Scene& scene, float figureTop, float aspec
   const float top = figureTop + 0.12f, bottom = std::max(0.0f, figureTop - 1.15f);
   const float fov = 28.0f;
   const float tanHalf = std::tan(glm::radians(fov) * 0.5f);
-  const float width = separation + 1.2f;
+  const float width = separation + 0.8f;
   const float distance = std::max((top - bottom) * 0.5f / tanHalf, width * 0.5f / (tanHalf * aspect));
   const float centreY = 0.5f * (top + bottom);
   const glm::vec3 target(mid.x, centreY, mid.z);

@@ -59,6 +59,15 @@ struct ShadePoint {
   size_t lightPoints = 0;            // its sampled light positions in lightTargets
 };
 
+// A worker's buffers, kept from tile to tile: allocating them per tile cost more page faults
+// than the shading itself.
+struct TileScratch {
+  std::vector<RTCRayHit> primary;
+  std::vector<ShadePoint> points;
+  std::vector<glm::vec3> lightTargets;
+  std::vector<RTCRay> occlusion;
+};
+
 class TileRenderer {
  public:
   TileRenderer(const RenderScene& scene, const CameraRig& camera, const LightRig& lights,
@@ -66,16 +75,20 @@ class TileRenderer {
       : scene_(scene), camera_(camera), lights_(lights), s_(s), frame_(frame) {
     for (size_t i = 0; i < lights.lights.size(); ++i)
       if (lights.lights[i].castsShadow) shadowLights_.push_back(i);
-    rtcInitIntersectContext(&coherent_);
-    coherent_.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    rtcInitIntersectContext(&incoherent_);
-    incoherent_.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
   }
 
   void render(int x0, int y0, int x1, int y1, float* out, RayCounts* counts, RayLog* log) const {
+    // A context per call: Embree keeps the instance stack of a traversal in it.
+    RTCIntersectContext coherent, incoherent;
+    rtcInitIntersectContext(&coherent);
+    coherent.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    rtcInitIntersectContext(&incoherent);
+    incoherent.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
     const auto spp = static_cast<uint32_t>(s_.spp);
     const size_t n = static_cast<size_t>((x1 - x0) * (y1 - y0)) * spp;
-    std::vector<RTCRayHit> primary(n);
+    thread_local TileScratch scratch;
+    auto& primary = scratch.primary;
+    primary.resize(n);
     size_t k = 0;
     for (int y = y0; y < y1; ++y)
       for (int x = x0; x < x1; ++x) {
@@ -91,16 +104,19 @@ class TileRenderer {
       }
     if (log) record(log->primary, primary, log->mutex);
     if (s_.rayStreams) {
-      rtcIntersect1M(scene_.scene(), const_cast<RTCIntersectContext*>(&coherent_), primary.data(),
+      rtcIntersect1M(scene_.scene(), &coherent, primary.data(),
                      static_cast<unsigned>(n), sizeof(RTCRayHit));
     } else {
-      for (auto& rh : primary) rtcIntersect1(scene_.scene(), const_cast<RTCIntersectContext*>(&coherent_), &rh);
+      for (auto& rh : primary) rtcIntersect1(scene_.scene(), &coherent, &rh);
     }
 
     // Surfaces, and the occlusion rays they need: to the key light's disc, and around them.
-    std::vector<ShadePoint> points(n);
-    std::vector<glm::vec3> lightTargets;
-    std::vector<RTCRay> occlusion;
+    auto& points = scratch.points;
+    auto& lightTargets = scratch.lightTargets;
+    auto& occlusion = scratch.occlusion;
+    points.resize(n);
+    lightTargets.clear();
+    occlusion.clear();
     occlusion.reserve(n * (shadowLights_.size() + static_cast<size_t>(s_.aoSamples)));
     lightTargets.reserve(n * shadowLights_.size());
     k = 0;
@@ -136,10 +152,10 @@ class TileRenderer {
       }
     if (log) record(log->occlusion, occlusion, log->mutex);
     if (s_.rayStreams) {
-      rtcOccluded1M(scene_.scene(), const_cast<RTCIntersectContext*>(&incoherent_), occlusion.data(),
+      rtcOccluded1M(scene_.scene(), &incoherent, occlusion.data(),
                     static_cast<unsigned>(occlusion.size()), sizeof(RTCRay));
     } else {
-      for (auto& r : occlusion) rtcOccluded1(scene_.scene(), const_cast<RTCIntersectContext*>(&incoherent_), &r);
+      for (auto& r : occlusion) rtcOccluded1(scene_.scene(), &incoherent, &r);
     }
     if (counts) {
       counts->primary += n;
@@ -182,6 +198,7 @@ class TileRenderer {
     size_t shadowed = 0;
     glm::vec3 radiance(0.0f);
     for (const RenderLight& light : lights_.lights) {
+      if (light.figuresOnly && !sp.hit.figure) continue;
       float visible = 1.0f;
       glm::vec3 target = light.position;
       if (light.castsShadow) {
@@ -206,7 +223,6 @@ class TileRenderer {
   const FrameSettings& s_;
   int64_t frame_;
   std::vector<size_t> shadowLights_;
-  RTCIntersectContext coherent_{}, incoherent_{};
 };
 
 }  // namespace

@@ -15,9 +15,9 @@ LightRig lightsFor(const scene::Scene& scene) {
   if (lights.empty()) {
     // Three-point lighting: a warm key high at the front left, a cool weaker fill from the
     // front right, and a rim from behind and above that separates the figures from the wall.
-    lights.push_back({"key", {-1.6, 3.2, 3.0}, {1.0, 0.95, 0.88}, 1.05, 0.45});
-    lights.push_back({"fill", {2.4, 1.6, 2.6}, {0.80, 0.88, 1.0}, 0.30, 0.0});
-    lights.push_back({"rim", {0.6, 2.8, -1.6}, {1.0, 0.97, 0.92}, 0.45, 0.0});
+    lights.push_back({"key", {-1.6, 3.2, 3.0}, {1.0, 0.95, 0.88}, 0.72, 0.30});
+    lights.push_back({"fill", {2.4, 1.6, 2.6}, {0.80, 0.88, 1.0}, 0.22, 0.0});
+    lights.push_back({"rim", {0.4, 3.0, -1.5}, {1.0, 0.97, 0.92}, 0.50, 0.0});
   }
   const glm::vec3 centre = 0.5f * (vec(scene.agents[0].position) + vec(scene.agents[1].position)) +
                            glm::vec3(0, 1.3f, 0);
@@ -28,11 +28,12 @@ LightRig lightsFor(const scene::Scene& scene) {
     r.irradiance = vec(l.color) * static_cast<float>(l.intensity);
     r.radius = static_cast<float>(l.radius);
     r.castsShadow = l.kind == "key";
+    r.figuresOnly = l.kind == "rim";
     const glm::vec3 d = r.position - centre;
     r.referenceDistance2 = std::max(glm::dot(d, d), 1e-4f);
     rig.lights.push_back(r);
   }
-  rig.ambient = glm::vec3(0.20f, 0.21f, 0.23f);
+  rig.ambient = glm::vec3(0.15f, 0.16f, 0.18f);
   return rig;
 }
 

@@ -15,6 +15,7 @@ struct RenderLight {
   glm::vec3 irradiance{1.0f};   // colour * intensity, at the stage centre
   float radius = 0.0f;          // > 0: a sphere light sampled for soft shadows
   bool castsShadow = false;
+  bool figuresOnly = false;     // the rim: it outlines the figures and leaves the set alone
   float referenceDistance2 = 1; // squared distance to the stage centre (inverse-square falloff)
 };
 

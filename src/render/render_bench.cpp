@@ -6,6 +6,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <time.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -14,6 +16,7 @@
 #include "core/error.h"
 #include "render/animation_clip.h"
 #include "render/camera.h"
+#include "render/image_io.h"
 #include "render/integrator.h"
 #include "render/lights.h"
 #include "render/render_scene.h"
@@ -28,8 +31,28 @@ namespace {
 
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+// CPU seconds of every thread of the process: on a shared machine the ratios are taken on
+// CPU time, which other processes do not inflate; wall time is printed beside it.
+double cpuNow() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+struct Timing {
+  double wall = 0, cpu = 0;
+};
+
+template <typename F>
+Timing timed(F&& f) {
+  const auto w = Clock::now();
+  const double c = cpuNow();
+  f();
+  return {since(w), cpuNow() - c};
+}
+
 // Bare Embree on a batch of logged rays, in chunks of a tile's size, over the same threads.
-double traceRaw(const RenderScene& scene, const RayLog& log, bool streams) {
+Timing traceRaw(const RenderScene& scene, const RayLog& log, bool streams) {
   const size_t chunk = 1024;
   std::vector<RTCRayHit> primary(log.primary.size());
   for (size_t i = 0; i < primary.size(); ++i) {
@@ -38,7 +61,7 @@ double traceRaw(const RenderScene& scene, const RayLog& log, bool streams) {
     primary[i].hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   }
   std::vector<RTCRay> occlusion = log.occlusion;
-  const auto t0 = Clock::now();
+  return timed([&] {
   tbb::parallel_for(tbb::blocked_range<size_t>(0, (primary.size() + chunk - 1) / chunk, 1), [&](auto r) {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
@@ -59,7 +82,7 @@ double traceRaw(const RenderScene& scene, const RayLog& log, bool streams) {
       else for (size_t i = b; i < b + n; ++i) rtcOccluded1(scene.scene(), &ctx, &occlusion[i]);
     }
   });
-  return since(t0);
+  });
 }
 
 }  // namespace
@@ -90,42 +113,65 @@ int main(int argc, char** argv) {
 
       // The scene update, averaged over the frames before the measured one.
       const int updates = static_cast<int>(std::min<int64_t>(10, frame + 1));
-      t0 = Clock::now();
-      for (int64_t f = frame - updates + 1; f <= frame; ++f) world.update(clip.pose(f));
-      const double update = since(t0) / updates;
+      Timing update = timed([&] {
+        for (int64_t f = frame - updates + 1; f <= frame; ++f) world.update(clip.pose(f));
+      });
+      update.cpu /= updates, update.wall /= updates;
 
       RayLog log;
       renderFrame(world, camera, lights, s, frame, nullptr, &log);  // warm up and record the rays
-      double best = 1e30, single = 0, stream = 0;
+      Timing stream, single;
       uint64_t rays = 0;
       for (bool streams : {true, false}) {
         s.rayStreams = streams;
         RayCounts counts;
-        t0 = Clock::now();
-        world.update(clip.pose(frame));
-        renderFrame(world, camera, lights, s, frame, &counts);
-        const double seconds = since(t0);
-        (streams ? stream : single) = seconds;
-        best = std::min(best, seconds);
+        (streams ? stream : single) = timed([&] {
+          world.update(clip.pose(frame));
+          renderFrame(world, camera, lights, s, frame, &counts);
+        });
         rays = counts.total();
       }
-      const double rawStream = traceRaw(world, log, true), rawSingle = traceRaw(world, log, false);
-      const double raw = std::min(rawStream, rawSingle);
+      const Timing best = stream.cpu <= single.cpu ? stream : single;
+      const Timing rawStream = traceRaw(world, log, true), rawSingle = traceRaw(world, log, false);
+      const Timing raw = rawStream.cpu <= rawSingle.cpu ? rawStream : rawSingle;
       const auto total = static_cast<double>(log.primary.size() + log.occlusion.size());
-      std::printf("render frame: %lld of %lld at %dx%d, %d spp, %zu instances, %zu morphing meshes\n",
+      const auto traced = static_cast<double>(rays);
+      if (const char* image = std::getenv("ANIMCONV_BENCH_IMAGE")) {  // keep the measured frame to look at
+        s.rayStreams = true;
+        writeImage(image, renderFrame(world, camera, lights, s, frame), {});
+      }
+      if (const char* px = std::getenv("ANIMCONV_BENCH_PROBE")) {  // what the pixel "x,y" sees
+        int x = 0, y = 0;
+        std::sscanf(px, "%d,%d", &x, &y);
+        RTCRayHit rh{};
+        const glm::vec3 d = camera.direction((x + 0.5f) / s.width, (y + 0.5f) / s.height);
+        rh.ray.org_x = camera.eye.x, rh.ray.org_y = camera.eye.y, rh.ray.org_z = camera.eye.z;
+        rh.ray.dir_x = d.x, rh.ray.dir_y = d.y, rh.ray.dir_z = d.z, rh.ray.tfar = 1e30f, rh.ray.mask = ~0u;
+        rh.hit.geomID = rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+        RTCIntersectContext ctx;
+        rtcInitIntersectContext(&ctx);
+        rtcIntersect1(world.scene(), &ctx, &rh);
+        if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
+          const SurfaceHit h = world.surface(rh);
+          std::printf("probe %d,%d: instance %u geometry %u %s p=(%.3f %.3f %.3f) n=(%.2f %.2f %.2f) ng=(%.2f %.2f %.2f)\n", x, y,
+                      rh.hit.instID[0], rh.hit.geomID, h.material->name.c_str(), h.position.x, h.position.y,
+                      h.position.z, h.normal.x, h.normal.y, h.normal.z, h.geometric.x, h.geometric.y, h.geometric.z);
+        }
+      }
+      std::printf("render frame: %lld of %lld at %dx%d, %d spp, %zu instances, %zu morphing meshes, %d threads\n",
                   static_cast<long long>(frame), static_cast<long long>(clip.frameCount), s.width, s.height, s.spp,
-                  world.instanceCount(), world.morphMeshCount());
+                  world.instanceCount(), world.morphMeshCount(), arena.max_concurrency());
       std::printf("render scene build (once): %.3f s\n", buildSeconds);
       std::printf("render rays per frame: %.0f rays\n", total);
-      std::printf("render raw embree limit: %.2f Mrays/s (streams %.2f, single rays %.2f)\n", total / raw / 1e6,
-                  total / rawStream / 1e6, total / rawSingle / 1e6);
-      std::printf("render renderer rays/s: %.2f Mrays/s (streams %.2f, single rays %.2f)\n",
-                  static_cast<double>(rays) / best / 1e6, static_cast<double>(rays) / stream / 1e6,
-                  static_cast<double>(rays) / single / 1e6);
-      std::printf("render ratio to embree limit: %.2f (goal >= 0.7)\n", raw / best);
-      std::printf("render seconds per frame: %.3f s (streams %.3f, single rays %.3f)\n", best, stream, single);
-      std::printf("render scene update: %.4f s per frame, %.2f %% of a frame (goal < 5 %%)\n", update,
-                  100.0 * update / best);
+      std::printf("render raw embree limit: %.2f Mrays/s per CPU-second (streams %.2f, single rays %.2f; wall %.2f Mrays/s)\n",
+                  total / raw.cpu / 1e6, total / rawStream.cpu / 1e6, total / rawSingle.cpu / 1e6, total / raw.wall / 1e6);
+      std::printf("render renderer rays/s: %.2f Mrays/s per CPU-second (streams %.2f, single rays %.2f; wall %.2f Mrays/s)\n",
+                  traced / best.cpu / 1e6, traced / stream.cpu / 1e6, traced / single.cpu / 1e6, traced / best.wall / 1e6);
+      std::printf("render ratio to embree limit: %.2f (goal >= 0.7)\n", raw.cpu / best.cpu);
+      std::printf("render seconds per frame: %.3f s wall, %.3f CPU-s (streams %.3f, single rays %.3f CPU-s)\n", best.wall,
+                  best.cpu, stream.cpu, single.cpu);
+      std::printf("render scene update: %.4f CPU-s per frame, %.2f %% of a frame (goal < 5 %%)\n", update.cpu,
+                  100.0 * update.cpu / best.cpu);
     });
   } catch (const Error& e) {
     std::fprintf(stderr, "animconv-render-bench: %s\n", e.what());

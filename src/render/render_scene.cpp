@@ -190,6 +190,7 @@ SurfaceHit RenderScene::surface(const RTCRayHit& rh) const {
   s.normal = ln > 0 ? s.normal / ln : s.geometric;
   if (!mesh.uvw.empty()) s.uvw = w * mesh.uvw[tri[0]] + u * mesh.uvw[tri[1]] + v * mesh.uvw[tri[2]];
   s.material = &mesh.material;
+  s.figure = inst.node >= 0;
   return s;
 }
 

@@ -23,6 +23,7 @@ struct SurfaceHit {
   glm::vec3 geometric{0, 1, 0};   // the triangle's own normal
   glm::vec3 uvw{0.0f};
   const Material* material = nullptr;
+  bool figure = false;            // part of a figure (not the set)
 };
 
 class RenderScene {
