@@ -1,5 +1,6 @@
 #include "behavior/behave.h"
 
+#include "behavior/face_and_gaze.h"
 #include "behavior/face_model_files.h"
 #include "behavior/gesture_generator.h"
 #include "patnet/trace.h"
@@ -30,6 +31,9 @@ Score behave(const scene::Scene& scene, const speech::Timeline& timeline, const 
   score.duration = timeline.duration;
   for (const auto& agent : scene.agents) agentScore(score, agent.name);
   addGestures(score, scene, timeline, options);
+  std::vector<patnet::Transition> gazeTrace;  // face, lips, gaze and head (§4.6-4.10)
+  generateFaceAndGaze(scene, timeline, score, options.traceDir ? &gazeTrace : nullptr);
+  if (options.traceDir) patnet::writeTrace(*options.traceDir / "gaze.tsv", gazeTrace);
   return score;
 }
 

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "behavior/face_bml.h"
 #include "core/atomic_file.h"
 
 namespace animconv::behavior {
@@ -72,7 +73,9 @@ std::vector<BmlBlock> bmlBlocks(const Score& score, const speech::Timeline& time
     appendSpeech(b, turn);
     for (const auto& agent : score.agents)
       if (agent.agent == turn.speaker) appendGestures(b, agent);
+    appendFaceGazeHead(b, score, timeline, turn);
     blocks.push_back(std::move(b));
+    if (auto listener = listenerBlock(score, timeline, turn)) blocks.push_back(std::move(*listener));
   }
   return blocks;
 }
