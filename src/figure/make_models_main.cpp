@@ -11,8 +11,11 @@ int main(int argc, char** argv) {
   std::string figures = "models/figures.json";
   std::string out = "models";
   std::string only;
-  app.add_option("--figures", figures, "the figures' parameters")->capture_default_str();
-  app.add_option("--out", out, "folder to write <model>.glb into")->capture_default_str();
+  // The last of a repeated option wins, so scripts/make-models can pass defaults first.
+  app.add_option("--figures", figures, "the figures' parameters")
+      ->capture_default_str()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  app.add_option("--out", out, "folder to write <model>.glb into")
+      ->capture_default_str()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   app.add_option("--model", only, "write only this model");
   CLI11_PARSE(app, argc, argv);
   try {
