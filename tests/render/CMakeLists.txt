@@ -1,0 +1,3 @@
+animconv_test(render
+  SOURCES synthetic_clip.cpp render_test.cpp golden_test.cpp
+  DEPS animconv::render animconv::scene TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO)
