@@ -86,19 +86,24 @@ void drawRowBackground(Canvas& c, const ScoreRow& row, int top, bool shaded) {
 }
 
 void drawRowMarks(Canvas& c, const ScoreRow& row, int top) {
-  for (size_t i = 0; i < row.marks.size(); ++i) {
-    const auto& m = row.marks[i];
-    const int y0 = top + m.lane * c.style.laneHeight + 2, y1 = y0 + c.style.laneHeight - 3;
-    const int x0 = c.x(m.start), x1 = std::max(c.x(m.end), x0 + 1);
+  auto laneTop = [&](const ScoreMark& m) { return top + m.lane * c.style.laneHeight + 2; };
+  for (const auto& m : row.marks) {  // every box first, so no box hides a label
+    const int y0 = laneTop(m), y1 = y0 + c.style.laneHeight - 3;
+    const int x0 = c.x(m.start);
     if (m.start == m.end)
       c.box(x0, y0, x0 + 2, y1, m.color);
     else
-      c.box(x0, y0, x1, y1, m.color, !m.outline);
+      c.box(x0, y0, std::max(c.x(m.end), x0 + 1), y1, m.color, !m.outline);
+  }
+  for (size_t i = 0; i < row.marks.size(); ++i) {
+    const auto& m = row.marks[i];
     if (m.label.empty()) continue;
-    const bool dark = m.color[0] + m.color[1] + m.color[2] < 1.2f && m.start != m.end;
-    const int tx = m.start == m.end ? x0 + 4 : x0 + 2;
+    const int y0 = laneTop(m), y1 = y0 + c.style.laneHeight - 3;
+    const bool point = m.start == m.end;
+    const bool dark = !point && !m.outline && m.color[0] + m.color[1] + m.color[2] < 1.2f;
+    const int tx = c.x(m.start) + (point ? 4 : 2);
     OIIO::ROI clip(tx, std::max(tx + 1, labelEnd(row, i, c) - 1), y0, y1 + 1);
-    c.text(tx, y1 - 3, m.label, dark ? Rgb{1, 1, 1} : (m.start == m.end ? m.color : kInk), clip);
+    c.text(tx, y1 - 3, m.label, dark ? Rgb{1, 1, 1} : (point ? m.color : kInk), clip);
   }
 }
 

@@ -1,0 +1,64 @@
+// A run killed while it renders leaves no MP4 and, run again, finishes from the frames it
+// had: the same frames and the same MP4 as a run never interrupted.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "bank_clip.h"
+
+namespace fs = std::filesystem;
+using namespace animconv;
+
+namespace {
+
+std::map<std::string, fs::file_time_type> framesIn(const fs::path& dir) {
+  std::map<std::string, fs::file_time_type> frames;
+  if (!fs::is_directory(dir)) return frames;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".png" && e.path().filename().string()[0] != '.')
+      frames[e.path().filename().string()] = e.last_write_time();
+  return frames;
+}
+
+std::string bytesOf(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST_CASE("a run killed midway and run again gives the frames of an uninterrupted run") {
+  const fs::path base = test::scratchDir("pipeline-resume");
+  const std::string args = std::string("run ") + test::kBankScene + " -q --resolution 320x180 --spp 1 --frames 0:44";
+  const fs::path whole = base / "whole", killed = base / "killed";
+  {
+    const auto r = test::animconv(args, whole);
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+  }
+
+  // SIGKILL, which nothing can catch, once five frames are on disk.
+  const std::string script = test::animconvBinary() + " " + args + " --out " + test::shellQuoted(killed) +
+                             " & pid=$!; while [ \"$(ls " + test::shellQuoted(killed / "frames") +
+                             " 2>/dev/null | grep -c png)\" -lt 5 ] && kill -0 $pid 2>/dev/null; do sleep 0.02; done;"
+                             " kill -KILL $pid 2>/dev/null; wait $pid; true";
+  test::runCommand("bash -c " + test::shellQuoted(script));
+  const auto before = framesIn(killed / "frames");
+  INFO(before.size() << " frames were on disk when the run was killed");
+  REQUIRE(before.size() >= 5);
+  REQUIRE(before.size() < 45);  // killed midway, not after the render
+  CHECK_FALSE(fs::exists(killed / "bank.mp4"));
+
+  const auto r = test::animconv(args, killed);
+  INFO(r.output);
+  REQUIRE(r.exitCode == 0);
+  const auto after = framesIn(killed / "frames");
+  REQUIRE(after.size() == 45);
+  for (const auto& [name, time] : before) CHECK(after.at(name) == time);  // kept, not rendered again
+  for (const auto& [name, time] : after) CHECK(bytesOf(killed / "frames" / name) == bytesOf(whole / "frames" / name));
+  CHECK(bytesOf(killed / "bank.mp4") == bytesOf(whole / "bank.mp4"));
+}
