@@ -44,7 +44,7 @@ TEST_CASE("a gesture with time for its preparation is not foreshortened") {
 
 TEST_CASE("a stroke soon after the turn begins is foreshortened") {
   // The account box's first pose is ~0.6 m from rest: 0.4 s at 1.5 m/s, a full preparation 0.45 s.
-  auto t = openingStroke("account", "abstract", 0.25);
+  auto t = openingStroke("account", "abstract", 0.4);
   auto r = run(t);
   REQUIRE(r.gestures["Gilbert"].size() == 1);
   const Gesture& g = r.gestures["Gilbert"][0];
