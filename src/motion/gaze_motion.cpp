@@ -89,6 +89,10 @@ void applyGaze(const Skeleton& sk, const glm::dvec3& head, const Vec3& point, Po
   if (skull >= 0)
     pose.rotation[static_cast<size_t>(skull)] = restAxesRotation(
         sk, skull, rot(head.x * (1 - kNeckShare), head.y * (1 - kNeckShare), head.z * (1 - kNeckShare)));
+  // The head within its range first, so that the eyes make up what it cannot turn.
+  for (int j : {neck, skull})
+    if (j >= 0 && sk.joint(j).limits)
+      pose.rotation[static_cast<size_t>(j)] = clampToLimits(*sk.joint(j).limits, pose.rotation[static_cast<size_t>(j)]);
   // Each eye turns from its rest direction (+z) onto the point.
   for (const char* name : {"l_eyeball_joint", "r_eyeball_joint"}) {
     int e = sk.find(name);
@@ -97,8 +101,10 @@ void applyGaze(const Skeleton& sk, const glm::dvec3& head, const Vec3& point, Po
     Vec3 eyePos = Vec3(parent * glm::dvec4(sk.joint(e).restTranslation, 1.0));
     Quat parentRot = rotationOf(parent) * sk.joint(e).restRotation;
     Vec3 dirLocal = glm::normalize(glm::inverse(parentRot) * (point - eyePos));
-    Vec3 restDir = glm::normalize(glm::inverse(sk.restWorldRotation()[static_cast<size_t>(e)]) * Vec3(0, 0, 1));
-    Quat q = rotationBetween(restDir, dirLocal);
+    // Yaw and pitch only (the eye does not roll): Rx(pitch) * Ry(yaw) takes +z onto the point.
+    double yaw = std::asin(std::clamp(dirLocal.x, -1.0, 1.0));
+    double pitch = std::atan2(-dirLocal.y, dirLocal.z);
+    Quat q = fromEulerXYZDegrees(glm::degrees(Vec3(pitch, yaw, 0)));
     if (const auto& lim = sk.joint(e).limits) q = clampToLimits(*lim, q);
     pose.rotation[static_cast<size_t>(e)] = q;
   }

@@ -136,16 +136,24 @@ void HandMotion::plan(const std::vector<Gesture>& gestures, const GestureSpace& 
     // Retraction to rest, unless the next gesture takes the hand first (co-articulation).
     bool intoNext = g.coarticulated || (next && next->phases.start < ph.end);
     if (!intoNext) keys.push_back({ph.end, std::nullopt, true});
+    // A retraction muted by the speed limit goes on to rest before the next gesture or,
+    // after the last one, within a second.
+    if (!intoNext) keys.push_back({next ? std::min(next->phases.start, ph.end + 0.5) : ph.end + 0.5, std::nullopt, true});
   }
 
   std::vector<Goal<Vec3>> wristGoals;
   std::vector<Goal<Quat>> orientGoals;
   std::vector<Goal<HandAngles>> shapeGoals;
   double lastTime = -1e9;
+  bool resting = true;
   for (const auto& k : keys) {
     if (k.time <= lastTime) continue;  // phases that take no time
     lastTime = k.time;
-    if (!k.pose && !k.rest) {
+    if (!k.pose && !k.rest && resting) {  // waiting at rest: keep going there
+      wristGoals.push_back({k.time, rest_.wrist});
+      orientGoals.push_back({k.time, rest_.orientation});
+      shapeGoals.push_back({k.time, shapes_->neutral()});
+    } else if (!k.pose && !k.rest) {
       wristGoals.push_back({k.time, {}, true});
       orientGoals.push_back({k.time, {}, true});
       shapeGoals.push_back({k.time, {}, true});
@@ -160,6 +168,8 @@ void HandMotion::plan(const std::vector<Gesture>& gestures, const GestureSpace& 
       orientGoals.push_back({k.time, o});
       shapeGoals.push_back({k.time, shapes_->shape(p.handshape)});
     }
+    if (k.pose) resting = false;
+    if (k.rest) resting = true;
   }
   double t0 = keys.empty() ? 0 : std::min(0.0, keys.front().time);
   wrist_.plan(wristGoals, t0);

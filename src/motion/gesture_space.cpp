@@ -38,6 +38,8 @@ GestureSpace gestureSpaceFor(const Skeleton& sk, double scale) {
   const auto at = [&](const char* n) { return pos[static_cast<size_t>(sk.index(n))]; };
   const double reach = glm::length(at("l_elbow") - at("l_shoulder")) + glm::length(at("l_radiocarpal") - at("l_elbow"));
   g.forwardZ = {0.24 * reach, 0.38 * reach, 0.52 * reach, 0.68 * reach, 0.84 * reach};
+  g.shoulder = {at("l_shoulder"), at("r_shoulder")};
+  g.reach = reach;
   const double w = m.shoulderWidth;
   g.lateralX = {1.05 * w, 0.55 * w, 0.0, -0.55 * w, -1.05 * w};
   return g;
@@ -51,8 +53,15 @@ Vec3 wristGoal(const GestureSpace& g, const behavior::HandPose& p, Side side) {
   x += sideSign(side) * 0.05;
   // Larger or smaller gesture space about its centre, just in front of the chest (§4.5).
   Vec3 centre(0, g.chestY, g.forwardZ[0]);
-  Vec3 goal(x, y, z);
-  return centre + g.scale * (goal - centre);
+  Vec3 goal = centre + g.scale * (Vec3(x, y, z) - centre);
+  // Low and high goals far forward lie beyond the arm: the gesture space is bounded by the
+  // reach, so "far" at the lap is as far forward as the arm goes there.
+  const Vec3& s = g.shoulder[side == Side::Left ? 0 : 1];
+  const double r = 0.95 * g.reach;
+  Vec3 d = goal - s;
+  double side2 = d.x * d.x + d.y * d.y;
+  if (glm::length(d) > r && side2 < r * r) goal.z = std::max(s.z + std::sqrt(r * r - side2), std::min(goal.z, s.z + 0.05));
+  return goal;
 }
 
 Vec3 directionVector(const std::string& words, Side side) {

@@ -21,6 +21,8 @@ struct GestureSpace {
   std::array<double, 5> forwardZ{};        // kDistances, metres in front of the shoulders
   std::array<double, 5> lateralX{};        // kLaterals, metres from the midline (+X = left)
   double scale = 1.0;                      // the agent's gestureSpace
+  std::array<Vec3, 2> shoulder{};          // left, right shoulder joints at rest
+  double reach = 0.6;                      // shoulder to wrist, arm straight
 };
 
 // Landmarks from the figure's rest pose: shoulder, hip and eye heights, arm length.

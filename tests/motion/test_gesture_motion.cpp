@@ -48,6 +48,7 @@ struct Rig {
     s.handshapes = &shapes;
     s.limits = MotionLimits{};
     s.otherEyes = Vec3(0, 1.7, 1.2);
+    s.jawDegrees = test::figureModel("jack-tall").jawOpeningDegrees;
     return AgentMotion(s);
   }
 };
@@ -148,7 +149,7 @@ TEST_CASE("handshapes change under a speed limit and relax to neutral") {
   CHECK(largestDifference(m.hand(Side::Right).shape(ph.end + 0.1), lib.neutral()) < 1e-6);
 }
 
-TEST_CASE("gaze turns the head and the eyes onto the point; nods pitch the neck") {
+TEST_CASE("gaze turns the head and the eyes onto the point, and nods pitch the neck") {
   Rig rig;
   behavior::GazeShift shift;
   shift.start = 1.0, shift.duration = 0.4, shift.target = "away-left";

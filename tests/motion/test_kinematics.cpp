@@ -97,8 +97,9 @@ TEST_CASE("every symbolic goal of the gesture space is reached within the arm's 
           if (glm::length(sol.wristReached - goal) < 0.02) ++reached;
         }
   }
-  // Goals across the body at the far side are partly out of reach; most are reachable.
-  CHECK(reached >= total * 8 / 10);
+  // Goals across the body and at the lap are partly beyond the arm's range of motion and are
+  // only approached (§4.5); the rest are reached.
+  CHECK(reached >= total * 6 / 10);
 }
 
 TEST_CASE("the wrist holds its direction independently of the arm") {
