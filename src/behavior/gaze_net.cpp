@@ -2,15 +2,12 @@
 
 #include <fmt/format.h>
 
+#include "behavior/gaze_feedback.h"
 #include "behavior/gaze_targets.h"
 #include "behavior/head_nod.h"
 #include "patnet/scheduler.h"
 
 namespace animconv::behavior {
-
-namespace {
-constexpr double kGiveUp = 0.6;  // seconds after a pause's end: the other net did not take part
-}
 
 GazeNet::GazeNet(DyadFloor& floor, std::string agent)
     : patnet::Net("gaze-net:" + agent), floor_(floor), agent_(std::move(agent)),
@@ -24,10 +21,12 @@ GazeNet::GazeNet(DyadFloor& floor, std::string agent)
   node("planning", [this] { planned_ = true; });
   node("comment", [this] { commented_ = true; });
   node("control", [this] { controlled_ = true; });
-  node("feedback", [this] { fedBack_ = true; });
+  node("feedback", [this] {
+    fedBack_ = true;
+    invoke<FeedbackNet>(floor_, agent_, index_, turn_);
+  });
   for (const char* d : {"short-turn", "beginning-of-turn", "accent", "question", "answer", "end-of-turn",
-                        "turn-request", "within-turn", "continuation", "back-channel", "back-channel-unsignalled",
-                        "back-channel-nod"})
+                        "turn-request"})
     node(d, [this, d] { decision_ = d; });
   // Leaves: the actions.
   node("speaker-gazes-at-listener", [this] { gazeAt("other"); });
@@ -35,36 +34,6 @@ GazeNet::GazeNet(DyadFloor& floor, std::string agent)
   node("speaker-gazes-at-listener-and-nods", [this] { gazeAt("other"); headNod(true); });
   node("speaker-looks-up", [this] { gazeAt("up"); });
   node("listener-gazes-at-speaker", [this] { gazeAt("other"); });
-  // Feedback: the exchange between the speaker's net and the listener's.
-  node("speaker-signals", [this] {
-    gazeAt("other");
-    floor_.feedback[index_] = {true, true, now(), false, 0};
-  });
-  node("no-signal", [this] { floor_.feedback[index_] = {true, false, now(), false, 0}; });
-  node("await-back-channel", [this] {
-    const size_t pause = index_;
-    const double giveUp = event().end + kGiveUp;
-    waitUntil([this, pause, giveUp] {
-      const auto& f = floor_.feedback[pause];
-      return (f.answered && now() >= f.answeredTime + kContinuationDelay) || now() >= giveUp;
-    }, "the listener's back-channel");
-  });
-  node("await-signal", [this] {
-    const size_t pause = index_;
-    const double giveUp = event().end + kGiveUp;
-    waitUntil([this, pause, giveUp] {
-      const auto& f = floor_.feedback[pause];
-      return (f.decided && now() >= f.signalTime + (f.signalled ? kBackChannelDelay : 0)) || now() >= giveUp;
-    }, "the speaker's within-turn signal");
-  });
-  node("listener-looks-back", [this] { gazeAt("other"); });
-  node("listener-nods", [this] { headNod(false); });
-  node("back-channel-over", [this] {
-    auto& f = floor_.feedback[index_];
-    f.answered = true;
-    f.answeredTime = now();
-  });
-
   // Arcs out of the root, tried in order at every phoneme. Control comes before comment so
   // a question's look up on its last syllable is not undone by the end-of-turn gaze that
   // may start on the same phoneme.
@@ -87,16 +56,7 @@ GazeNet::GazeNet(DyadFloor& floor, std::string agent)
   arc("comment", "accent", [this] { return speaking() && event().accent; }, "accented syllable");
   arc("comment", "answer", [this] { return speaking() && event().answer; }, "answer goes on after its first accent");
   always("comment", "root");
-  arc("feedback", "within-turn", [this] { return speaking(); }, "speaker in a pause");
-  always("feedback", "await-signal", "listener in the speaker's pause");
-  always("speaker-signals", "await-back-channel");
-  always("no-signal", "await-back-channel", "no within-turn signal: straight on");
-  always("await-back-channel", "continuation");
-  arc("await-signal", "back-channel", [this] { return floor_.feedback[index_].signalled; }, "the speaker looked");
-  always("await-signal", "back-channel-unsignalled", "the speaker gave no signal");
-  always("listener-looks-back", "back-channel-nod");
-  always("listener-nods", "back-channel-over");
-  always("back-channel-over", "root");
+  always("feedback", "root", "the feedback net runs beside this one");
   for (const char* leaf : {"speaker-gazes-at-listener", "speaker-gazes-away", "speaker-gazes-at-listener-and-nods",
                            "speaker-looks-up", "listener-gazes-at-speaker"})
     always(leaf, "root");
@@ -141,25 +101,6 @@ void GazeNet::turnChange() {
   declareDecision("answer", p.answer, "speaker-gazes-away");
   declareDecision("end-of-turn", p.endOfTurn, "speaker-gazes-at-listener");
   declareDecision("turn-request", p.turnRequest, "listener-gazes-at-speaker");
-  clearArcs("within-turn");
-  probable("within-turn", "speaker-signals", p.withinTurn, "perform");
-  probable("within-turn", "no-signal", 1 - p.withinTurn, "skip");
-  declareDecision("continuation", p.continuation, "speaker-gazes-away");
-  // Back-channel: the listener looks back and/or nods, less likely without a signal (§4.7).
-  for (const auto& [node, look, nodP] : {std::tuple{"back-channel", p.backChannel, p.backChannelNod},
-                                         std::tuple{"back-channel-unsignalled", p.backChannelUnsignalled,
-                                                    p.backChannelNodUnsignalled}}) {
-    clearArcs(node);
-    probable(node, "listener-looks-back", look, "perform");
-    probable(node, "back-channel-nod", 1 - look, "skip");
-    const double nodProbability = nodP;
-    replaceAction(node, [this, n = std::string(node), nodProbability] {
-      decision_ = n;
-      clearArcs("back-channel-nod");
-      probable("back-channel-nod", "listener-nods", nodProbability, "perform");
-      probable("back-channel-nod", "back-channel-over", 1 - nodProbability, "skip");
-    });
-  }
 }
 
 void GazeNet::declareDecision(const std::string& node, double p, const std::string& action) {
@@ -169,23 +110,28 @@ void GazeNet::declareDecision(const std::string& node, double p, const std::stri
 }
 
 // A gaze shift holds until another action changes it (§4.10).
-void GazeNet::gazeAt(const std::string& target) {
-  auto& shifts = floor_.gaze[agent_];
+void GazeNet::gazeAt(const std::string& target) { behavior::gazeAt(floor_, agent_, target, now(), decision_); }
+void GazeNet::headNod(bool accent) { behavior::headNod(floor_, agent_, accent, now()); }
+
+void gazeAt(DyadFloor& floor, const std::string& agent, const std::string& target, double time,
+            const std::string& node) {
+  auto& shifts = floor.gaze[agent];
   const std::string current = shifts.empty() ? "" : shifts.back().target;
   if (current == target) return;
   GazeShift g;
-  g.start = now();
+  g.start = time;
   g.duration = gazeMoveDuration(current, target);
   g.target = target;
-  g.point = gazePoint(*floor_.scene, agent_, target);
-  g.node = decision_;
+  g.point = gazePoint(*floor.scene, agent, target);
+  g.node = node;
   shifts.push_back(g);
 }
 
-void GazeNet::headNod(bool accent) {
-  const double amplitude = floor_.scene->agent(agent_).personality.get("nodAmplitude");
-  HeadMove m = nod(accent ? NodFunction::Accent : NodFunction::BackChannel, now(), amplitude);
-  auto& moves = floor_.head[agent_];
+// A nod is not restarted while the head is still nodding.
+void headNod(DyadFloor& floor, const std::string& agent, bool accent, double time) {
+  const double amplitude = floor.scene->agent(agent).personality.get("nodAmplitude");
+  HeadMove m = nod(accent ? NodFunction::Accent : NodFunction::BackChannel, time, amplitude);
+  auto& moves = floor.head[agent];
   if (!moves.empty() && moves.back().end > m.start) return;  // still nodding
   moves.push_back(m);
 }

@@ -2,10 +2,10 @@
 // The GAZE PaT-Net (§4.8, Figure 5), one instance per agent, entered at each phoneme. Its
 // four dialogic functions are sub-networks: planning (short-turn, beginning-of-turn),
 // comment (accent, question, answer), control (end-of-turn, turn-request) and feedback
-// (within-turn, back-channel, continuation). A transition is made on the node whose
+// (within-turn, back-channel, continuation; run as a FeedbackNet beside the gaze net). A transition is made on the node whose
 // condition is true; the node's probabilistic arcs (from the dyad model, re-set at each turn
 // change) decide whether its action is performed; every leaf returns to the root.
-// The two agents' nets share a DyadFloor: the listener's back-channel waits for the
+// The two agents' nets share a DyadFloor: the listener's feedback net waits for the
 // speaker's within-turn decision, and the speaker's continuation for the back-channel.
 #include <map>
 #include <memory>
@@ -39,6 +39,12 @@ struct DyadFloor {
   std::map<std::string, std::vector<GazeShift>> gaze;
   std::map<std::string, std::vector<HeadMove>> head;
 };
+
+// The actions the nets share: a gaze shift (it holds until another changes it, §4.10) and
+// a head nod (§4.10), recorded on the floor.
+void gazeAt(DyadFloor& floor, const std::string& agent, const std::string& target, double time,
+            const std::string& node);
+void headNod(DyadFloor& floor, const std::string& agent, bool accent, double time);
 
 class GazeNet : public patnet::Net {
  public:

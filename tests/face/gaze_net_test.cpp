@@ -75,7 +75,7 @@ TEST_CASE("comment: the speaker looks at the listener and nods on each accent; l
   CHECK(up->point[1] > 1.6);   // above the other's eyes
 }
 
-TEST_CASE("feedback: within-turn signal, back-channel after 0.2 s, nod smaller than an accent nod", "[!mayfail]") {
+TEST_CASE("feedback: within-turn signal, back-channel after 0.2 s, nod smaller than an accent nod") {
   const auto s = sceneWhereAlways("mutual", 1);
   const auto tl = test::questionAndAnswer();
   const auto r = run(s, tl);
@@ -91,8 +91,8 @@ TEST_CASE("feedback: within-turn signal, back-channel after 0.2 s, nod smaller t
   REQUIRE(!george.empty());
   CHECK(george[0].angleDegrees > gilbert[0].angleDegrees);   // §4.10
   CHECK(gilbert[0].cycles > george[0].cycles);
-  CHECK(transitions(r, "gaze-net:George", "within-turn", "speaker-signals") == 1);
-  CHECK(transitions(r, "gaze-net:Gilbert", "await-signal", "back-channel") == 1);
+  CHECK(transitions(r, "feedback-net:George", "within-turn", "speaker-signals") == 1);
+  CHECK(transitions(r, "feedback-net:Gilbert", "await-signal", "back-channel") == 1);
 }
 
 TEST_CASE("planning: beginning of turn looks away; a short turn brings mutual gaze") {
@@ -144,7 +144,7 @@ TEST_CASE("the gaze nets are deterministic and their trace names the nodes") {
   CHECK(transitions(a, "gaze-net:Gilbert", "root", "turn-change") == 2);
 }
 
-TEST_CASE("over 500 seeds the gaze nodes act as often as the dyad model says", "[!mayfail]") {
+TEST_CASE("over 500 seeds the gaze nodes act as often as the dyad model says") {
   const auto tl = test::questionAndAnswer();
   const auto base = test::bankScene();
   const auto model = DyadModel::load(base, "models/gaze-defaults.json");
@@ -157,12 +157,12 @@ TEST_CASE("over 500 seeds the gaze nodes act as often as the dyad model says", "
     const auto r = runGazeNets(s, tl, model);
     accents += transitions(r, "gaze-net:George", "accent", "");
     accentActs += transitions(r, "gaze-net:George", "accent", "speaker-gazes-at-listener-and-nods");
-    pauses += transitions(r, "gaze-net:George", "within-turn", "");
-    signals += transitions(r, "gaze-net:George", "within-turn", "speaker-signals");
-    signalled += transitions(r, "gaze-net:Gilbert", "back-channel", "");
-    lookedBack += transitions(r, "gaze-net:Gilbert", "back-channel", "listener-looks-back");
-    unsignalled += transitions(r, "gaze-net:Gilbert", "back-channel-unsignalled", "");
-    lookedBackUnsignalled += transitions(r, "gaze-net:Gilbert", "back-channel-unsignalled", "listener-looks-back");
+    pauses += transitions(r, "feedback-net:George", "within-turn", "");
+    signals += transitions(r, "feedback-net:George", "within-turn", "speaker-signals");
+    signalled += transitions(r, "feedback-net:Gilbert", "back-channel", "");
+    lookedBack += transitions(r, "feedback-net:Gilbert", "back-channel", "listener-looks-back");
+    unsignalled += transitions(r, "feedback-net:Gilbert", "back-channel-unsignalled", "");
+    lookedBackUnsignalled += transitions(r, "feedback-net:Gilbert", "back-channel-unsignalled", "listener-looks-back");
   }
   REQUIRE(accents == 1500);
   REQUIRE(pauses == 500);
