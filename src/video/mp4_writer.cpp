@@ -144,6 +144,7 @@ Mp4Writer::Mp4Writer(const std::filesystem::path& path, const VideoSettings& vid
   Impl& m = *impl_;
   m.path = path;
   // The format is named, not guessed: the file is written under a temporary name.
+  av_log_set_level(AV_LOG_ERROR);  // libx264 and the AAC encoder print statistics otherwise
   checkAv(avformat_alloc_output_context2(&m.format, nullptr, "mp4", path.c_str()), "MP4 muxer");
   m.format->flags |= AVFMT_FLAG_BITEXACT;  // no library version strings: same bytes across builds
   m.packet = av_packet_alloc();

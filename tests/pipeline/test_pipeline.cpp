@@ -41,14 +41,14 @@ TEST_CASE("run makes an MP4 of the bank scene on the speech clock, with subtitle
   }
   const speech::Timeline timeline = speech::readTimeline(dir / "speech.json");
   const auto frames = test::voicedFrames(timeline, fps);
-  const auto run = test::animconv(std::string("run ") + test::kBankScene + " --resolution 160x90 --spp 1 " +
+  const auto run = test::animconv(std::string("run ") + test::kBankScene + " --resolution 320x180 --spp 1 " +
                                       test::framesOption(frames),
                                   dir);
   INFO(run.output);
   REQUIRE(run.exitCode == 0);
   const fs::path mp4 = dir / "bank.mp4";
   REQUIRE(fs::exists(mp4));
-  CHECK(run.output.find("bank.mp4: 0.50 s, 15 frames at 160x90") != std::string::npos);
+  CHECK(run.output.find("bank.mp4: 0.50 s, 15 frames at 320x180") != std::string::npos);
 
   // One H.264 and one AAC stream, as long as the clip's stretch of the speech clock.
   const auto probe = test::ffprobe(mp4);
