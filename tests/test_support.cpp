@@ -1,6 +1,7 @@
 #include "test_support.h"
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -17,7 +18,10 @@ std::string animconvBinary() {
 
 std::filesystem::path scratchDir(const std::string& name) {
   const char* base = std::getenv("ANIMCONV_TEST_OUT");
-  std::filesystem::path dir = std::filesystem::path(base ? base : std::filesystem::temp_directory_path().string()) / name;
+  // CTest runs every test case as its own process, several at once: the process id keeps
+  // two cases that share a name from clearing each other's folder.
+  std::filesystem::path dir = std::filesystem::path(base ? base : std::filesystem::temp_directory_path().string()) /
+                              (name + "." + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
