@@ -83,7 +83,7 @@ TEST_CASE("'Do you have an ACCOUNT for the check?': a metaphoric box with both h
   CHECK_FALSE(gestureOn(run.of("Gilbert"), 2, "check"));
 }
 
-TEST_CASE("'made OUT to you' co-articulates into 'WITHDRAW' without relaxing; the last one relaxes") {
+TEST_CASE("'made OUT to you' co-articulates into 'WITHDRAW' without relaxing, the last one relaxes") {
   Run run(makeTimeline(test::bankDialogue()));
   const Gesture* made = gestureOn(run.of("Gilbert"), 6, "out");
   const Gesture* withdraw = gestureOn(run.of("Gilbert"), 6, "withdraw");
@@ -180,7 +180,7 @@ TEST_CASE("the same timeline and seed give the same gestures and trace") {
   CHECK(trace.find("listeners do not gesture") != std::string::npos);
 }
 
-TEST_CASE("gestureRate 0 draws every called-for gesture away; gestureRate 1 draws nothing") {
+TEST_CASE("gestureRate 0 draws every called-for gesture away, gestureRate 1 draws nothing") {
   Run run(makeTimeline(test::bankDialogue()));
   run.scene.agents[0].personality.set("gestureRate", 0.0);  // Gilbert
   GestureResult r = generateGestures(run.scene, run.timeline, run.dictionary, run.limits);

@@ -122,7 +122,7 @@ TEST_CASE("other agent names: the same dialogue between Alice and Bob") {
   CHECK(text.find("George") == std::string::npos);
 }
 
-TEST_CASE("a fact Gilbert already believes is not asked; the check is then discourse-new but hearer-old") {
+TEST_CASE("a fact Gilbert already believes is not asked, the check is then discourse-new but hearer-old") {
   auto s = bankWith([](json& j) {
     j["world"]["agents"]["Gilbert"]["beliefs"] = json::parse(R"([["has", "George", "check1"], ["blank", "check1"]])");
   });

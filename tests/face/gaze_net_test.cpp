@@ -50,7 +50,7 @@ speech::Timeline longStatement() {
 
 }  // namespace
 
-TEST_CASE("comment: the speaker looks at the listener and nods on each accent; looks up at a question's end") {
+TEST_CASE("comment: the speaker looks at the listener and nods on each accent, looks up at a question's end") {
   const auto s = sceneWhereAlways("mutual", 1);
   const auto tl = test::questionAndAnswer();
   const auto r = run(s, tl);
@@ -95,7 +95,7 @@ TEST_CASE("feedback: within-turn signal, back-channel after 0.2 s, nod smaller t
   CHECK(transitions(r, "feedback-net:Gilbert", "await-signal", "back-channel") == 1);
 }
 
-TEST_CASE("planning: beginning of turn looks away; a short turn brings mutual gaze") {
+TEST_CASE("planning: beginning of turn looks away, a short turn brings mutual gaze") {
   const auto never = sceneWhereAlways("neither", 0);
   const auto tl = longStatement();
   REQUIRE(tl.turns[0].end - tl.turns[0].start > kShortTurn);

@@ -66,7 +66,7 @@ TEST_CASE("Do you have a blank CHECK: nuclear accent on check, secondary on blan
   CHECK(check.conceptName == "check");
 }
 
-TEST_CASE("Do you have an account for the check: nuclear accent on account; the old check is unaccented") {
+TEST_CASE("Do you have an account for the check: nuclear accent on account, the old check is unaccented") {
   const auto& q = turn("Do you have an account for the check?");
   CHECK(q.phrases[0].boundary == "H-H%");
   CHECK(nucleus(q.phrases[0]).text == "account");

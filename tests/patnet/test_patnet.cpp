@@ -62,7 +62,7 @@ class DoubleCounterNet : public CounterNet {
 
 }  // namespace
 
-TEST_CASE("a conditional arc fires when its method holds; actions sleep on the clock") {
+TEST_CASE("a conditional arc fires when its method holds, actions sleep on the clock") {
   Scheduler s(Rng(1, "test"));
   auto& net = s.invoke<CounterNet>("counter", 3, 0.25);
   s.run();

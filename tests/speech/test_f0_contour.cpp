@@ -35,7 +35,7 @@ const PitchRange kRange{84, 140};
 
 }  // namespace
 
-TEST_CASE("H* H-H% ends above the accent; H* L-L% ends below the baseline", "[speech]") {
+TEST_CASE("H* H-H% ends above the accent, H* L-L% ends below the baseline", "[speech]") {
   auto q = phrase(6, "H-H%");
   q.syllables[5].accent = "H*";
   Contour c = tobiContour(q, kRange);
@@ -51,7 +51,7 @@ TEST_CASE("H* H-H% ends above the accent; H* L-L% ends below the baseline", "[sp
   for (size_t k = 1; k < d.targets.size(); ++k) CHECK(d.targets[k].time >= d.targets[k - 1].time);
 }
 
-TEST_CASE("the nucleus stays above a later high boundary; valleys sag between highs", "[speech]") {
+TEST_CASE("the nucleus stays above a later high boundary, valleys sag between highs", "[speech]") {
   auto q = phrase(8, "H-H%");
   q.syllables[1].accent = "H*";
   q.syllables[4].accent = "H*";  // the nucleus, three syllables before the end
@@ -64,7 +64,7 @@ TEST_CASE("the nucleus stays above a later high boundary; valleys sag between hi
   CHECK(f0At(c, mid) < f0At(c, *c.starredTimes[1]));
 }
 
-TEST_CASE("L+H* has its low 0.2 s before its high; an unknown label is refused", "[speech]") {
+TEST_CASE("L+H* has its low 0.2 s before its high, an unknown label is refused", "[speech]") {
   auto p = phrase(6, "L-H%");
   p.syllables[3].accent = "L+H*";
   Contour c = tobiContour(p, kRange);
