@@ -73,6 +73,8 @@ void addCommonOptions(CLI::App* cmd, Options& o) {
   cmd->add_option("--out", o.outDir, "Run folder (default: render/<scene name>/)");
   cmd->add_option("--threads", o.threads, "Worker threads (default: all cores)")->check(CLI::Range(0, 256));
   cmd->add_flag("--quiet,-q", o.quiet, "No progress output");
+  // Every stage accepts it, so one command line can drive the whole pipeline; behave uses it.
+  cmd->add_flag("--trace", o.trace, "Write the PaT-Nets' transitions to trace/ (behave)");
 }
 
 void addRenderOptions(CLI::App* cmd, Options& o) {
@@ -166,7 +168,6 @@ int main(int argc, char** argv) {
   addCommonOptions(run, o);
   addRenderOptions(run, o);
   run->add_flag("--discard-frames", o.discardFrames, "Delete frames/ after a successful mux");
-  run->add_flag("--trace", o.trace, "Write the PaT-Nets' transitions to trace/");
   run->callback([&] { exitCode = runPipeline(o); });
 
   for (const StageInfo& stage : pipelineStages()) {
@@ -178,7 +179,6 @@ int main(int argc, char** argv) {
       cmd->add_flag("--discard-frames", o.discardFrames, "Delete frames/ after a successful mux");
       cmd->add_option("--frames", o.frames, "Only frames FIRST:LAST (inclusive), with their stretch of the speech");
     }
-    if (name == "behave") cmd->add_flag("--trace", o.trace, "Write the PaT-Nets' transitions to trace/");
     const StageInfo* info = &stage;
     cmd->callback([&o, &exitCode, info] { exitCode = runStage(*info, o); });
   }
