@@ -25,8 +25,10 @@ bool isProminent(const speech::Word& w) { return w.accent || w.focus; }
 static std::string conceptOf(const speech::Word& w) { return w.conceptName.value_or(w.referent.value_or(w.text)); }
 
 double anchorVowel(const speech::Phrase& phrase, int word) {
-  if (word == phrase.nucleus && phrase.nuclearStress) return *phrase.nuclearStress;
   const speech::Word& w = phrase.words[word];
+  // The stroke coincides with the phrase's nuclear stress (§4.2); an accented word of its
+  // own keeps its stressed vowel.
+  if ((word == phrase.nucleus || !w.accent) && phrase.nuclearStress) return *phrase.nuclearStress;
   if (w.syllables.empty()) return w.start;
   const int s = w.stressedSyllable >= 0 && w.stressedSyllable < static_cast<int>(w.syllables.size())
                     ? w.stressedSyllable

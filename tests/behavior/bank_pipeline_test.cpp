@@ -52,7 +52,8 @@ std::optional<double> accentedVowel(const speech::Timeline& t, const Gesture& g)
     if (w.word == phrase.nucleus && phrase.nuclearStress) return *phrase.nuclearStress;
     if (word.accent && word.stressedSyllable >= 0) return word.syllables[word.stressedSyllable].vowelStart;
   }
-  return std::nullopt;
+  // Unaccented words: the stroke is set to the phrase's nuclear stress (§4.2).
+  return phrase.nuclearStress;
 }
 
 }  // namespace
@@ -60,13 +61,18 @@ std::optional<double> accentedVowel(const speech::Timeline& t, const Gesture& g)
 TEST_CASE("bank: Gilbert's first question has an iconic stroke on 'check' and a beat on 'blank' over it") {
   const auto& run = bankRun();
   REQUIRE(run.timeline.turns.size() >= 7);
-  REQUIRE(run.timeline.turns[0].speaker == "Gilbert");
+  // The question is the first turn Gilbert speaks (George opens by asking for help).
+  int question = -1;
+  for (const auto& t : run.timeline.turns)
+    if (t.speaker == "Gilbert" && question < 0) question = t.index;
+  REQUIRE(question >= 0);
+  REQUIRE(run.timeline.turns[question].text == "Do you have a blank check?");
   const auto& gilbert = run.score.agent("Gilbert").gestures;
-  const Gesture* check = find(gilbert, 0, "check");
+  const Gesture* check = find(gilbert, question, "check");
   REQUIRE(check);
   CHECK(check->type == "iconic");
   CHECK_FALSE(check->aborted);
-  const Gesture* blank = find(gilbert, 0, "blank");
+  const Gesture* blank = find(gilbert, question, "blank");
   REQUIRE(blank);
   CHECK(blank->type == "beat");
   REQUIRE(blank->superimposedOn);
@@ -115,7 +121,7 @@ TEST_CASE("bank: each representational stroke is within 100 ms before or at its 
   CHECK(checked >= 4);
 }
 
-TEST_CASE("bank: no gesture by a listener; hands at rest between turns") {
+TEST_CASE("bank: no gesture by a listener, hands at rest between turns") {
   const auto& run = bankRun();
   for (const auto& a : run.score.agents)
     for (const auto& g : a.gestures) {

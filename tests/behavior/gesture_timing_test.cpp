@@ -91,7 +91,7 @@ TEST_CASE("a relaxation cut short by the next speaker is foreshortened and ends 
 TEST_CASE("gestures far apart in one utterance relax between them") {
   std::vector<SynWord> words{SynWord{"so", "", "", "", "none", "rheme", "", 0.9},
                              SynWord{"check", "check", "H*", "hearer-new", "concrete", "rheme", "check1", 0.35}};
-  for (int i = 0; i < 10; ++i) words.push_back(SynWord{"la", ""});
+  for (int i = 0; i < 18; ++i) words.push_back(SynWord{"la", ""});  // longer than timing.maxHold
   SynTurn gilbert{"Gilbert", "George",
                   {{words, "L-H%", 0.3},
                    {{SynWord{"and", ""}, SynWord{"account", "account", "H*", "hearer-new", "abstract", "rheme", "a1", 0.4}}}}};
