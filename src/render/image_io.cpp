@@ -26,7 +26,10 @@ void writeImage(const std::filesystem::path& path, const Image& image, const Ima
     spec.attribute("compression", "zip");
     spec.attribute("oiio:ColorSpace", "Linear");
   } else {
-    spec.attribute("png:compressionLevel", 2);  // fast: frames are many and the muxer re-encodes them
+    // Fast: frames are many and the muxer re-encodes them. zlib's level 1 behind libpng's
+    // "sub" filter alone (PNG_FILTER_SUB) costs a fraction of the adaptive filter search.
+    spec.attribute("png:compressionLevel", 1);
+    spec.attribute("png:filter", 0x10);
     spec.attribute("oiio:ColorSpace", "sRGB");
   }
   if (!out->open(file.tempPath().string(), spec))

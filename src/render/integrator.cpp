@@ -4,12 +4,14 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <cmath>
+#include <limits>
 #include <type_traits>
 
 #include <glm/geometric.hpp>
 
+#include "render/light_sampling.h"
 #include "render/sampler.h"
+#include "render/set_layer.h"
 #include "render/shading.h"
 
 namespace animconv::render {
@@ -17,46 +19,19 @@ namespace animconv::render {
 namespace {
 
 constexpr int kTile = 16;
-constexpr float kPi = 3.14159265358979f;
-constexpr uint32_t kFilmDimension = 0, kAmbientDimension = 1, kLightDimension = 2;
-
-RTCRay makeRay(glm::vec3 org, glm::vec3 dir, float tfar) {
-  RTCRay r;
-  r.org_x = org.x, r.org_y = org.y, r.org_z = org.z, r.tnear = 0.0f;
-  r.dir_x = dir.x, r.dir_y = dir.y, r.dir_z = dir.z, r.time = 0.0f;
-  r.tfar = tfar, r.mask = 0xFFFFFFFFu, r.id = 0, r.flags = 0;
-  return r;
-}
-
-// An orthonormal basis around n (Duff et al., "Building an Orthonormal Basis, Revisited").
-void basis(glm::vec3 n, glm::vec3& t, glm::vec3& b) {
-  const float sign = std::copysign(1.0f, n.z);
-  const float a = -1.0f / (sign + n.z), c = n.x * n.y * a;
-  t = {1.0f + sign * n.x * n.x * a, sign * c, -sign * n.x};
-  b = {c, sign + n.y * n.y * a, -n.y};
-}
-
-glm::vec3 cosineHemisphere(glm::vec2 u, glm::vec3 n) {
-  const float r = std::sqrt(u.x), phi = 2.0f * kPi * u.y;
-  glm::vec3 t, b;
-  basis(n, t, b);
-  return glm::normalize(r * std::cos(phi) * t + r * std::sin(phi) * b + std::sqrt(std::max(0.0f, 1.0f - u.x)) * n);
-}
-
-// A point on the disc of a sphere light as seen from p (uniform over the disc).
-glm::vec3 pointOnLight(const RenderLight& l, glm::vec3 p, glm::vec2 u) {
-  if (l.radius <= 0.0f) return l.position;
-  glm::vec3 t, b;
-  basis(glm::normalize(l.position - p), t, b);
-  const float r = l.radius * std::sqrt(u.x), phi = 2.0f * kPi * u.y;
-  return l.position + r * (std::cos(phi) * t + std::sin(phi) * b);
-}
+constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
 struct ShadePoint {
   SurfaceHit hit;
   glm::vec3 toViewer{0.0f};
-  uint32_t firstOcclusion = 0;      // its shadow rays, then its ambient rays, in the tile's stream
-  size_t lightPoints = 0;            // its sampled light positions in lightTargets
+  uint32_t firstOcclusion = 0;  // its shadow rays, then its ambient rays, in the tile's stream
+  size_t lightPoints = 0;       // its sampled light positions in lightPoints
+};
+
+// A set sample's occlusion ray, traced against the figures only: which sample it lights.
+struct SetRay {
+  size_t sample;
+  glm::vec3 radiance;
 };
 
 // A worker's buffers, kept from tile to tile: allocating them per tile cost more page faults
@@ -64,18 +39,24 @@ struct ShadePoint {
 struct TileScratch {
   std::vector<RTCRayHit> primary;
   std::vector<ShadePoint> points;
-  std::vector<glm::vec3> lightTargets;
-  std::vector<RTCRay> occlusion;
+  std::vector<glm::vec3> lightPoints;
+  std::vector<RTCRay> occlusion;        // against the whole scene
+  std::vector<RTCRay> setOcclusion;     // set samples' rays, against the figures alone
+  std::vector<SetRay> setRays;
+  std::vector<glm::vec3> setLight;      // per sample: what the set layer says reaches it
+  std::vector<RTCRayHit> gathered;      // the film rays that pass near a figure
+  std::vector<uint32_t> gatheredFrom;
 };
+
+bool occluded(const RTCRay& r) { return r.tfar < 0.0f; }  // Embree sets -inf on a hit
+bool hitSomething(const RTCRayHit& rh) { return rh.hit.geomID != RTC_INVALID_GEOMETRY_ID; }
 
 class TileRenderer {
  public:
   TileRenderer(const RenderScene& scene, const CameraRig& camera, const LightRig& lights,
-               const FrameSettings& s, int64_t frame)
-      : scene_(scene), camera_(camera), lights_(lights), s_(s), frame_(frame) {
-    for (size_t i = 0; i < lights.lights.size(); ++i)
-      if (lights.lights[i].castsShadow) shadowLights_.push_back(i);
-  }
+               const FrameSettings& s, int64_t frame, const SetLayer* layer)
+      : scene_(scene), camera_(camera), lights_(lights), s_(s), frame_(frame), layer_(layer),
+        shadowLights_(shadowLightsOf(lights)) {}
 
   void render(int x0, int y0, int x1, int y1, float* out, RayCounts* counts, RayLog* log) const {
     // A context per call: Embree keeps the instance stack of a traversal in it.
@@ -87,89 +68,88 @@ class TileRenderer {
     const auto spp = static_cast<uint32_t>(s_.spp);
     const size_t n = static_cast<size_t>((x1 - x0) * (y1 - y0)) * spp;
     thread_local TileScratch scratch;
+
+    // Film rays. With the set layer only the figures are traced, and only up to the set.
     auto& primary = scratch.primary;
     primary.resize(n);
     size_t k = 0;
     for (int y = y0; y < y1; ++y)
       for (int x = x0; x < x1; ++x) {
-        const uint32_t pattern = pixelPattern(s_.seed, frame_, x, y, kFilmDimension);
+        const uint32_t film = layer_ ? 0 : pixelPattern(pixelKey(s_.seed, kStillFrame, x, y), kFilmDimension);
         for (uint32_t i = 0; i < spp; ++i, ++k) {
-          const glm::vec2 u = cmjSample(i, spp, pattern);
-          const glm::vec3 dir = camera_.direction((static_cast<float>(x) + u.x) / static_cast<float>(s_.width),
-                                                  (static_cast<float>(y) + u.y) / static_cast<float>(s_.height));
-          primary[k].ray = makeRay(camera_.eye, dir, 1e30f);
+          glm::vec3 dir;
+          float tfar = kInfinity;
+          if (layer_) {
+            const SetLayer::Sample& still = layer_->sample(sampleIndex(x, y, i));
+            dir = still.dir, tfar = still.distance;
+          } else {
+            dir = camera_.direction(x, y, cmjSample(i, spp, film), s_.width, s_.height);
+          }
+          primary[k].ray = makeRay(camera_.eye, dir, tfar);
           primary[k].hit.geomID = RTC_INVALID_GEOMETRY_ID;
           primary[k].hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
         }
       }
     if (log) record(log->primary, primary, log->mutex);
-    if (s_.rayStreams) {
-      rtcIntersect1M(scene_.scene(), &coherent, primary.data(),
-                     static_cast<unsigned>(n), sizeof(RTCRayHit));
-    } else {
-      for (auto& rh : primary) rtcIntersect1(scene_.scene(), &coherent, &rh);
-    }
+    if (layer_) traceFigures(primary, scratch, coherent);
+    else trace(scene_.scene(), coherent, primary);
 
-    // Surfaces, and the occlusion rays they need: to the key light's disc, and around them.
+    // Occlusion rays: a surface hit here sends its own; a set sample behind no figure sends
+    // the rays the set left unblocked, to learn which ones a figure blocks now.
     auto& points = scratch.points;
-    auto& lightTargets = scratch.lightTargets;
+    auto& lightPoints = scratch.lightPoints;
     auto& occlusion = scratch.occlusion;
     points.resize(n);
-    lightTargets.clear();
+    lightPoints.clear();
     occlusion.clear();
-    occlusion.reserve(n * (shadowLights_.size() + static_cast<size_t>(s_.aoSamples)));
-    lightTargets.reserve(n * shadowLights_.size());
+    scratch.setOcclusion.clear();
+    scratch.setRays.clear();
+    scratch.setLight.resize(n);
     k = 0;
     for (int y = y0; y < y1; ++y)
       for (int x = x0; x < x1; ++x) {
-        const uint32_t ambientPattern = pixelPattern(s_.seed, frame_, x, y, kAmbientDimension);
+        // Drawn only when a sample of the pixel needs them: most pixels see the set or a figure.
+        LightPatterns moving, still;
+        bool haveMoving = false, haveStill = false;
+        auto patternsFor = [&](bool figure) -> const LightPatterns& {
+          if (figure && !haveMoving) moving = lightPatterns(pixelKey(s_.seed, frame_, x, y), shadowLights_.size()), haveMoving = true;
+          if (!figure && !haveStill) still = lightPatterns(pixelKey(s_.seed, kStillFrame, x, y), shadowLights_.size()), haveStill = true;
+          return figure ? moving : still;
+        };
         for (uint32_t i = 0; i < spp; ++i, ++k) {
-          if (primary[k].hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
-          ShadePoint& sp = points[k];
-          sp.hit = scene_.surface(primary[k]);
-          sp.toViewer = -glm::vec3(primary[k].ray.dir_x, primary[k].ray.dir_y, primary[k].ray.dir_z);
-          if (glm::dot(sp.hit.geometric, sp.toViewer) < 0) sp.hit.geometric = -sp.hit.geometric;
-          if (glm::dot(sp.hit.normal, sp.hit.geometric) < 0) sp.hit.normal = -sp.hit.normal;
-          const glm::vec3 origin = sp.hit.position + 2e-4f * sp.hit.geometric;
-          sp.firstOcclusion = static_cast<uint32_t>(occlusion.size());
-          sp.lightPoints = lightTargets.size();
-          for (size_t l = 0; l < shadowLights_.size(); ++l) {
-            const RenderLight& light = lights_.lights[shadowLights_[l]];
-            const uint32_t pattern = pixelPattern(s_.seed, frame_, x, y, kLightDimension + static_cast<uint32_t>(l));
-            const glm::vec3 target = pointOnLight(light, sp.hit.position, cmjSample(i, spp, pattern));
-            lightTargets.push_back(target);
-            const glm::vec3 d = target - origin;
-            const float dist = glm::length(d);
-            occlusion.push_back(makeRay(origin, d / dist, dist * 0.999f));
-          }
-          const auto ao = static_cast<uint32_t>(s_.aoSamples);
-          for (uint32_t a = 0; a < ao; ++a) {
-            glm::vec3 d = cosineHemisphere(cmjSample(i * ao + a, spp * ao, ambientPattern), sp.hit.normal);
-            if (glm::dot(d, sp.hit.geometric) <= 0.0f) d = glm::reflect(d, sp.hit.geometric);
-            occlusion.push_back(makeRay(origin, d, s_.aoDistance));
+          if (hitSomething(primary[k])) {
+            ShadePoint& sp = points[k];
+            sp.hit = scene_.surface(primary[k]);
+            sp.toViewer = -glm::vec3(primary[k].ray.dir_x, primary[k].ray.dir_y, primary[k].ray.dir_z);
+            const glm::vec3 origin = prepareHit(sp.hit, sp.toViewer);
+            sp.firstOcclusion = static_cast<uint32_t>(occlusion.size());
+            sp.lightPoints = lightPoints.size();
+            appendOcclusionRays(sp.hit, origin, lights_, shadowLights_, patternsFor(sp.hit.figure), i, spp,
+                                s_.aoSamples, s_.aoDistance, occlusion, lightPoints);
+          } else if (layer_) {
+            addSetRays(k, sampleIndex(x, y, i), scratch);
           }
         }
       }
     if (log) record(log->occlusion, occlusion, log->mutex);
-    if (s_.rayStreams) {
-      rtcOccluded1M(scene_.scene(), &incoherent, occlusion.data(),
-                    static_cast<unsigned>(occlusion.size()), sizeof(RTCRay));
-    } else {
-      for (auto& r : occlusion) rtcOccluded1(scene_.scene(), &incoherent, &r);
-    }
+    occlude(scene_.scene(), incoherent, occlusion);
+    occlude(scene_.figureScene(), incoherent, scratch.setOcclusion);
+    for (size_t r = 0; r < scratch.setRays.size(); ++r)
+      if (!occluded(scratch.setOcclusion[r])) scratch.setLight[scratch.setRays[r].sample] += scratch.setRays[r].radiance;
     if (counts) {
-      counts->primary += n;
-      counts->occlusion += occlusion.size();
+      counts->primary += layer_ ? scratch.gathered.size() : n;
+      counts->occlusion += occlusion.size() + scratch.setOcclusion.size();
     }
 
     k = 0;
     for (int y = y0; y < y1; ++y)
       for (int x = x0; x < x1; ++x) {
         glm::vec3 sum(0.0f);
-        for (uint32_t i = 0; i < spp; ++i, ++k)
-          sum += primary[k].hit.geomID == RTC_INVALID_GEOMETRY_ID
-                     ? background(glm::vec3(primary[k].ray.dir_x, primary[k].ray.dir_y, primary[k].ray.dir_z))
-                     : shade(points[k], occlusion, lightTargets);
+        for (uint32_t i = 0; i < spp; ++i, ++k) {
+          if (hitSomething(primary[k])) sum += shade(points[k], occlusion, lightPoints);
+          else if (layer_) sum += scratch.setLight[k];
+          else sum += background(glm::vec3(primary[k].ray.dir_x, primary[k].ray.dir_y, primary[k].ray.dir_z));
+        }
         const glm::vec3 c = sum / static_cast<float>(spp);
         float* px = out + 3 * (static_cast<size_t>(y) * static_cast<size_t>(s_.width) + static_cast<size_t>(x));
         px[0] = c.x, px[1] = c.y, px[2] = c.z;
@@ -177,6 +157,56 @@ class TileRenderer {
   }
 
  private:
+  size_t sampleIndex(int x, int y, uint32_t i) const {
+    return (static_cast<size_t>(y) * static_cast<size_t>(s_.width) + static_cast<size_t>(x)) * static_cast<size_t>(s_.spp) + i;
+  }
+
+  // Tile sample k sees the set (or the background) past every figure: it starts from the
+  // layer's unshadowed light, and each ray the set left unblocked is traced past the figures.
+  void addSetRays(size_t k, size_t layerSample, TileScratch& scratch) const {
+    const SetLayer::Sample& sample = layer_->sample(layerSample);
+    scratch.setLight[k] = sample.base;
+    const SetLayer::Ray* rays = layer_->rays(layerSample);
+    const auto& boxes = scene_.figureBoxes();
+    for (size_t j = 0; j < layer_->raysPerSample(); ++j) {
+      if (rays[j].radiance == glm::vec3(0.0f)) continue;
+      if (!segmentMeetsAny(boxes, sample.origin, rays[j].dir, rays[j].tfar)) {
+        scratch.setLight[k] += rays[j].radiance;  // no figure is near enough to block it
+        continue;
+      }
+      scratch.setOcclusion.push_back(makeRay(sample.origin, rays[j].dir, rays[j].tfar));
+      scratch.setRays.push_back({k, rays[j].radiance});
+    }
+  }
+
+  // Film rays against the figures alone: only those whose segment to the set passes through a
+  // figure's box go to Embree; the others see the set.
+  void traceFigures(std::vector<RTCRayHit>& primary, TileScratch& scratch, RTCIntersectContext& ctx) const {
+    const auto& boxes = scene_.figureBoxes();
+    scratch.gathered.clear();
+    scratch.gatheredFrom.clear();
+    for (size_t k = 0; k < primary.size(); ++k) {
+      const RTCRay& r = primary[k].ray;
+      if (!segmentMeetsAny(boxes, camera_.eye, {r.dir_x, r.dir_y, r.dir_z}, r.tfar)) continue;
+      scratch.gathered.push_back(primary[k]);
+      scratch.gatheredFrom.push_back(static_cast<uint32_t>(k));
+    }
+    trace(scene_.figureScene(), ctx, scratch.gathered);
+    for (size_t g = 0; g < scratch.gathered.size(); ++g) primary[scratch.gatheredFrom[g]] = scratch.gathered[g];
+  }
+
+  void trace(RTCScene scene, RTCIntersectContext& ctx, std::vector<RTCRayHit>& rays) const {
+    if (rays.empty()) return;
+    if (s_.rayStreams) rtcIntersect1M(scene, &ctx, rays.data(), static_cast<unsigned>(rays.size()), sizeof(RTCRayHit));
+    else for (auto& rh : rays) rtcIntersect1(scene, &ctx, &rh);
+  }
+
+  void occlude(RTCScene scene, RTCIntersectContext& ctx, std::vector<RTCRay>& rays) const {
+    if (rays.empty()) return;
+    if (s_.rayStreams) rtcOccluded1M(scene, &ctx, rays.data(), static_cast<unsigned>(rays.size()), sizeof(RTCRay));
+    else for (auto& r : rays) rtcOccluded1(scene, &ctx, &r);
+  }
+
   template <typename R>
   static void record(std::vector<RTCRay>& into, const std::vector<R>& rays, std::mutex& m) {
     std::lock_guard<std::mutex> lock(m);
@@ -186,30 +216,19 @@ class TileRenderer {
     }
   }
 
-  static bool occluded(const RTCRay& r) { return r.tfar < 0.0f; }  // Embree sets -inf on a hit
-
   glm::vec3 shade(const ShadePoint& sp, const std::vector<RTCRay>& occlusion,
-                  const std::vector<glm::vec3>& lightTargets) const {
-    const Material& m = *sp.hit.material;
-    glm::vec3 albedo = m.albedo;
-    if (m.checkPattern > 0) albedo *= checkPrint(sp.hit.uvw);
-    const glm::vec3 n = sp.hit.normal, p = sp.hit.position;
+                  const std::vector<glm::vec3>& lightPoints) const {
+    const glm::vec3 albedo = albedoAt(sp.hit);
     uint32_t next = sp.firstOcclusion;
     size_t shadowed = 0;
     glm::vec3 radiance(0.0f);
     for (const RenderLight& light : lights_.lights) {
-      if (light.figuresOnly && !sp.hit.figure) continue;
-      float visible = 1.0f;
       glm::vec3 target = light.position;
       if (light.castsShadow) {
-        visible = occluded(occlusion[next++]) ? 0.0f : 1.0f;
-        target = lightTargets[sp.lightPoints + shadowed++];
+        target = lightPoints[sp.lightPoints + shadowed++];
+        if (occluded(occlusion[next++])) continue;
       }
-      if (visible == 0.0f) continue;
-      const glm::vec3 d = target - p;
-      const float d2 = std::max(glm::dot(d, d), 1e-4f);
-      const glm::vec3 e = light.irradiance * (light.referenceDistance2 / d2);
-      radiance += e * reflectLight(m, albedo, n, sp.toViewer, d / std::sqrt(d2));
+      if (lights(light, sp.hit)) radiance += lightTerm(light, sp.hit, albedo, sp.toViewer, target);
     }
     float open = 0.0f;
     for (int a = 0; a < s_.aoSamples; ++a) open += occluded(occlusion[next++]) ? 0.0f : 1.0f;
@@ -222,18 +241,20 @@ class TileRenderer {
   const LightRig& lights_;
   const FrameSettings& s_;
   int64_t frame_;
+  const SetLayer* layer_;
   std::vector<size_t> shadowLights_;
 };
 
 }  // namespace
 
 Image renderFrame(const RenderScene& scene, const CameraRig& camera, const LightRig& lights,
-                  const FrameSettings& settings, int64_t frame, RayCounts* counts, RayLog* log) {
+                  const FrameSettings& settings, int64_t frame, RayCounts* counts, RayLog* log,
+                  const SetLayer* layer) {
   Image image;
   image.width = settings.width;
   image.height = settings.height;
   image.rgb.assign(static_cast<size_t>(settings.width) * static_cast<size_t>(settings.height) * 3, 0.0f);
-  const TileRenderer tiles(scene, camera, lights, settings, frame);
+  const TileRenderer tiles(scene, camera, lights, settings, frame, layer);
   const int tx = (settings.width + kTile - 1) / kTile, ty = (settings.height + kTile - 1) / kTile;
   tbb::parallel_for(tbb::blocked_range<int>(0, tx * ty, 1), [&](const tbb::blocked_range<int>& r) {
     for (int t = r.begin(); t != r.end(); ++t) {

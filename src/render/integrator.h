@@ -2,6 +2,7 @@
 // Ray tracing one frame: tiles in parallel (a plain tbb::parallel_for over 16x16 tiles, as
 // pbrt-v4 does), each tile traced as a wavefront: its primary rays as one coherent Embree
 // stream, then its shadow and ambient-occlusion rays as occlusion streams, then shading.
+// Given the clip's set layer (render/set_layer.h), a frame traces the figures only.
 #include <embree3/rtcore.h>
 
 #include <atomic>
@@ -31,12 +32,15 @@ struct Image {
   std::vector<float> rgb;
 };
 
+class SetLayer;
+
 struct RayCounts {
   std::atomic<uint64_t> primary{0}, occlusion{0};
   uint64_t total() const { return primary.load() + occlusion.load(); }
 };
 
-// Every ray a frame traced, as it was before tracing (for the raw-Embree measurement).
+// Every ray a frame traced against the whole scene, as it was before tracing (for the
+// raw-Embree measurement, which renders without the set layer).
 struct RayLog {
   std::mutex mutex;
   std::vector<RTCRay> primary, occlusion;
@@ -44,6 +48,6 @@ struct RayLog {
 
 Image renderFrame(const RenderScene& scene, const CameraRig& camera, const LightRig& lights,
                   const FrameSettings& settings, int64_t frame, RayCounts* counts = nullptr,
-                  RayLog* log = nullptr);
+                  RayLog* log = nullptr, const SetLayer* layer = nullptr);
 
 }  // namespace animconv::render

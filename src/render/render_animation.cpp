@@ -3,6 +3,8 @@
 #include <tbb/task_arena.h>
 
 #include <chrono>
+#include <future>
+#include <memory>
 #include <cstdio>
 
 #include <fmt/core.h>
@@ -17,12 +19,14 @@
 #include "render/lights.h"
 #include "render/render_scene.h"
 #include "render/set_builder.h"
+#include "render/set_layer.h"
 
 namespace animconv::render {
 
 namespace {
 
-constexpr const char* kRendererVersion = "animconv-render 1";
+// Part of every frame's settings key: a frame drawn by another version is drawn again.
+constexpr const char* kRendererVersion = "animconv-render 2";
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -99,6 +103,11 @@ RenderReport renderAnimation(const RenderJob& job) {
     const float aspect = static_cast<float>(job.width) / static_cast<float>(job.height);
     const CameraRig camera = cameraFor(scene, figureTop, aspect);  // fixed for the whole clip
     const LightRig lights = lightsFor(scene);
+    std::unique_ptr<SetLayer> layer;  // made when the first frame is drawn, not on a full resume
+    const bool useLayer = job.setLayer && SetLayer::bytesFor(settings, lights) <= kSetLayerBudget;
+    // A frame is written while the next one renders: encoding a PNG would otherwise leave
+    // every core but one idle. One write at a time keeps the frames in order on disk.
+    std::future<void> writing;
     ProgressReporter progress("render", last - first + 1, job.quiet);
     for (int64_t f = first; f <= last; ++f) {
       if (upToDate(f)) {
@@ -106,14 +115,19 @@ RenderReport renderAnimation(const RenderJob& job) {
         progress.update();
         continue;
       }
+      if (useLayer && !layer) layer = std::make_unique<SetLayer>(world, camera, lights, settings);
       const auto t0 = std::chrono::steady_clock::now();
       world.update(clip.pose(f));
       report.updateSeconds += secondsSince(t0);
-      writeImage(framePath(job.framesDir, f, job.extension),
-                 renderFrame(world, camera, lights, settings, f, &rays), metadata);
+      auto image = std::make_shared<Image>(renderFrame(world, camera, lights, settings, f, &rays, nullptr, layer.get()));
+      if (writing.valid()) writing.get();
+      writing = std::async(std::launch::async, [path = framePath(job.framesDir, f, job.extension), image, &metadata] {
+        writeImage(path, *image, metadata);
+      });
       ++report.rendered;
       progress.update();
     }
+    if (writing.valid()) writing.get();
     progress.done();
   });
   report.rays = rays.total();

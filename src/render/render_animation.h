@@ -2,6 +2,7 @@
 // The render stage: every frame of animation.glb in the scene's set, written as
 // frames/NNNNN.png. A frame already on disk that shows this animation with these settings
 // (its metadata says so) is skipped, so a killed render resumes where it stopped.
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -21,7 +22,12 @@ struct RenderJob {
   int threads = 0;                                    // 0: all cores
   bool quiet = false;
   std::string extension = ".png";                     // or ".exr" (linear half float)
+  bool setLayer = true;                               // trace the still set once per clip
 };
+
+// The most memory the set layer may take (render/set_layer.h); above it (1920x1080 at 4 spp)
+// every frame traces the whole scene, which gives the same image more slowly.
+inline constexpr size_t kSetLayerBudget = size_t{384} << 20;
 
 struct RenderReport {
   int64_t rendered = 0, skipped = 0;

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 
 #include "core/error.h"
@@ -21,6 +22,7 @@
 #include "render/lights.h"
 #include "render/render_scene.h"
 #include "render/set_builder.h"
+#include "render/set_layer.h"
 #include "scene/scene.h"
 
 using namespace animconv;
@@ -132,6 +134,16 @@ int main(int argc, char** argv) {
         rays = counts.total();
       }
       const Timing best = stream.cpu <= single.cpu ? stream : single;
+      // What `animconv render` does per frame: the set traced once for the clip, then only
+      // the figures each frame (render/set_layer.h).
+      s.rayStreams = true;
+      std::unique_ptr<SetLayer> layer;
+      const Timing layerBuild = timed([&] { layer = std::make_unique<SetLayer>(world, camera, lights, s); });
+      RayCounts layerCounts;
+      const Timing layered = timed([&] {
+        world.update(clip.pose(frame));
+        renderFrame(world, camera, lights, s, frame, &layerCounts, nullptr, layer.get());
+      });
       const Timing rawStream = traceRaw(world, log, true), rawSingle = traceRaw(world, log, false);
       const Timing raw = rawStream.cpu <= rawSingle.cpu ? rawStream : rawSingle;
       const auto total = static_cast<double>(log.primary.size() + log.occlusion.size());
@@ -172,6 +184,10 @@ int main(int argc, char** argv) {
                   best.cpu, stream.cpu, single.cpu);
       std::printf("render scene update: %.4f CPU-s per frame, %.2f %% of a frame (goal < 5 %%)\n", update.cpu,
                   100.0 * update.cpu / best.cpu);
+      std::printf("render set layer: built once in %.3f CPU-s (%.0f MiB); then %.3f CPU-s per frame, %.0f rays, "
+                  "%.2fx faster than the whole scene; scene update %.2f %% of it\n",
+                  layerBuild.cpu, static_cast<double>(SetLayer::bytesFor(s, lights)) / (1 << 20), layered.cpu,
+                  static_cast<double>(layerCounts.total()), best.cpu / layered.cpu, 100.0 * update.cpu / layered.cpu);
     });
   } catch (const Error& e) {
     std::fprintf(stderr, "animconv-render-bench: %s\n", e.what());

@@ -1,5 +1,6 @@
 #include "render/render_scene.h"
 
+#include <algorithm>
 #include <cstring>
 #include <map>
 #include <mutex>
@@ -45,9 +46,11 @@ RenderScene::RenderScene(const AnimationClip& clip, std::vector<Mesh> setMeshes)
   device_ = rtcNewDevice(nullptr);
   if (!device_) throw Error("Embree: cannot create a device");
   rtcSetDeviceErrorFunction(device_, onEmbreeError, nullptr);
-  top_ = rtcNewScene(device_);
-  rtcSetSceneFlags(top_, RTC_SCENE_FLAG_DYNAMIC);
-  rtcSetSceneBuildQuality(top_, RTC_BUILD_QUALITY_LOW);
+  for (RTCScene* s : {&top_, &figures_, &set_}) {
+    *s = rtcNewScene(device_);
+    rtcSetSceneFlags(*s, RTC_SCENE_FLAG_DYNAMIC);
+    rtcSetSceneBuildQuality(*s, RTC_BUILD_QUALITY_LOW);
+  }
 
   // A rigid mesh is shared by every node that shows it; a morphing mesh gets an object per
   // node, since each node carries its own weights.
@@ -66,17 +69,38 @@ RenderScene::RenderScene(const AnimationClip& clip, std::vector<Mesh> setMeshes)
     }
   }
   if (!setMeshes.empty()) addInstance(addObject(std::move(setMeshes), false), -1);
+  // A figure is everything under one root node of the clip.
+  std::map<int, int> figureOfRoot;
+  for (auto& inst : instances_) {
+    if (inst.node < 0) continue;
+    int root = inst.node;
+    while (clip.nodes[static_cast<size_t>(root)].parent >= 0) root = clip.nodes[static_cast<size_t>(root)].parent;
+    inst.figure = figureOfRoot.emplace(root, static_cast<int>(figureOfRoot.size())).first->second;
+  }
+  figureBoxes_.resize(figureOfRoot.size());
   update(clip.pose(0));
+  rtcCommitScene(set_);
   checkDevice();
 }
 
 RenderScene::~RenderScene() {
   for (auto& o : objects_) rtcReleaseScene(o.scene);
-  if (top_) rtcReleaseScene(top_);
+  for (RTCScene s : {top_, figures_, set_})
+    if (s) rtcReleaseScene(s);
   if (device_) rtcReleaseDevice(device_);
 }
 
 int RenderScene::addObject(std::vector<Mesh> meshes, bool morphing) {
+  // A target without normals gets the change it makes to the smooth normals, once, so a frame
+  // blends normals as glTF does (§3.7.2.2) instead of recomputing them from the triangles.
+  for (auto& mesh : meshes)
+    for (auto& target : mesh.targets) {
+      if (!target.normalDeltas.empty() || target.positionDeltas.size() != mesh.positions.size()) continue;
+      std::vector<glm::vec3> moved = mesh.positions;
+      for (size_t i = 0; i < moved.size(); ++i) moved[i] += target.positionDeltas[i];
+      target.normalDeltas = smoothNormals(moved, mesh.indices);
+      for (size_t i = 0; i < moved.size(); ++i) target.normalDeltas[i] -= mesh.normals[i];
+    }
   Object o;
   o.scene = rtcNewScene(device_);
   o.morphing = morphing;
@@ -98,6 +122,17 @@ int RenderScene::addObject(std::vector<Mesh> meshes, bool morphing) {
       o.currentNormals.push_back(mesh.normals);
     }
   }
+  // A morphing mesh stays within its rest bounds padded by the sum of its targets' largest
+  // moves (weights are at most 1), so the bounds hold for every frame.
+  for (const auto& mesh : meshes) {
+    glm::vec3 pad(0.0f);
+    for (const auto& t : mesh.targets) {
+      glm::vec3 most(0.0f);
+      for (const auto& d : t.positionDeltas) most = glm::max(most, glm::abs(d));
+      pad += most;
+    }
+    for (const auto& p : mesh.positions) o.bounds.extend(p - pad), o.bounds.extend(p + pad);
+  }
   o.meshes = std::move(meshes);
   rtcCommitScene(o.scene);
   objects_.push_back(std::move(o));
@@ -114,6 +149,7 @@ void RenderScene::addInstance(int object, int node) {
   rtcCommitGeometry(inst.geometry);
   const unsigned id = rtcAttachGeometry(top_, inst.geometry);
   if (id != instances_.size()) throw Error("Embree: unexpected instance id");
+  rtcAttachGeometryByID(node >= 0 ? figures_ : set_, inst.geometry, id);  // same id: surface() serves both
   rtcReleaseGeometry(inst.geometry);  // the scene keeps its reference
   instances_.push_back(inst);
 }
@@ -126,6 +162,8 @@ size_t RenderScene::morphMeshCount() const {
 
 // Blends the morph targets on the CPU (glTF 2.0 §3.7.2.2: base + sum of weight * delta).
 void RenderScene::morph(Object& o, const std::vector<float>& weights) {
+  if (!o.shownWeights.empty() && o.shownWeights == weights) return;  // a still face: nothing to refit
+  o.shownWeights = weights;
   for (size_t g = 0; g < o.meshes.size(); ++g) {
     const Mesh& mesh = o.meshes[g];
     auto& p = o.current[g];
@@ -134,7 +172,7 @@ void RenderScene::morph(Object& o, const std::vector<float>& weights) {
     n = mesh.normals;
     bool normalDeltas = false;
     for (size_t t = 0; t < mesh.targets.size() && t < weights.size(); ++t) {
-      const float w = weights[t];
+      const float w = std::clamp(weights[t], -1.0f, 1.0f);  // the bounds assume |w| <= 1
       if (w == 0.0f) continue;
       const auto& target = mesh.targets[t];
       for (size_t i = 0; i < target.positionDeltas.size(); ++i) p[i] += w * target.positionDeltas[i];
@@ -155,7 +193,18 @@ void RenderScene::morph(Object& o, const std::vector<float>& weights) {
   rtcCommitScene(o.scene);  // a refit: the geometries were created with RTC_BUILD_QUALITY_REFIT
 }
 
+// The instance's object bounds, carried to the world by their corners.
+void RenderScene::extendWorldBox(Box& box, const Instance& inst) const {
+  const Object& o = objects_[static_cast<size_t>(inst.object)];
+  const glm::vec3 lo = o.bounds.lo, hi = o.bounds.hi;
+  for (int c = 0; c < 8; ++c) {
+    const glm::vec3 corner(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z);
+    box.extend(glm::vec3(inst.toWorld * glm::vec4(corner, 1.0f)));
+  }
+}
+
 void RenderScene::update(const Pose& pose) {
+  for (auto& b : figureBoxes_) b = Box{};
   for (auto& inst : instances_) {
     if (inst.node >= 0) {
       inst.toWorld = pose.world[static_cast<size_t>(inst.node)];
@@ -165,10 +214,14 @@ void RenderScene::update(const Pose& pose) {
     inst.normalToWorld = glm::transpose(glm::inverse(glm::mat3(inst.toWorld)));
     rtcSetGeometryTransform(inst.geometry, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, &inst.toWorld[0][0]);
     rtcCommitGeometry(inst.geometry);
+    if (inst.figure >= 0) extendWorldBox(figureBoxes_[static_cast<size_t>(inst.figure)], inst);
   }
   rtcCommitScene(top_);
+  rtcCommitScene(figures_);
   checkDevice();
 }
+
+
 
 SurfaceHit RenderScene::surface(const RTCRayHit& rh) const {
   const Instance& inst = instances_[rh.hit.instID[0]];

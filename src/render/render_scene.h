@@ -12,6 +12,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "render/animation_clip.h"
+#include "render/box.h"
 #include "render/mesh.h"
 
 namespace animconv::render {
@@ -37,6 +38,12 @@ class RenderScene {
   void update(const Pose& pose);
 
   RTCScene scene() const { return top_; }
+  // The same instances split in two: the figures alone (moving every frame) and the set alone
+  // (still for the whole clip), for the set layer (render/set_layer.h).
+  RTCScene figureScene() const { return figures_; }
+  RTCScene setScene() const { return set_; }
+  // World bounds of each figure (the meshes under one root node) at the last update.
+  const std::vector<Box>& figureBoxes() const { return figureBoxes_; }
   SurfaceHit surface(const RTCRayHit& hit) const;
 
   // World bounds of the figures (all animated meshes) at `pose`: the camera frames them.
@@ -53,6 +60,8 @@ class RenderScene {
     bool morphing = false;
     std::vector<std::vector<glm::vec3>> current;  // morphed positions (morphing objects)
     std::vector<std::vector<glm::vec3>> currentNormals;
+    Box bounds;                                   // of the rest shape, in the object's frame
+    std::vector<float> shownWeights;              // the weights `current` was morphed with
   };
   struct Instance {
     int object = -1;
@@ -60,16 +69,19 @@ class RenderScene {
     RTCGeometry geometry = nullptr;
     glm::mat4 toWorld{1.0f};
     glm::mat3 normalToWorld{1.0f};
+    int figure = -1;                              // index into figureBoxes_; -1: the set
   };
 
   int addObject(std::vector<Mesh> meshes, bool morphing);
   void addInstance(int object, int node);
   void morph(Object& object, const std::vector<float>& weights);
+  void extendWorldBox(Box& box, const Instance& inst) const;
 
   RTCDevice device_ = nullptr;
-  RTCScene top_ = nullptr;
+  RTCScene top_ = nullptr, figures_ = nullptr, set_ = nullptr;
   std::vector<Object> objects_;
   std::vector<Instance> instances_;               // index = geomID in the top-level scene
+  std::vector<Box> figureBoxes_;
 };
 
 }  // namespace animconv::render

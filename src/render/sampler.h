@@ -53,10 +53,20 @@ inline glm::vec2 cmjSample(uint32_t s, uint32_t n, uint32_t p) {
           (static_cast<float>(s) + jy) / static_cast<float>(n)};
 }
 
-// The pattern of one pixel of one frame for one sampling dimension (film, key light, ambient).
-inline uint32_t pixelPattern(uint64_t seed, int64_t frame, int x, int y, uint32_t dimension) {
+// The key of one pixel in one frame, from which its pattern in every sampling dimension
+// (film, key light, ambient) follows: computed once per pixel rather than once per dimension.
+inline uint64_t pixelKey(uint64_t seed, int64_t frame, int x, int y) {
   const uint64_t pixel = (static_cast<uint64_t>(static_cast<uint32_t>(y)) << 32) | static_cast<uint32_t>(x);
-  return static_cast<uint32_t>(mixSeed(mixSeed(mixSeed(seed, static_cast<uint64_t>(frame)), pixel), dimension));
+  return mixSeed(mixSeed(seed, static_cast<uint64_t>(frame)), pixel);
+}
+
+inline uint32_t pixelPattern(uint64_t key, uint32_t dimension) {
+  return static_cast<uint32_t>(mixSeed(key, dimension));
+}
+
+// The pattern of one pixel of one frame for one sampling dimension.
+inline uint32_t pixelPattern(uint64_t seed, int64_t frame, int x, int y, uint32_t dimension) {
+  return pixelPattern(pixelKey(seed, frame, x, y), dimension);
 }
 
 }  // namespace animconv::render

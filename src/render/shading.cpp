@@ -1,6 +1,8 @@
 #include "render/shading.h"
 
 #include <algorithm>
+#include <array>
+#include <vector>
 #include <cmath>
 #include <map>
 
@@ -38,8 +40,11 @@ glm::vec3 reflectLight(const Material& m, glm::vec3 albedo, glm::vec3 n, glm::ve
   if (ndotl <= 0.0f) return glm::vec3(0.0f);
   const glm::vec3 h = glm::normalize(l + v);
   const float ndoth = std::max(glm::dot(n, h), 0.0f);
-  // Normalized Blinn-Phong: the highlight's energy stays put as it narrows.
-  const float spec = m.specular * (m.shininess + 8.0f) / 8.0f * std::pow(ndoth, m.shininess);
+  // Normalized Blinn-Phong: the highlight's energy stays put as it narrows. The power is
+  // Schlick's rational stand-in, x / (n - n x + x) ("An Inexpensive BRDF Model for
+  // Physically-based Rendering", 1994): the same lobe to the eye, without a pow per light.
+  const float lobe = ndoth / (m.shininess - m.shininess * ndoth + ndoth);
+  const float spec = m.specular * (m.shininess + 8.0f) / 8.0f * lobe;
   return (albedo + glm::vec3(spec)) * ndotl;
 }
 
@@ -59,11 +64,43 @@ glm::vec3 background(glm::vec3 dir) {
   return glm::mix(glm::vec3(0.02f, 0.02f, 0.025f), glm::vec3(0.08f, 0.09f, 0.11f), t);
 }
 
+namespace {
+
+// The linear value at which each 8-bit code begins: the inverse of the shoulder and of the
+// sRGB curve at the midpoints between codes, so encoding is a search, not a pow per channel.
+struct SrgbThresholds {
+  std::array<float, 255> start{};
+  SrgbThresholds() {
+    for (int k = 1; k <= 255; ++k) {
+      const double s = (k - 0.5) / 255.0;
+      const double l = s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4);
+      const double x = l <= 0.8 ? l : 0.8 - 0.2 * std::log(1.0 - (l - 0.8) / 0.2);
+      start[static_cast<size_t>(k - 1)] = static_cast<float>(x);
+    }
+    bucket.resize(static_cast<size_t>(start.back() * kBucketsPerUnit) + 1);
+    unsigned code = 0;
+    for (size_t b = 0; b < bucket.size(); ++b) {
+      const float x = static_cast<float>(b) / kBucketsPerUnit;
+      while (code < 255 && x >= start[code]) ++code;
+      bucket[b] = static_cast<uint8_t>(code);
+    }
+  }
+  static constexpr float kBucketsPerUnit = 4096.0f;
+  std::vector<uint8_t> bucket;  // the code at the start of each 1/4096 of linear range
+};
+
+const SrgbThresholds kSrgb;
+
+}  // namespace
+
 uint8_t encodeSrgb8(float x) {
+  const SrgbThresholds& table = kSrgb;
   if (!(x > 0.0f)) return 0;
-  if (x > 0.8f) x = 0.8f + 0.2f * (1.0f - std::exp(-(x - 0.8f) / 0.2f));
-  const float s = x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
-  return static_cast<uint8_t>(std::clamp(std::lround(s * 255.0f), 0L, 255L));
+  if (x >= table.start.back()) return 255;
+  // The coarse table gives the code at the start of x's bucket; a step or two finds x's own.
+  unsigned code = table.bucket[static_cast<size_t>(x * SrgbThresholds::kBucketsPerUnit)];
+  while (x >= table.start[code]) ++code;
+  return static_cast<uint8_t>(code);
 }
 
 }  // namespace animconv::render

@@ -13,7 +13,10 @@
 #include "core/error.h"
 #include "render/animation_clip.h"
 #include "render/image_io.h"
+#include "render/integrator.h"
+#include "render/lights.h"
 #include "render/render_animation.h"
+#include "render/set_layer.h"
 #include "scene/scene.h"
 #include "synthetic_clip.h"
 #include "test_support.h"
@@ -81,6 +84,32 @@ TEST_CASE("a frame's bytes are the same for 1, 2 and 16 threads and from run to 
     if (reference.empty()) reference = bytes;
     CHECK(bytes == reference);
   }
+}
+
+TEST_CASE("the set layer gives the frame that tracing the whole scene gives", "[render]") {
+  const scene::Scene scene = scene::loadScene("scenes/bank.json");
+  std::vector<std::filesystem::path> frames;
+  for (bool layer : {true, false}) {
+    auto dir = test::scratchDir(layer ? "render-layer-on" : "render-layer-off");
+    test::writeSyntheticClip(dir / "animation.glb");
+    RenderJob job = smallJob(scene, dir, 2);
+    job.extension = ".exr";  // linear float: no 8-bit rounding between the two
+    job.setLayer = layer;
+    job.frames = {{0, 5}};
+    REQUIRE(renderAnimation(job).rendered == 6);
+    frames.push_back(framePath(job.framesDir, 5, ".exr"));
+  }
+  // Frame 5: the arm has swung and the jaw is open, so figure shadows fall on the set anew.
+  OIIO::ImageBuf a(frames[0].string()), b(frames[1].string());
+  const auto cmp = OIIO::ImageBufAlgo::compare(a, b, 2e-3f, 2e-3f);
+  CHECK(cmp.nfail == 0);
+  CHECK(cmp.maxerror < 2e-3);
+  // At 1920x1080 and 4 spp the layer would outgrow its budget, and frames trace everything.
+  FrameSettings big;
+  big.width = 1920, big.height = 1080, big.spp = 4;
+  CHECK(SetLayer::bytesFor(big, lightsFor(scene)) > kSetLayerBudget);
+  big.width = 1280, big.height = 720;
+  CHECK(SetLayer::bytesFor(big, lightsFor(scene)) <= kSetLayerBudget);
 }
 
 TEST_CASE("frames show the motion: consecutive frames of a moving clip differ", "[render]") {

@@ -1,0 +1,34 @@
+#pragma once
+// An axis-aligned box and the slab test of a ray segment against it: the set layer asks it
+// before sending a ray to Embree, since most of a frame's rays pass far from the figures.
+#include <algorithm>
+#include <vector>
+
+#include <glm/common.hpp>
+#include <glm/vec3.hpp>
+
+namespace animconv::render {
+
+struct Box {
+  glm::vec3 lo{1e30f}, hi{-1e30f};
+  void extend(glm::vec3 p) { lo = glm::min(lo, p), hi = glm::max(hi, p); }
+};
+
+// Whether the segment from `org` along `dir` (components of 1/dir in `invDir`) up to
+// distance `tfar` meets the box.
+inline bool segmentMeets(const Box& b, glm::vec3 org, glm::vec3 invDir, float tfar) {
+  const glm::vec3 t0 = (b.lo - org) * invDir, t1 = (b.hi - org) * invDir;
+  const glm::vec3 near = glm::min(t0, t1), far = glm::max(t0, t1);
+  const float enter = std::max({near.x, near.y, near.z, 0.0f});
+  const float leave = std::min({far.x, far.y, far.z, tfar});
+  return enter <= leave;
+}
+
+inline bool segmentMeetsAny(const std::vector<Box>& boxes, glm::vec3 org, glm::vec3 dir, float tfar) {
+  const glm::vec3 inv = 1.0f / dir;
+  for (const Box& b : boxes)
+    if (segmentMeets(b, org, inv, tfar)) return true;
+  return false;
+}
+
+}  // namespace animconv::render

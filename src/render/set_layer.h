@@ -1,0 +1,55 @@
+#pragma once
+// The set layer: for a clip's still set and camera, what each film sample sees of the set —
+// the distance to it, the light it gets from the lights that cast no shadow, and, for each of
+// its occlusion rays, the ray and the light the ray carries if the set does not block it — is
+// the same in every frame. It is traced once per clip; then each frame traces only against
+// the figures: a primary ray that meets a figure before the set is shaded in full, and a set
+// sample only asks which of its unblocked rays a figure now blocks (its shadow, its ambient
+// occlusion). The result is the image the integrator computes without the layer, up to float
+// rounding (tested), at a fraction of the rays: most of a two-shot is the set.
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "render/camera.h"
+#include "render/lights.h"
+#include "render/render_scene.h"
+
+namespace animconv::render {
+
+struct FrameSettings;
+
+class SetLayer {
+ public:
+  // An occlusion ray of a set sample and the radiance it adds when nothing blocks it; a ray
+  // the set itself blocks carries none and is never traced again.
+  struct Ray {
+    glm::vec3 dir{0.0f};
+    float tfar = 0.0f;
+    glm::vec3 radiance{0.0f};
+  };
+  struct Sample {
+    glm::vec3 dir{0.0f};     // the film ray
+    float distance = 0.0f;   // along it to the set; infinite: the background
+    glm::vec3 origin{0.0f};  // where its occlusion rays start
+    glm::vec3 base{0.0f};    // light that no shadow touches (the background, for a miss)
+  };
+
+  // Bytes the layer of these settings takes; renderAnimation skips the layer above a budget.
+  static size_t bytesFor(const FrameSettings& s, const LightRig& lights);
+
+  // Traces the set alone, with the still frame's samples (kStillFrame).
+  SetLayer(const RenderScene& scene, const CameraRig& camera, const LightRig& lights, const FrameSettings& s);
+
+  const Sample& sample(size_t k) const { return samples_[k]; }
+  const Ray* rays(size_t k) const { return &rays_[k * raysPerSample_]; }
+  size_t raysPerSample() const { return raysPerSample_; }
+
+ private:
+  size_t raysPerSample_ = 0;
+  std::vector<Sample> samples_;  // (y * width + x) * spp + i
+  std::vector<Ray> rays_;
+};
+
+}  // namespace animconv::render
