@@ -69,6 +69,7 @@ MuxResult muxClip(const MuxRequest& r) {
   vs.height = first.height;
   vs.fps = r.clip.fps;
   vs.crf = r.crf;
+  vs.preset = r.preset;
   AudioSettings as;
   MuxResult result{r.clip.frames(), first.width, first.height, r.clip.duration()};
   {

@@ -2,6 +2,7 @@
 // The mux stage's work: the clip's frames (frames/NNNNN.png) and the same stretch of
 // speech.wav into one MP4, written under a temporary name and renamed when complete.
 #include <filesystem>
+#include <string>
 #include <functional>
 
 #include "video/clip.h"
@@ -14,6 +15,7 @@ struct MuxRequest {
   std::filesystem::path output;      // bank.mp4
   ClipRange clip;
   int crf = 20;
+  std::string preset = "medium";     // libx264's speed/size trade-off
   bool quiet = false;                // no progress bar
 };
 
