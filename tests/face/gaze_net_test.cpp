@@ -2,6 +2,9 @@
 // where their conditions hold, as often as the dyad model's probabilities say.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
+
 #include "behavior/dyad.h"
 #include "behavior/gaze_net.h"
 #include "timeline_builder.h"
@@ -176,4 +179,42 @@ TEST_CASE("over 500 seeds the gaze nodes act as often as the dyad model says") {
         tolerance(george.backChannelUnsignalled, unsignalled));
   // The listener reacts to the speaker: a back-channel is rarer without a signal.
   CHECK(double(lookedBackUnsignalled) / unsignalled < double(lookedBack) / signalled);
+}
+
+TEST_CASE("over 500 seeds the speaker nods on accents and looks up at a question's end as often as the dyad model says") {
+  const auto tl = test::questionAndAnswer();
+  const auto base = test::bankScene();
+  const auto model = DyadModel::load(base, "models/gaze-defaults.json");
+  const auto george = model.nodeProbabilities("George");    // George holds the floor: his answer
+  const auto gilbert = model.nodeProbabilities("Gilbert");  // Gilbert holds it: his question
+  const auto& question = tl.turns[0];
+  const double end = question.phrases.back().words.back().syllables.back().start;
+  int accents = 0, nods = 0, questions = 0, lookUps = 0, listenerLooks = 0;
+  for (uint64_t seed = 1; seed <= 500; ++seed) {
+    scene::Scene s = base;
+    s.seed = seed;
+    const auto r = runGazeNets(s, tl, model);
+    // The nods themselves, in the head track: one per accented word the accent node acted on.
+    for (const auto& phrase : tl.turns[1].phrases)
+      for (const auto& w : phrase.words) {
+        if (!w.accent) continue;
+        ++accents;
+        const auto& head = r.head.at("George");
+        nods += std::count_if(head.begin(), head.end(), [&](const HeadMove& h) {
+          return h.node == "accent" && h.start >= w.start && h.start < w.end && h.angleDegrees == 10;
+        });
+      }
+    ++questions;
+    lookUps += shiftAt(r.gaze.at("Gilbert"), end) && shiftAt(r.gaze.at("Gilbert"), end)->target == "up";
+    listenerLooks += transitions(r, "gaze-net:George", "question", "listener-gazes-at-speaker");
+  }
+  REQUIRE(accents == 1500);
+  auto tolerance = [](double p, int n) { return 4 * std::sqrt(p * (1 - p) / n) + 1e-9; };
+  INFO("accent nods " << nods << "/" << accents << " (p " << george.accent << "), look ups " << lookUps << "/"
+                      << questions << " (p " << gilbert.question << "), listener looks " << listenerLooks
+                      << " (p " << gilbert.questionListener << ")");
+  CHECK(std::abs(double(nods) / accents - george.accent) < tolerance(george.accent, accents));
+  CHECK(std::abs(double(lookUps) / questions - gilbert.question) < tolerance(gilbert.question, questions));
+  CHECK(std::abs(double(listenerLooks) / questions - gilbert.questionListener) <
+        tolerance(gilbert.questionListener, questions));
 }
