@@ -9,7 +9,7 @@ namespace animconv::behavior {
 namespace {
 
 constexpr double kBlink = 0.22;          // a full blink, seconds
-constexpr double kMinBlink = 0.12;
+constexpr double kMinBlink = 0.10;        // the quickest blink: fits a speaker's 0.1 s phrase pause
 constexpr double kWetted = 1.0;          // no manipulator blink this close to another blink
 
 FacialAction browRaise(const std::string& au, double start, double end, std::optional<double> peak,

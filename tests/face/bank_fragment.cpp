@@ -156,10 +156,10 @@ Failures blinksAfterAffirmatives(const Fragment& f, const speech::Timeline& t, c
       if (phrase.boundary != "L-L%") continue;
       const double pauseEnd = pauseEndAfter(t, phrase.end);
       const bool blink = std::any_of(speaker.face.begin(), speaker.face.end(), [&](const behavior::FacialAction& a) {
-        return a.au == "AU45" && a.start >= phrase.end - kEps && a.start < pauseEnd;
+        return a.au == "AU45" && a.start >= phrase.end - kEps && a.end <= pauseEnd + kEps;
       });
       if (!blink)
-        out.push_back(where(turn, fmt::format("no blink in the pause after '{}' ({:.2f}-{:.2f} s)",
+        out.push_back(where(turn, fmt::format("no blink that starts and ends in the pause after '{}' ({:.2f}-{:.2f} s)",
                                               phrase.words.back().text, phrase.end, pauseEnd)));
     }
   }

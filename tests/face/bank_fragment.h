@@ -43,7 +43,8 @@ Failures mutualGazeDuringQuestions(const Fragment& f, const speech::Timeline& t,
 // questions, Gilbert raises his eyebrows."
 Failures questionEnds(const Fragment& f, const speech::Timeline& t, const behavior::Score& s);
 
-// "During the brief pause at the end of affirmative statements the speaker ... blinks."
+// "During the brief pause at the end of affirmative statements the speaker ... blinks": a
+// blink that starts and ends on the pause (§2.4), after each of the statements' L-L% phrases.
 Failures blinksAfterAffirmatives(const Fragment& f, const speech::Timeline& t, const behavior::Score& s);
 
 // Accented words: every accent of a speaker with browRaiseOnAccent 1 carries AU1+AU2, and
