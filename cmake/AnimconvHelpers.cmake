@@ -26,5 +26,6 @@ function(animconv_test name)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     TEST_PREFIX "${name}."
     PROPERTIES LABELS "${name};${ARG_LABELS}"
-               ENVIRONMENT "ANIMCONV_BIN=$<TARGET_FILE:animconv>;ANIMCONV_TEST_OUT=${PROJECT_BINARY_DIR}/test-out")
+               ENVIRONMENT "ANIMCONV_BIN=$<TARGET_FILE:animconv>")  # one entry: PROPERTIES splits on ';'
+
 endfunction()

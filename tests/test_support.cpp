@@ -17,11 +17,16 @@ std::string animconvBinary() {
 }
 
 std::filesystem::path scratchDir(const std::string& name) {
-  const char* base = std::getenv("ANIMCONV_TEST_OUT");
+  // Scratch folders live in the build tree (build/test-out), beside the binary under test,
+  // so a test run leaves nothing in /tmp and a fresh build starts clean.
+  const char* out = std::getenv("ANIMCONV_TEST_OUT");
+  const char* bin = std::getenv("ANIMCONV_BIN");
+  const std::filesystem::path base = out ? std::filesystem::path(out)
+                                     : bin ? std::filesystem::path(bin).parent_path() / "test-out"
+                                           : std::filesystem::temp_directory_path();
   // CTest runs every test case as its own process, several at once: the process id keeps
   // two cases that share a name from clearing each other's folder.
-  std::filesystem::path dir = std::filesystem::path(base ? base : std::filesystem::temp_directory_path().string()) /
-                              (name + "." + std::to_string(::getpid()));
+  std::filesystem::path dir = base / (name + "." + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

@@ -9,7 +9,7 @@ namespace animconv::test {
 // $ANIMCONV_BIN, set by CTest (cmake/AnimconvHelpers.cmake).
 std::string animconvBinary();
 
-// A fresh, empty folder under $ANIMCONV_TEST_OUT (or the system temp folder), unique to
+// A fresh, empty folder under $ANIMCONV_TEST_OUT (or build/test-out beside $ANIMCONV_BIN), unique to
 // this process.
 std::filesystem::path scratchDir(const std::string& name);
 

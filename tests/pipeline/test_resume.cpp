@@ -1,5 +1,5 @@
 // A run killed while it renders leaves no MP4 and, run again, finishes from the frames it
-// had: the same frames and the same MP4 as a run never interrupted.
+// had: the same frames and the same MP4 bytes as a run never interrupted.
 #include <catch2/catch.hpp>
 
 #include <fstream>
@@ -60,8 +60,14 @@ TEST_CASE("a run killed midway and run again gives the frames of an uninterrupte
   REQUIRE(after.size() == 45);
   for (const auto& [name, time] : before) CHECK(after.at(name) == time);  // kept, not rendered again
   for (const auto& [name, time] : after) CHECK(bytesOf(killed / "frames" / name) == bytesOf(whole / "frames" / name));
-  // The MP4s hold the same frames and audio; their H.264 bytes are not compared, since
-  // libx264 inside `animconv run` has been seen to encode the same pictures differently
-  // from run to run (docs/video.md, "Determinism").
+  // And the same MP4, byte for byte: the encoder's reads of memory it never wrote see the
+  // same fill in every run (docs/video.md, "Deterministic bytes").
   CHECK(fs::file_size(killed / "bank.mp4") > 0);
+  CHECK(bytesOf(killed / "bank.mp4") == bytesOf(whole / "bank.mp4"));
+  // A standalone mux of the same frames, in a fresh process, writes those bytes too.
+  const std::string fromRun = bytesOf(whole / "bank.mp4");
+  const auto mux = test::animconv(std::string("mux ") + test::kBankScene + " -q --frames 0:44", whole);
+  INFO(mux.output);
+  REQUIRE(mux.exitCode == 0);
+  CHECK(bytesOf(whole / "bank.mp4") == fromRun);
 }
