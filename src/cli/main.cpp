@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "cli/child_stage.h"
 #include "cli/run_report.h"
 #include "cli/stage_context.h"
 #include "core/error.h"
@@ -116,6 +117,17 @@ RunReport reportRun(const StageContext& ctx, std::vector<StageTiming> stages, do
   return report;
 }
 
+// The command line of `animconv mux` for the run's options.
+std::vector<std::string> muxArguments(const Options& o, const StageContext& ctx) {
+  std::vector<std::string> args{"mux", o.scenePath, "--out", ctx.outDir.string()};
+  if (o.threads > 0) args.insert(args.end(), {"--threads", std::to_string(o.threads)});
+  if (o.quiet) args.push_back("--quiet");
+  if (o.preview) args.push_back("--preview");
+  if (!o.frames.empty()) args.insert(args.end(), {"--frames", o.frames});
+  if (o.discardFrames) args.push_back("--discard-frames");
+  return args;
+}
+
 // Every stage in order, each timed; stops at the first stage not built and names the rest.
 // Every stage writes its outputs under temporary names, so an interrupted run leaves only
 // complete files, and the render stage skips the frames already rendered: running again
@@ -129,7 +141,13 @@ int runPipeline(const Options& o) {
     try {
       if (!ctx.quiet) fmt::print(stderr, "animconv: {}\n", stages[i].name);
       const auto stageStart = std::chrono::steady_clock::now();
-      stages[i].run(ctx);
+      if (std::string(stages[i].name) == "mux") {
+        // In a fresh process: libx264's bytes must not depend on the heap the other stages
+        // left behind (cli/child_stage.h).
+        if (const int code = runSelf(muxArguments(o, ctx)); code != kExitOk) return code;
+      } else {
+        stages[i].run(ctx);
+      }
       timings.push_back({stages[i].name, secondsSince(stageStart)});
     } catch (const StageNotBuilt&) {
       std::string rest;
@@ -178,6 +196,7 @@ int main(int argc, char** argv) {
     if (name == "mux") {
       cmd->add_flag("--discard-frames", o.discardFrames, "Delete frames/ after a successful mux");
       cmd->add_option("--frames", o.frames, "Only frames FIRST:LAST (inclusive), with their stretch of the speech");
+      cmd->add_flag("--preview", o.preview, "Encode fast (libx264's veryfast preset) for a preview");
     }
     const StageInfo* info = &stage;
     cmd->callback([&o, &exitCode, info] { exitCode = runStage(*info, o); });

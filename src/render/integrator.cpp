@@ -37,16 +37,17 @@ struct SetRay {
 // A worker's buffers, kept from tile to tile: allocating them per tile cost more page faults
 // than the shading itself.
 struct TileScratch {
-  std::vector<RTCRayHit> primary;
+  std::vector<RTCRayHit> primary;       // the film rays Embree traces (grown, never shrunk)
   std::vector<ShadePoint> points;
   std::vector<glm::vec3> lightPoints;
   std::vector<RTCRay> occlusion;        // against the whole scene
   std::vector<RTCRay> setOcclusion;     // set samples' rays, against the figures alone
   std::vector<SetRay> setRays;
   std::vector<glm::vec3> setLight;      // per sample: what the set layer says reaches it
-  std::vector<RTCRayHit> gathered;      // the film rays that pass near a figure
-  std::vector<uint32_t> gatheredFrom;
+  std::vector<uint32_t> filmRay;        // per sample: its ray in `primary`, or kNotTraced
 };
+
+constexpr uint32_t kNotTraced = 0xFFFFFFFFu;  // a film ray that passes no figure
 
 bool occluded(const RTCRay& r) { return r.tfar < 0.0f; }  // Embree sets -inf on a hit
 bool hitSomething(const RTCRayHit& rh) { return rh.hit.geomID != RTC_INVALID_GEOMETRY_ID; }
@@ -69,10 +70,14 @@ class TileRenderer {
     const size_t n = static_cast<size_t>((x1 - x0) * (y1 - y0)) * spp;
     thread_local TileScratch scratch;
 
-    // Film rays. With the set layer only the figures are traced, and only up to the set.
+    // Film rays. With the set layer only the figures are traced, up to the set, and only the
+    // rays that pass through a figure's box go to Embree at all; the others see the set.
     auto& primary = scratch.primary;
-    primary.resize(n);
-    size_t k = 0;
+    auto& filmRay = scratch.filmRay;
+    if (primary.size() < n) primary.resize(n);
+    filmRay.resize(n);
+    size_t traced = 0, k = 0;
+    const auto& boxes = scene_.figureBoxes();
     for (int y = y0; y < y1; ++y)
       for (int x = x0; x < x1; ++x) {
         const uint32_t film = layer_ ? 0 : pixelPattern(pixelKey(s_.seed, kStillFrame, x, y), kFilmDimension);
@@ -82,29 +87,34 @@ class TileRenderer {
           if (layer_) {
             const SetLayer::Sample& still = layer_->sample(sampleIndex(x, y, i));
             dir = still.dir, tfar = still.distance;
+            if (!segmentMeetsAny(boxes, camera_.eye, dir, tfar)) {
+              filmRay[k] = kNotTraced;
+              continue;
+            }
           } else {
             dir = camera_.direction(x, y, cmjSample(i, spp, film), s_.width, s_.height);
           }
-          primary[k].ray = makeRay(camera_.eye, dir, tfar);
-          primary[k].hit.geomID = RTC_INVALID_GEOMETRY_ID;
-          primary[k].hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+          filmRay[k] = static_cast<uint32_t>(traced);
+          RTCRayHit& rh = primary[traced++];
+          rh.ray = makeRay(camera_.eye, dir, tfar);
+          rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+          rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
         }
       }
-    if (log) record(log->primary, primary, log->mutex);
-    if (layer_) traceFigures(primary, scratch, coherent);
-    else trace(scene_.scene(), coherent, primary);
+    if (log) record(log->primary, primary.data(), traced, log->mutex);
+    trace(layer_ ? scene_.figureScene() : scene_.scene(), coherent, primary.data(), traced);
 
     // Occlusion rays: a surface hit here sends its own; a set sample behind no figure sends
     // the rays the set left unblocked, to learn which ones a figure blocks now.
     auto& points = scratch.points;
     auto& lightPoints = scratch.lightPoints;
     auto& occlusion = scratch.occlusion;
-    points.resize(n);
+    if (points.size() < n) points.resize(n);
     lightPoints.clear();
     occlusion.clear();
     scratch.setOcclusion.clear();
     scratch.setRays.clear();
-    scratch.setLight.resize(n);
+    if (scratch.setLight.size() < n) scratch.setLight.resize(n);
     k = 0;
     for (int y = y0; y < y1; ++y)
       for (int x = x0; x < x1; ++x) {
@@ -117,10 +127,11 @@ class TileRenderer {
           return figure ? moving : still;
         };
         for (uint32_t i = 0; i < spp; ++i, ++k) {
-          if (hitSomething(primary[k])) {
+          const RTCRayHit* rh = filmRay[k] == kNotTraced ? nullptr : &primary[filmRay[k]];
+          if (rh && hitSomething(*rh)) {
             ShadePoint& sp = points[k];
-            sp.hit = scene_.surface(primary[k]);
-            sp.toViewer = -glm::vec3(primary[k].ray.dir_x, primary[k].ray.dir_y, primary[k].ray.dir_z);
+            sp.hit = scene_.surface(*rh);
+            sp.toViewer = -glm::vec3(rh->ray.dir_x, rh->ray.dir_y, rh->ray.dir_z);
             const glm::vec3 origin = prepareHit(sp.hit, sp.toViewer);
             sp.firstOcclusion = static_cast<uint32_t>(occlusion.size());
             sp.lightPoints = lightPoints.size();
@@ -131,13 +142,13 @@ class TileRenderer {
           }
         }
       }
-    if (log) record(log->occlusion, occlusion, log->mutex);
+    if (log) record(log->occlusion, occlusion.data(), occlusion.size(), log->mutex);
     occlude(scene_.scene(), incoherent, occlusion);
     occlude(scene_.figureScene(), incoherent, scratch.setOcclusion);
     for (size_t r = 0; r < scratch.setRays.size(); ++r)
       if (!occluded(scratch.setOcclusion[r])) scratch.setLight[scratch.setRays[r].sample] += scratch.setRays[r].radiance;
     if (counts) {
-      counts->primary += layer_ ? scratch.gathered.size() : n;
+      counts->primary += traced;
       counts->occlusion += occlusion.size() + scratch.setOcclusion.size();
     }
 
@@ -146,9 +157,10 @@ class TileRenderer {
       for (int x = x0; x < x1; ++x) {
         glm::vec3 sum(0.0f);
         for (uint32_t i = 0; i < spp; ++i, ++k) {
-          if (hitSomething(primary[k])) sum += shade(points[k], occlusion, lightPoints);
+          const RTCRayHit* rh = filmRay[k] == kNotTraced ? nullptr : &primary[filmRay[k]];
+          if (rh && hitSomething(*rh)) sum += shade(points[k], occlusion, lightPoints);
           else if (layer_) sum += scratch.setLight[k];
-          else sum += background(glm::vec3(primary[k].ray.dir_x, primary[k].ray.dir_y, primary[k].ray.dir_z));
+          else sum += background(glm::vec3(rh->ray.dir_x, rh->ray.dir_y, rh->ray.dir_z));
         }
         const glm::vec3 c = sum / static_cast<float>(spp);
         float* px = out + 3 * (static_cast<size_t>(y) * static_cast<size_t>(s_.width) + static_cast<size_t>(x));
@@ -179,26 +191,10 @@ class TileRenderer {
     }
   }
 
-  // Film rays against the figures alone: only those whose segment to the set passes through a
-  // figure's box go to Embree; the others see the set.
-  void traceFigures(std::vector<RTCRayHit>& primary, TileScratch& scratch, RTCIntersectContext& ctx) const {
-    const auto& boxes = scene_.figureBoxes();
-    scratch.gathered.clear();
-    scratch.gatheredFrom.clear();
-    for (size_t k = 0; k < primary.size(); ++k) {
-      const RTCRay& r = primary[k].ray;
-      if (!segmentMeetsAny(boxes, camera_.eye, {r.dir_x, r.dir_y, r.dir_z}, r.tfar)) continue;
-      scratch.gathered.push_back(primary[k]);
-      scratch.gatheredFrom.push_back(static_cast<uint32_t>(k));
-    }
-    trace(scene_.figureScene(), ctx, scratch.gathered);
-    for (size_t g = 0; g < scratch.gathered.size(); ++g) primary[scratch.gatheredFrom[g]] = scratch.gathered[g];
-  }
-
-  void trace(RTCScene scene, RTCIntersectContext& ctx, std::vector<RTCRayHit>& rays) const {
-    if (rays.empty()) return;
-    if (s_.rayStreams) rtcIntersect1M(scene, &ctx, rays.data(), static_cast<unsigned>(rays.size()), sizeof(RTCRayHit));
-    else for (auto& rh : rays) rtcIntersect1(scene, &ctx, &rh);
+  void trace(RTCScene scene, RTCIntersectContext& ctx, RTCRayHit* rays, size_t count) const {
+    if (count == 0) return;
+    if (s_.rayStreams) rtcIntersect1M(scene, &ctx, rays, static_cast<unsigned>(count), sizeof(RTCRayHit));
+    else for (size_t i = 0; i < count; ++i) rtcIntersect1(scene, &ctx, &rays[i]);
   }
 
   void occlude(RTCScene scene, RTCIntersectContext& ctx, std::vector<RTCRay>& rays) const {
@@ -208,11 +204,11 @@ class TileRenderer {
   }
 
   template <typename R>
-  static void record(std::vector<RTCRay>& into, const std::vector<R>& rays, std::mutex& m) {
+  static void record(std::vector<RTCRay>& into, const R* rays, size_t count, std::mutex& m) {
     std::lock_guard<std::mutex> lock(m);
-    for (const auto& r : rays) {
-      if constexpr (std::is_same_v<R, RTCRayHit>) into.push_back(r.ray);
-      else into.push_back(r);
+    for (size_t i = 0; i < count; ++i) {
+      if constexpr (std::is_same_v<R, RTCRayHit>) into.push_back(rays[i].ray);
+      else into.push_back(rays[i]);
     }
   }
 

@@ -10,8 +10,6 @@ extern "C" {
 
 #include <fmt/core.h>
 
-#include <malloc.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -22,25 +20,7 @@ extern "C" {
 
 namespace animconv::video {
 
-// While a writer lives, glibc fills every block malloc hands out with one constant byte
-// (mallopt(3) M_PERTURB). Encoding inside `animconv run`, after the other stages had used and
-// freed the heap, gave different H.264 bytes from run to run for identical pictures, and
-// setting MALLOC_PERTURB_ made them identical: some block the encoder reads before writing
-// held whatever the heap last held. With the fill, that block holds the same bytes every run.
-// A standalone `animconv mux` gets fresh zeroed pages and never showed it.
-class HeapFill {
- public:
-  HeapFill() { mallopt(M_PERTURB, kFill); }
-  ~HeapFill() { mallopt(M_PERTURB, 0); }
-  HeapFill(const HeapFill&) = delete;
-  HeapFill& operator=(const HeapFill&) = delete;
-
- private:
-  static constexpr int kFill = 0xa5;
-};
-
 struct Mp4Writer::Impl {
-  HeapFill heapFill;             // first: in place before any encoder allocation
   std::filesystem::path path;
   AVFormatContext* format = nullptr;
   AVCodecContext* videoCodec = nullptr;

@@ -60,8 +60,8 @@ TEST_CASE("a run killed midway and run again gives the frames of an uninterrupte
   REQUIRE(after.size() == 45);
   for (const auto& [name, time] : before) CHECK(after.at(name) == time);  // kept, not rendered again
   for (const auto& [name, time] : after) CHECK(bytesOf(killed / "frames" / name) == bytesOf(whole / "frames" / name));
-  // And the same MP4, byte for byte: the encoder's reads of memory it never wrote see the
-  // same fill in every run (docs/video.md, "Deterministic bytes").
+  // And the same MP4, byte for byte: run encodes in a fresh process, so libx264's reads of
+  // memory it never wrote find the same zeroed pages every time (docs/video.md).
   CHECK(fs::file_size(killed / "bank.mp4") > 0);
   CHECK(bytesOf(killed / "bank.mp4") == bytesOf(whole / "bank.mp4"));
   // A standalone mux of the same frames, in a fresh process, writes those bytes too.
