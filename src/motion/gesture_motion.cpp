@@ -94,6 +94,7 @@ void HandMotion::plan(const std::vector<Gesture>& gestures, const GestureSpace& 
     double time;
     std::optional<HandPose> pose;  // nullopt: hold
     bool rest = false;
+    bool heldStroke = false;       // the end of the post-stroke hold: the hold's relaxation
   };
   std::vector<const Gesture*> mine;
   beats_.clear();
@@ -132,7 +133,7 @@ void HandMotion::plan(const std::vector<Gesture>& gestures, const GestureSpace& 
     keys.push_back({ph.strokeStart, stroke.front().second});
     for (const auto& [t, p] : stroke) keys.push_back({t, p});
     // Hold after the stroke until relaxation.
-    keys.push_back({std::max(ph.relax, ph.strokeEnd), stroke.back().second});
+    keys.push_back({std::max(ph.relax, ph.strokeEnd), stroke.back().second, false, true});
     // Retraction to rest, unless the next gesture takes the hand first (co-articulation).
     bool intoNext = g.coarticulated || (next && next->phases.start < ph.end);
     if (!intoNext) keys.push_back({ph.end, std::nullopt, true});
@@ -158,15 +159,20 @@ void HandMotion::plan(const std::vector<Gesture>& gestures, const GestureSpace& 
       orientGoals.push_back({k.time, {}, true});
       shapeGoals.push_back({k.time, {}, true});
     } else if (k.rest) {
-      wristGoals.push_back({k.time, rest_.wrist});
-      orientGoals.push_back({k.time, rest_.orientation});
-      shapeGoals.push_back({k.time, shapes_->neutral()});
+      // Relaxation drops the hands to rest (§4.4): quicker than a placed goal in every
+      // channel, and never stopped in mid-air; what the speed cannot fit finishes late.
+      const double quicker = limits_.restSpeed / limits_.handSpeed;
+      wristGoals.push_back({k.time, rest_.wrist, false, true, limits_.restSpeed});
+      orientGoals.push_back({k.time, rest_.orientation, false, true, quicker * limits_.wristAngularSpeed});
+      shapeGoals.push_back({k.time, shapes_->neutral(), false, true, quicker * limits_.handshapeAngularSpeed});
     } else {
       const HandPose& p = *k.pose;
       wristGoals.push_back({k.time, wristGoal(space, p, side_)});
       Quat o = handOrientation(directionVector(p.fingers, side_), directionVector(p.palm, side_), side_);
       orientGoals.push_back({k.time, o});
-      shapeGoals.push_back({k.time, shapes_->shape(p.handshape)});
+      // Relaxed toward neutral by the phase's degree (§4.5): the hold eases the shape.
+      const Relaxation& r = shapes_->relaxation(p.handshape);
+      shapeGoals.push_back({k.time, shapes_->relaxed(p.handshape, k.heldStroke ? r.hold : r.stroke)});
     }
     if (k.pose) resting = false;
     if (k.rest) resting = true;

@@ -13,9 +13,19 @@ const std::array<const char*, 5> kFingers = {"thumb", "index", "middle", "ring",
 const std::array<const char*, 4> kThumbFields = {"cmcFlexion", "cmcAbduction", "mcp", "ip"};
 const std::array<const char*, 4> kFingerFields = {"mcp", "spread", "pip", "dip"};
 
+// Missing phases keep `defaults`; each degree lies in 0..1.
+Relaxation parseRelaxation(const JsonNode& node, const Relaxation& defaults) {
+  node.allowOnly({"description", "stroke", "hold"});
+  Relaxation r;
+  r.stroke = node.get("stroke", defaults.stroke, 0.0, 1.0);
+  r.hold = node.get("hold", defaults.hold, 0.0, 1.0);
+  return r;
+}
+
 HandAngles parseShape(const JsonNode& node) {
   std::vector<std::string> allowed(kFingers.begin(), kFingers.end());
   allowed.push_back("description");
+  allowed.push_back("relaxation");
   node.allowOnly(allowed);
   HandAngles a{};
   for (size_t f = 0; f < 5; ++f) {
@@ -54,11 +64,15 @@ double largestDifference(const HandAngles& a, const HandAngles& b) {
 HandshapeLibrary HandshapeLibrary::load(const std::filesystem::path& path) {
   auto doc = JsonDocument::parseFile(path);
   JsonNode root = doc->root();
-  root.allowOnly({"description", "neutral", "shapes"});
+  root.allowOnly({"description", "neutral", "relaxation", "shapes"});
   HandshapeLibrary lib;
   lib.neutral_ = root.get("neutral", std::string("relaxed"));
+  if (root.has("relaxation")) lib.relaxation_ = parseRelaxation(root["relaxation"], Relaxation{});
   JsonNode shapes = root["shapes"];
-  for (const auto& [name, node] : shapes.members()) lib.shapes_[name] = parseShape(node);
+  for (const auto& [name, node] : shapes.members()) {
+    lib.shapes_[name] = parseShape(node);
+    if (node.has("relaxation")) lib.ownRelaxation_[name] = parseRelaxation(node["relaxation"], lib.relaxation_);
+  }
   if (!lib.has(lib.neutral_)) root["neutral"].fail("expected the name of a shape in 'shapes'");
   return lib;
 }
@@ -67,6 +81,11 @@ const HandAngles& HandshapeLibrary::shape(const std::string& name) const {
   auto it = shapes_.find(name);
   if (it == shapes_.end()) throw Error("handshape '" + name + "' is not in models/handshapes.json");
   return it->second;
+}
+
+const Relaxation& HandshapeLibrary::relaxation(const std::string& name) const {
+  auto it = ownRelaxation_.find(name);
+  return it == ownRelaxation_.end() ? relaxation_ : it->second;
 }
 
 HandAngles HandshapeLibrary::relaxed(const std::string& name, double relaxation) const {

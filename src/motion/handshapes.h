@@ -22,6 +22,15 @@ using HandAngles = std::array<std::array<double, 4>, 5>;
 HandAngles blend(const HandAngles& a, const HandAngles& b, double t);  // a + t (b - a)
 double largestDifference(const HandAngles& a, const HandAngles& b);   // degrees
 
+// How far each gesture phase relaxes a handshape toward the neutral hand (§4.5 "varying
+// degrees of relaxation towards a neutral hand position"): 0 = the shape itself, 1 = neutral.
+// `stroke`: the shape at the stroke's keys (and the ready pose before it); `hold`: the shape
+// the hand has relaxed to by the end of the post-stroke hold. Retraction always ends neutral.
+struct Relaxation {
+  double stroke = 0;
+  double hold = 0;
+};
+
 class HandshapeLibrary {
  public:
   static HandshapeLibrary load(const std::filesystem::path& path);  // located errors
@@ -32,10 +41,14 @@ class HandshapeLibrary {
   const HandAngles& neutral() const { return shape(neutral_); }
   // The shape relaxed toward neutral: 0 = the shape itself, 1 = the neutral hand.
   HandAngles relaxed(const std::string& name, double relaxation) const;
+  // The degrees of relaxation for a shape: its own "relaxation" entry, else the library's.
+  const Relaxation& relaxation(const std::string& name) const;
   const std::map<std::string, HandAngles>& shapes() const { return shapes_; }
 
  private:
   std::map<std::string, HandAngles> shapes_;
+  Relaxation relaxation_;                          // the library's default per phase
+  std::map<std::string, Relaxation> ownRelaxation_;  // shapes that override it
   std::string neutral_ = "relaxed";
 };
 

@@ -10,6 +10,7 @@ MotionLimits loadMotionLimits(const std::filesystem::path& path) {
   auto doc = JsonDocument::parseFile(path);
   JsonNode r = doc->root();
   m.handSpeed = r.get("handSpeed", m.handSpeed, 0.05, 20.0);
+  m.restSpeed = r.get("restSpeed", m.restSpeed, 0.05, 20.0);
   m.wristAngularSpeed = r.get("wristAngularSpeed", m.wristAngularSpeed, 1.0, 10000.0);
   m.handshapeAngularSpeed = r.get("handshapeAngularSpeed", m.handshapeAngularSpeed, 1.0, 10000.0);
   m.headAngularSpeed = r.get("headAngularSpeed", m.headAngularSpeed, 1.0, 10000.0);

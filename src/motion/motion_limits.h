@@ -8,6 +8,7 @@ namespace animconv::motion {
 
 struct MotionLimits {
   double handSpeed = 1.5;                // m/s, the wrist's peak speed
+  double restSpeed = 3.0;                // m/s, its peak when the hands drop to rest (relaxation)
   double wristAngularSpeed = 400;        // deg/s, the hand's change of direction
   double handshapeAngularSpeed = 600;    // deg/s, any finger joint (§4.5: hand shape co-articulation)
   double headAngularSpeed = 250;         // deg/s, gaze shifts of the head

@@ -22,6 +22,10 @@ struct Goal {
   double time = 0;
   V value{};
   bool hold = false;  // stay where the motion is until `time` (value unused)
+  // A goal that must be reached (the hands dropping to rest): when the speed does not allow
+  // it by `time`, the move takes the time it needs and ends late instead of stopping short.
+  bool late = false;
+  double maxSpeed = 0;  // this move's peak speed; 0: the channel's
 };
 
 // One planned segment: from `from` at t0 to `to` (muted when `fraction` < 1) at t1.
@@ -42,8 +46,8 @@ class SpeedLimitedPath {
   SpeedLimitedPath(V start, double maxSpeed, Distance distance, Mix mix)
       : start_(start), maxSpeed_(maxSpeed), distance_(std::move(distance)), mix_(std::move(mix)) {}
 
-  // Goals in time order from time `t0`; a goal no later than the one before it has no
-  // time to move and is skipped (motion never jumps).
+  // Goals in time order from time `t0`; a goal no later than the one before it (or than a
+  // late move's end) has no time to move and is skipped (motion never jumps).
   void plan(const std::vector<Goal<V>>& goals, double t0 = 0) {
     segments_.clear();
     V at = start_;
@@ -54,11 +58,16 @@ class SpeedLimitedPath {
       s.t0 = t, s.t1 = g.time, s.from = at;
       V goal = g.hold ? at : g.value;
       double d = distance_(at, goal);
-      s.fraction = reachableFraction(d, s.t1 - s.t0, maxSpeed_);
+      const double speed = g.maxSpeed > 0 ? g.maxSpeed : maxSpeed_;
+      s.fraction = reachableFraction(d, s.t1 - s.t0, speed);
+      if (g.late && s.fraction < 1) {
+        s.t1 = s.t0 + kMinimumJerkPeak * d / speed;
+        s.fraction = 1;
+      }
       s.to = s.fraction >= 1 ? goal : mix_(at, goal, s.fraction);
       segments_.push_back(s);
       at = s.to;
-      t = g.time;
+      t = s.t1;
     }
     end_ = at;
   }

@@ -9,54 +9,12 @@
 #include "motion/animate.h"
 #include "motion/animation_glb.h"
 #include "scene/scene.h"
+#include "synthetic_score.h"
 #include "test_support.h"
 
 using namespace animconv;
 
 namespace {
-
-behavior::Score bankScore(double duration) {
-  behavior::Score s;
-  s.scene = "bank";
-  s.fps = 30;
-  s.duration = duration;
-  behavior::AgentScore gilbert, george;
-  gilbert.agent = "Gilbert";
-  george.agent = "George";
-  behavior::Gesture g;
-  g.id = "g-01", g.type = "iconic", g.conceptName = "check", g.hands = "both";
-  g.phases = {0.1, 0.5, 0.6, 0.8, 1.0, 1.2, 1.7};
-  behavior::HandPose left;
-  left.height = "chest", left.distance = "forward", left.lateral = "left", left.handshape = "sketch";
-  left.fingers = "forward", left.palm = "down";
-  behavior::StrokeKey k0, k1;
-  k0.at = 0, k0.left = left;
-  k1.at = 1, k1.left = left;
-  k1.left->lateral = "far-left";
-  g.trajectory = {k0, k1};
-  gilbert.gestures = {g};
-  behavior::FacialAction brow;
-  brow.au = "AU1", brow.start = 0.6, brow.attackPeak = 0.7, brow.relax = 0.9, brow.end = 1.0, brow.amount = 0.8;
-  gilbert.face = {brow};
-  for (int i = 0; i < 20; ++i) {
-    behavior::LipKey k;
-    k.time = 0.3 + i / 30.0, k.viseme = i % 2 ? "C" : "B";
-    k.weights = {{k.viseme, 0.8}, {"X", 0.2}};
-    gilbert.lips.push_back(k);
-  }
-  behavior::GazeShift away;
-  away.start = 0.2, away.duration = 0.3, away.target = "away-left", away.point = {-0.6, 1.8, 1.5};
-  gilbert.gaze = {away};
-  behavior::HeadMove nod;
-  nod.start = 1.0, nod.end = 1.6, nod.cycles = 2, nod.angleDegrees = 6, nod.angularVelocity = 50;
-  nod.node = "back-channel";
-  george.head = {nod};
-  behavior::FacialAction blink;
-  blink.au = "AU45", blink.start = 0.4, blink.attackPeak = 0.45, blink.relax = 0.5, blink.end = 0.6;
-  george.face = {blink};
-  s.agents = {gilbert, george};
-  return s;
-}
 
 tinygltf::Model parse(const std::string& bytes) {
   tinygltf::TinyGLTF loader;
@@ -77,7 +35,7 @@ int nodeNamed(const tinygltf::Model& m, const std::string& name) {
 
 TEST_CASE("animation.glb holds both figures with a key at every frame and passes the validator") {
   scene::Scene scene = scene::loadScene("scenes/bank.json");
-  behavior::Score score = bankScore(2.0);
+  behavior::Score score = motion::test::bankScore(2.0);
   motion::AnimateResult r = motion::animate(scene, score, {true});
   const int64_t frames = frameCount(2.0, scene.render.fps);
   CHECK(r.frameCount == frames);
@@ -136,7 +94,7 @@ TEST_CASE("animation.glb holds both figures with a key at every frame and passes
 
 TEST_CASE("animconv animate writes animation.glb from score.json and rejects a missing score") {
   auto dir = test::scratchDir("motion-cli");
-  behavior::writeScore(dir / "score.json", bankScore(1.0));
+  behavior::writeScore(dir / "score.json", motion::test::bankScore(1.0));
   auto ok = test::runCommand(test::animconvBinary() + " animate scenes/bank.json --quiet --out " + dir.string());
   INFO(ok.output);
   CHECK(ok.exitCode == 0);

@@ -3,10 +3,14 @@
 // handshape speed, gaze and nods, and every joint inside its range of motion.
 #include <catch2/catch.hpp>
 
+#include <fstream>
+
+#include "core/error.h"
 #include "motion/agent_motion.h"
 #include "motion/joint_limits.h"
 #include "motion/model_files.h"
 #include "test_models.h"
+#include "test_support.h"
 
 using namespace animconv;
 using namespace animconv::motion;
@@ -37,7 +41,7 @@ Gesture gesture(const std::string& id, double start, double prep, HandPose p) {
 }
 
 struct Rig {
-  Skeleton skeleton = test::figureSkeleton("jack-tall");
+  Skeleton skeleton = motion::test::figureSkeleton("jack-tall");
   HandshapeLibrary shapes = HandshapeLibrary::load("models/handshapes.json");
   behavior::AgentScore score;
 
@@ -48,7 +52,7 @@ struct Rig {
     s.handshapes = &shapes;
     s.limits = MotionLimits{};
     s.otherEyes = Vec3(0, 1.7, 1.2);
-    s.jawDegrees = test::figureModel("jack-tall").jawOpeningDegrees;
+    s.jawDegrees = motion::test::figureModel("jack-tall").jawOpeningDegrees;
     return AgentMotion(s);
   }
 };
@@ -114,6 +118,30 @@ TEST_CASE("the hands rest between gestures and co-articulated gestures skip the 
     CHECK(glm::length(wristAt(joined, Side::Right, t) - rest) > 0.1);
 }
 
+TEST_CASE("a relaxation too short for the speed limit drops the hand to rest late, never stopping in mid-air") {
+  Rig rig;
+  Gesture g = gesture("g-1", 0.5, 0.5, pose("chest", "forward", "right"));
+  g.phases.end = g.phases.relax + 0.2;
+  rig.score.gestures = {g};
+  AgentMotion m = rig.motion();
+  const MotionLimits limits;
+  const Vec3 rest = m.rest(Side::Right).wrist;
+  const double d = glm::length(m.wristTarget(Side::Right, g.phases.relax) - rest);
+  const double needed = kMinimumJerkPeak * d / limits.restSpeed;
+  REQUIRE(needed > 0.2);  // more than the score gives: the drop ends late
+  double previous = d, top = 0;
+  for (double t = g.phases.relax + 0.01; t < g.phases.relax + needed - 0.01; t += 0.01) {
+    const Vec3 w = m.wristTarget(Side::Right, t);
+    const double left = glm::length(w - rest);
+    CHECK(left < previous - 1e-4);  // always on its way down
+    top = std::max(top, (previous - left) / 0.01);
+    previous = left;
+  }
+  CHECK(top <= limits.restSpeed * 1.02);
+  CHECK(glm::length(m.wristTarget(Side::Right, g.phases.relax + needed) - rest) < 1e-6);
+  CHECK(glm::length(wristAt(m, Side::Right, g.phases.relax + needed + 0.05) - rest) < 0.01);
+}
+
 TEST_CASE("a beat dips the hand and its wrist") {
   Rig rig;
   Gesture g = gesture("g-1", 0.2, 0.5, pose("chest", "forward", "right"));
@@ -147,6 +175,54 @@ TEST_CASE("handshapes change under a speed limit and relax to neutral") {
   CHECK(early > 20);
   CHECK(largestDifference(m.hand(Side::Right).shape(ph.stroke + 0.1), lib.shape("fist")) < 1);
   CHECK(largestDifference(m.hand(Side::Right).shape(ph.end + 0.1), lib.neutral()) < 1e-6);
+}
+
+TEST_CASE("the hold relaxes a handshape toward neutral by the degree the library gives") {
+  Rig rig;
+  const HandshapeLibrary& lib = rig.shapes;
+  CHECK(lib.relaxation("fist").stroke == 0);
+  CHECK(lib.relaxation("fist").hold == Approx(0.35));
+  CHECK(lib.relaxation("pen").hold == 0);  // a pen held for writing stays held
+  for (const char* name : {"fist", "pen"}) {
+    INFO(name);
+    rig.score.gestures = {gesture("g-1", 0.5, 0.5, pose("chest", "forward", "right", name))};
+    AgentMotion m = rig.motion();
+    const auto& ph = rig.score.gestures[0].phases;
+    CHECK(largestDifference(m.hand(Side::Right).shape(ph.strokeEnd), lib.shape(name)) < 1e-6);
+    CHECK(largestDifference(m.hand(Side::Right).shape(ph.relax), lib.relaxed(name, lib.relaxation(name).hold)) < 1e-6);
+  }
+  CHECK(largestDifference(lib.relaxed("fist", 0.35), lib.shape("fist")) > 20);
+}
+
+TEST_CASE("a shape's own degrees of relaxation override the library's, and bad degrees are located errors") {
+  auto dir = animconv::test::scratchDir("motion-relaxation");
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return dir / name;
+  };
+  const std::string others = R"("thumb": {}, "middle": {}, "ring": {}, "little": {})";
+  const std::string shapes = R"("shapes": {"relaxed": {"index": {"mcp": 10}, )" + others + R"(}, "fist": {"index": {"mcp": 90}, )" +
+                             others + R"(}, "tense": {"relaxation": {"stroke": 0.5}, "index": {"mcp": 90}, )" + others + "}}";
+  auto lib = HandshapeLibrary::load(write("ok.json", "{\"relaxation\": {\"stroke\": 0, \"hold\": 0.25}, " + shapes + "}"));
+  CHECK(lib.relaxation("fist").hold == Approx(0.25));
+  CHECK(lib.relaxation("tense").stroke == Approx(0.5));
+  CHECK(lib.relaxation("tense").hold == Approx(0.25));  // unnamed phases keep the library's degree
+
+  Rig rig;
+  rig.shapes = lib;
+  rig.score.gestures = {gesture("g-1", 0.5, 0.5, pose("chest", "forward", "right", "tense"))};
+  AgentMotion m = rig.motion();
+  const auto& ph = rig.score.gestures[0].phases;
+  CHECK(m.hand(Side::Right).shape(ph.stroke)[1][0] == Approx(50));
+  CHECK(m.hand(Side::Right).shape(ph.relax)[1][0] == Approx(90 - 0.25 * 80));
+
+  try {
+    HandshapeLibrary::load(write("bad.json", "{\"relaxation\": {\"hold\": 1.5}, " + shapes + "}"));
+    FAIL("a degree of relaxation above 1 was accepted");
+  } catch (const Error& e) {
+    CHECK(e.isInputError());
+    CHECK(e.jsonPath() == "relaxation.hold");
+  }
 }
 
 TEST_CASE("gaze turns the head and the eyes onto the point, and nods pitch the neck") {
