@@ -1,8 +1,8 @@
 #include "behavior/behave.h"
 
 #include "behavior/face_and_gaze.h"
-#include "behavior/face_model_files.h"
 #include "behavior/gesture_generator.h"
+#include "core/model_files.h"
 #include "patnet/trace.h"
 
 namespace animconv::behavior {
@@ -17,8 +17,8 @@ static AgentScore& agentScore(Score& score, const std::string& name) {
 static void addGestures(Score& score, const scene::Scene& scene, const speech::Timeline& timeline,
                         const BehaveOptions& options) {
   const GestureDictionary dictionary =
-      loadGestureDictionary(options.gestureDictionary.value_or(modelFile(scene, "gestures.json")));
-  const GestureLimits limits = loadGestureLimits(options.motionLimits.value_or(modelFile(scene, "motion-limits.json")));
+      loadGestureDictionary(options.gestureDictionary.value_or(findModelFile(scene.file, "gestures.json")));
+  const GestureLimits limits = loadGestureLimits(options.motionLimits.value_or(findModelFile(scene.file, "motion-limits.json")));
   GestureResult result = generateGestures(scene, timeline, dictionary, limits);
   for (auto& [agent, gestures] : result.gestures) agentScore(score, agent).gestures = std::move(gestures);
   if (options.traceDir) patnet::writeTrace(*options.traceDir / "gestures.tsv", result.trace);

@@ -11,7 +11,7 @@
 namespace animconv::behavior {
 
 struct BehaveOptions {
-  // Data files; by default models/gestures.json and models/motion-limits.json (face_model_files.h).
+  // Data files; by default models/gestures.json and models/motion-limits.json (core/model_files.h).
   std::optional<std::filesystem::path> gestureDictionary;
   std::optional<std::filesystem::path> motionLimits;
   // When set, each PaT-Net scheduler writes its transitions there (gestures.tsv, ...).

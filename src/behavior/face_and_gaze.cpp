@@ -1,11 +1,11 @@
 #include "behavior/face_and_gaze.h"
 
 #include "behavior/dyad.h"
-#include "behavior/face_model_files.h"
 #include "behavior/face_signals.h"
 #include "behavior/gaze_net.h"
 #include "behavior/lips.h"
 #include "behavior/visemes.h"
+#include "core/model_files.h"
 
 namespace animconv::behavior {
 
@@ -23,8 +23,8 @@ AgentScore& agentScore(Score& score, const std::string& name) {
 
 void generateFaceAndGaze(const scene::Scene& scene, const speech::Timeline& t, Score& score,
                          std::vector<patnet::Transition>* trace) {
-  const VisemeTable visemes = VisemeTable::load(modelFile(scene, "visemes.json"));
-  const DyadModel dyad = DyadModel::load(scene, modelFile(scene, "gaze-defaults.json"));
+  const VisemeTable visemes = VisemeTable::load(findModelFile(scene.file, "visemes.json"));
+  const DyadModel dyad = DyadModel::load(scene, findModelFile(scene.file, "gaze-defaults.json"));
   GazeResult gaze = runGazeNets(scene, t, dyad);
   for (const auto& agent : scene.agents) {
     AgentScore& a = agentScore(score, agent.name);

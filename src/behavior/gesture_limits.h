@@ -7,6 +7,7 @@
 #include <string>
 
 #include "behavior/score.h"
+#include "scene/motion_limits.h"
 
 namespace animconv {
 class JsonNode;
@@ -14,14 +15,10 @@ class JsonNode;
 
 namespace animconv::behavior {
 
-struct GestureLimits {
-  double handSpeed = 1.5;                // m/s, the wrist's peak speed
-  double preparation = 0.45;             // seconds of a full preparation
-  double relaxation = 0.5;               // seconds of a full relaxation
-  double minPreparation = 0.15;          // below these a phase cannot be performed at all
-  double minStroke = 0.12;
-  double minRelaxation = 0.15;
-  double restDwell = 0.3;                // the least time at rest that reads as a rest
+// The speeds and phase durations (scene::MotionLimits: handSpeed, preparation, relaxation,
+// minPreparation, minStroke, minRelaxation, restDwell, ...) and, behave's own, the metres of
+// the symbolic gesture space and the hands' rest pose.
+struct GestureLimits : scene::MotionLimits {
   std::map<std::string, double> heights, distances, laterals;  // metres, see the file
   HandPose restLeft, restRight;
 

@@ -3,13 +3,13 @@
 #include <memory>
 
 #include "core/error.h"
+#include "core/model_files.h"
 #include "core/progress.h"
 #include "core/rng.h"
 #include "core/time.h"
 #include "figure/figure_model.h"
 #include "motion/animation_glb.h"
 #include "motion/figure_skeleton.h"
-#include "motion/model_files.h"
 
 namespace animconv::motion {
 
@@ -28,14 +28,14 @@ AnimateResult animate(const scene::Scene& scene, const behavior::Score& score, c
   const double fps = scene.render.fps;
   const int64_t frames = frameCount(score.duration, fps);
 
-  const HandshapeLibrary handshapes = HandshapeLibrary::load(findModelFile(scene, "handshapes.json"));
-  const MotionLimits limits = loadMotionLimits(findModelFile(scene, "motion-limits.json"));
-  const auto visemeJaw = jawDegreesFromVisemes(findModelFile(scene, "visemes.json"));
+  const HandshapeLibrary handshapes = HandshapeLibrary::load(findModelFile(scene.file, "handshapes.json"));
+  const MotionLimits limits = loadMotionLimits(findModelFile(scene.file, "motion-limits.json"));
+  const auto visemeJaw = jawDegreesFromVisemes(findModelFile(scene.file, "visemes.json"));
 
   std::vector<std::unique_ptr<AgentParts>> parts;
   for (const auto& a : scene.agents) {
     auto p = std::make_unique<AgentParts>();
-    p->figure = figure::loadFigureModel(findModelFile(scene, a.figure.model + ".glb"));
+    p->figure = figure::loadFigureModel(findModelFile(scene.file, a.figure.model + ".glb"));
     p->skeleton = skeletonFromFigure(p->figure);
     p->placement.position = Vec3(a.position[0], a.position[1], a.position[2]);
     const auto& other = scene.other(a.name);

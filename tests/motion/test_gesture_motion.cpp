@@ -1,79 +1,17 @@
 // Gesture phases as motion on the committed figure (§4.4, §4.5): goals reached when time
 // allows and muted when it does not, rest between gestures, co-articulation, beats,
-// handshape speed, gaze and nods, and every joint inside its range of motion.
+// gaze and nods, and every joint inside its range of motion.
 #include <catch2/catch.hpp>
 
-#include <fstream>
-
-#include "core/error.h"
 #include "motion/agent_motion.h"
 #include "motion/joint_limits.h"
-#include "motion/model_files.h"
-#include "test_models.h"
-#include "test_support.h"
+#include "motion_rig.h"
 
 using namespace animconv;
 using namespace animconv::motion;
+using namespace animconv::motion::test;
 using behavior::Gesture;
 using behavior::HandPose;
-
-namespace {
-
-HandPose pose(const std::string& height, const std::string& distance, const std::string& lateral,
-              const std::string& shape = "flat") {
-  HandPose p;
-  p.height = height, p.distance = distance, p.lateral = lateral;
-  p.fingers = "forward", p.palm = "left", p.handshape = shape;
-  return p;
-}
-
-// A right-hand gesture whose preparation takes `prep` seconds from `start`.
-Gesture gesture(const std::string& id, double start, double prep, HandPose p) {
-  Gesture g;
-  g.id = id, g.type = "iconic", g.hands = "right";
-  g.phases = {start, start + prep, start + prep, start + prep + 0.1, start + prep + 0.2, start + prep + 0.4,
-              start + prep + 0.9};
-  behavior::StrokeKey k0, k1;
-  k0.at = 0, k0.right = p;
-  k1.at = 1, k1.right = p;
-  g.trajectory = {k0, k1};
-  return g;
-}
-
-struct Rig {
-  Skeleton skeleton = motion::test::figureSkeleton("jack-tall");
-  HandshapeLibrary shapes = HandshapeLibrary::load("models/handshapes.json");
-  behavior::AgentScore score;
-
-  AgentMotion motion() const {
-    AgentSetup s;
-    s.skeleton = &skeleton;
-    s.score = &score;
-    s.handshapes = &shapes;
-    s.limits = MotionLimits{};
-    s.otherEyes = Vec3(0, 1.7, 1.2);
-    s.jawDegrees = motion::test::figureModel("jack-tall").jawOpeningDegrees;
-    return AgentMotion(s);
-  }
-};
-
-Vec3 wristAt(const AgentMotion& m, Side side, double t) {
-  AgentFrame f = m.at(t);
-  return positionOf(m.skeleton().forward(f.pose)[static_cast<size_t>(m.arm(side).wrist)]);
-}
-
-Vec3 goalOf(const Skeleton& sk, const HandPose& p) { return wristGoal(gestureSpaceFor(sk, 1.0), p, Side::Right); }
-
-void requireWithinLimits(const Skeleton& sk, const Pose& p, double t) {
-  for (int j = 0; j < sk.size(); ++j) {
-    const auto& lim = sk.joint(j).limits;
-    if (!lim) continue;
-    INFO("t = " << t << ", joint " << sk.joint(j).name);
-    REQUIRE(withinLimits(*lim, p.rotation[static_cast<size_t>(j)], 0.05));
-  }
-}
-
-}  // namespace
 
 TEST_CASE("a hand reaches its stroke goal when time allows and falls short when it does not") {
   Rig rig;
@@ -157,72 +95,6 @@ TEST_CASE("a beat dips the hand and its wrist") {
   CHECK(wristAt(beating, Side::Right, t).y < wristAt(plain, Side::Right, t).y - 0.015);
   CHECK(glm::length(wristAt(beating, Side::Right, beat.phases.strokeEnd + 0.01) -
                     wristAt(plain, Side::Right, beat.phases.strokeEnd + 0.01)) < 0.002);
-}
-
-TEST_CASE("handshapes change under a speed limit and relax to neutral") {
-  Rig rig;
-  HandshapeLibrary& lib = rig.shapes;
-  for (const char* name : {"flat", "fist", "point", "cupped", "spread", "jaw", "pen", "sketch", "relaxed"})
-    CHECK(lib.has(name));
-  auto half = lib.relaxed("fist", 0.5);
-  CHECK(half[2][0] == Approx(0.5 * (lib.shape("fist")[2][0] + lib.neutral()[2][0])));
-
-  rig.score.gestures = {gesture("g-1", 0.5, 0.05, pose("chest", "forward", "right", "fist"))};
-  AgentMotion m = rig.motion();
-  const auto& ph = rig.score.gestures[0].phases;
-  // 50 ms is too little to close the hand: part way at the stroke's start, closed later.
-  double early = largestDifference(m.hand(Side::Right).shape(ph.ready), lib.shape("fist"));
-  CHECK(early > 20);
-  CHECK(largestDifference(m.hand(Side::Right).shape(ph.stroke + 0.1), lib.shape("fist")) < 1);
-  CHECK(largestDifference(m.hand(Side::Right).shape(ph.end + 0.1), lib.neutral()) < 1e-6);
-}
-
-TEST_CASE("the hold relaxes a handshape toward neutral by the degree the library gives") {
-  Rig rig;
-  const HandshapeLibrary& lib = rig.shapes;
-  CHECK(lib.relaxation("fist").stroke == 0);
-  CHECK(lib.relaxation("fist").hold == Approx(0.35));
-  CHECK(lib.relaxation("pen").hold == 0);  // a pen held for writing stays held
-  for (const char* name : {"fist", "pen"}) {
-    INFO(name);
-    rig.score.gestures = {gesture("g-1", 0.5, 0.5, pose("chest", "forward", "right", name))};
-    AgentMotion m = rig.motion();
-    const auto& ph = rig.score.gestures[0].phases;
-    CHECK(largestDifference(m.hand(Side::Right).shape(ph.strokeEnd), lib.shape(name)) < 1e-6);
-    CHECK(largestDifference(m.hand(Side::Right).shape(ph.relax), lib.relaxed(name, lib.relaxation(name).hold)) < 1e-6);
-  }
-  CHECK(largestDifference(lib.relaxed("fist", 0.35), lib.shape("fist")) > 20);
-}
-
-TEST_CASE("a shape's own degrees of relaxation override the library's, and bad degrees are located errors") {
-  auto dir = animconv::test::scratchDir("motion-relaxation");
-  auto write = [&](const std::string& name, const std::string& text) {
-    std::ofstream(dir / name) << text;
-    return dir / name;
-  };
-  const std::string others = R"("thumb": {}, "middle": {}, "ring": {}, "little": {})";
-  const std::string shapes = R"("shapes": {"relaxed": {"index": {"mcp": 10}, )" + others + R"(}, "fist": {"index": {"mcp": 90}, )" +
-                             others + R"(}, "tense": {"relaxation": {"stroke": 0.5}, "index": {"mcp": 90}, )" + others + "}}";
-  auto lib = HandshapeLibrary::load(write("ok.json", "{\"relaxation\": {\"stroke\": 0, \"hold\": 0.25}, " + shapes + "}"));
-  CHECK(lib.relaxation("fist").hold == Approx(0.25));
-  CHECK(lib.relaxation("tense").stroke == Approx(0.5));
-  CHECK(lib.relaxation("tense").hold == Approx(0.25));  // unnamed phases keep the library's degree
-
-  Rig rig;
-  rig.shapes = lib;
-  rig.score.gestures = {gesture("g-1", 0.5, 0.5, pose("chest", "forward", "right", "tense"))};
-  AgentMotion m = rig.motion();
-  const auto& ph = rig.score.gestures[0].phases;
-  CHECK(m.hand(Side::Right).shape(ph.stroke)[1][0] == Approx(50));
-  CHECK(m.hand(Side::Right).shape(ph.relax)[1][0] == Approx(90 - 0.25 * 80));
-
-  try {
-    HandshapeLibrary::load(write("bad.json", "{\"relaxation\": {\"hold\": 1.5}, " + shapes + "}"));
-    FAIL("a degree of relaxation above 1 was accepted");
-  } catch (const Error& e) {
-    CHECK(e.isInputError());
-    CHECK(e.jsonPath() == "relaxation.hold");
-  }
 }
 
 TEST_CASE("gaze turns the head and the eyes onto the point, and nods pitch the neck") {
