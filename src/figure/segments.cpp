@@ -32,13 +32,18 @@ Segment pelvis(const BodyLandmarks& b) {
 Segment abdomen(const BodyLandmarks& b) {
   Segment s{"vl5", {}, false};
   const float H = b.height, hd = 0.057f * H * b.girth, bd = b.bellyDepth;
-  const float y0 = 0.585f * H, y1 = 0.705f * H;
+  const float cw = b.chestHalfWidth, cd = b.chestHalfDepth;
+  const float y0 = 0.585f * H, y1 = 0.725f * H;
   auto t = [&](float y) { return (y * H - y0) / (y1 - y0); };
+  // The top covers the chest's rounded lower end and goes just inside the chest where both
+  // run straight, so the two meet at a shallow angle and show no seam (the belly, when there
+  // is one, curves in under the chest).
   addPart(s, loft({0, y0, 0}, {0, y1, 0}, kX,
                   {{t(0.590f), b.waistHalfWidth * 0.98f, hd + 0.5f * bd, 2.4f, -0.5f * bd},
                    {t(0.630f), b.waistHalfWidth * 1.02f + 0.2f * bd, hd + bd, 2.4f, -0.9f * bd},
-                   {t(0.670f), 0.5f * (b.waistHalfWidth + b.chestHalfWidth) + 0.2f * bd, hd + 0.8f * bd, 2.4f, -0.7f * bd},
-                   {t(0.700f), 0.95f * b.chestHalfWidth, b.chestHalfDepth * 0.97f + 0.3f * bd, 2.4f, -0.3f * bd}},
+                   {t(0.660f), 0.5f * (b.waistHalfWidth + cw) + 0.2f * bd, hd + 0.85f * bd, 2.4f, -0.75f * bd},
+                   {t(0.685f), 0.97f * cw + 0.1f * bd, 0.98f * cd + 0.4f * bd, 2.4f, -0.35f * bd},
+                   {t(0.720f), 0.975f * cw, 0.975f * cd, 2.4f, -0.03f * cd}},
                   0.3f, 40, "shirt"));
   return s;
 }
