@@ -118,8 +118,9 @@ void hand(std::vector<Segment>& out, const BodyLandmarks& b, const std::vector<J
   Segment palm{wr.name, {}, false};
   const glm::vec3 knuckles = wr.end;
   const float W = 0.5f * b.palmWidth, T = 0.5f * b.palmThickness;
-  addPart(palm, capsule(wr.position + glm::vec3(0, 0.015f * b.height, 0), wr.position - glm::vec3(0, 0.01f * b.height, 0),
-                        0.85f * b.wristRadius, 0.85f * b.wristRadius, kZ, 20, "skin"));
+  // The wrist: short and inside the sleeve's end, so a bent wrist does not push skin through it.
+  addPart(palm, capsule(wr.position + glm::vec3(0, 0.004f * b.height, 0), wr.position - glm::vec3(0, 0.01f * b.height, 0),
+                        0.78f * b.wristRadius, 0.82f * b.wristRadius, kZ, 20, "skin"));
   addPart(palm, loft(wr.position - glm::vec3(0, 0.004f * b.height, 0), knuckles, kZ,
                      {{0.0f, 0.72f * W, 0.85f * T, 2.6f, 0.0f},
                       {0.3f, 0.95f * W, 1.0f * T, 3.0f, 0.0f},
