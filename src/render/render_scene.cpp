@@ -7,6 +7,8 @@
 #include <string>
 #include <stdexcept>
 
+#include <tbb/parallel_for.h>
+
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
@@ -204,13 +206,16 @@ void RenderScene::extendWorldBox(Box& box, const Instance& inst) const {
 }
 
 void RenderScene::update(const Pose& pose) {
+  // The faces first, each on its own worker: every morphing object belongs to one instance.
+  tbb::parallel_for(size_t{0}, instances_.size(), [&](size_t i) {
+    const Instance& inst = instances_[i];
+    if (inst.node < 0) return;
+    Object& o = objects_[static_cast<size_t>(inst.object)];
+    if (o.morphing) morph(o, pose.weights[static_cast<size_t>(inst.node)]);
+  });
   for (auto& b : figureBoxes_) b = Box{};
   for (auto& inst : instances_) {
-    if (inst.node >= 0) {
-      inst.toWorld = pose.world[static_cast<size_t>(inst.node)];
-      Object& o = objects_[static_cast<size_t>(inst.object)];
-      if (o.morphing) morph(o, pose.weights[static_cast<size_t>(inst.node)]);
-    }
+    if (inst.node >= 0) inst.toWorld = pose.world[static_cast<size_t>(inst.node)];
     inst.normalToWorld = glm::transpose(glm::inverse(glm::mat3(inst.toWorld)));
     rtcSetGeometryTransform(inst.geometry, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, &inst.toWorld[0][0]);
     rtcCommitGeometry(inst.geometry);
@@ -220,8 +225,6 @@ void RenderScene::update(const Pose& pose) {
   rtcCommitScene(figures_);
   checkDevice();
 }
-
-
 
 SurfaceHit RenderScene::surface(const RTCRayHit& rh) const {
   const Instance& inst = instances_[rh.hit.instID[0]];

@@ -4,6 +4,7 @@
 #include <fmt/core.h>
 
 #include <cmath>
+#include <future>
 #include <vector>
 
 #include "core/atomic_file.h"
@@ -22,16 +23,24 @@ struct RgbImage {
 };
 
 // The first three channels as 8-bit RGB, whatever the PNG holds (RGB, RGBA, 16-bit).
-RgbImage readFrame(const fs::path& path) {
+// Into `img`, reusing its buffer: a frame's worth of fresh pages per frame cost the mux more
+// in page faults than decoding the PNG.
+void readFrameInto(const fs::path& path, RgbImage& img) {
   auto in = OIIO::ImageInput::open(path.string());
   if (!in) throw InputError(path.string() + ": cannot read the frame: " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.nchannels < 3)
     throw InputError(fmt::format("{}: expected an RGB frame, found {} channel(s)", path.string(), spec.nchannels));
-  RgbImage img{spec.width, spec.height, {}};
+  img.width = spec.width;
+  img.height = spec.height;
   img.pixels.resize(static_cast<size_t>(spec.width) * static_cast<size_t>(spec.height) * 3);
   if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, img.pixels.data()))
     throw InputError(path.string() + ": cannot read the frame: " + in->geterror());
+}
+
+RgbImage readFrame(const fs::path& path) {
+  RgbImage img;
+  readFrameInto(path, img);
   return img;
 }
 
@@ -79,8 +88,18 @@ MuxResult muxClip(const MuxRequest& r) {
     // frame keeps the two streams interleaved and on one clock.
     const auto clipStartSample = static_cast<int64_t>(std::llround(r.clip.start() * as.sampleRate));
     int64_t audioSent = 0;
+    // Two buffers: the next frame's PNG is decoded on a second thread while this one encodes.
+    RgbImage buffers[2] = {first, {}};
+    std::future<void> reading;
+    auto readAhead = [&](int64_t f) {
+      if (f > r.clip.last) return;
+      RgbImage& into = buffers[(f - r.clip.first) % 2];
+      reading = std::async(std::launch::async, [&into, path = framePath(r.framesDir, f)] { readFrameInto(path, into); });
+    };
     for (int64_t f = r.clip.first; f <= r.clip.last; ++f) {
-      const RgbImage img = f == r.clip.first ? first : readFrame(framePath(r.framesDir, f));
+      if (f > r.clip.first) reading.get();
+      const RgbImage& img = buffers[(f - r.clip.first) % 2];
+      readAhead(f + 1);  // into the other buffer
       if (img.width != first.width || img.height != first.height)
         throw InputError(fmt::format("{}: {}x{}, but the clip's first frame is {}x{}",
                                      framePath(r.framesDir, f).string(), img.width, img.height,
