@@ -2,4 +2,4 @@
 animconv_library(video
   SOURCES libav_error.cpp clip.cpp speech_audio.cpp mp4_writer.cpp mp4_info.cpp mux.cpp subtitles.cpp
           score_layout.cpp score_picture.cpp
-  DEPS animconv::core animconv::speech animconv::behavior PkgConfig::LIBAV OpenImageIO::OpenImageIO)
+  DEPS animconv::core animconv::speech animconv::behavior PkgConfig::LIBAV OpenImageIO::OpenImageIO TBB::tbb)

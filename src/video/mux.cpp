@@ -3,6 +3,9 @@
 #include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
 
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
 #include <cmath>
 #include <future>
 #include <vector>
@@ -88,18 +91,26 @@ MuxResult muxClip(const MuxRequest& r) {
     // frame keeps the two streams interleaved and on one clock.
     const auto clipStartSample = static_cast<int64_t>(std::llround(r.clip.start() * as.sampleRate));
     int64_t audioSent = 0;
-    // Two buffers: the next frame's PNG is decoded on a second thread while this one encodes.
-    RgbImage buffers[2] = {first, {}};
-    std::future<void> reading;
-    auto readAhead = [&](int64_t f) {
-      if (f > r.clip.last) return;
-      RgbImage& into = buffers[(f - r.clip.first) % 2];
-      reading = std::async(std::launch::async, [&into, path = framePath(r.framesDir, f)] { readFrameInto(path, into); });
+    // PNG decoding costs more than encoding: the frames are decoded in batches on all cores,
+    // the next batch while this one encodes, into buffers reused from batch to batch.
+    static constexpr int64_t kBatch = 8;
+    std::vector<RgbImage> batches[2] = {std::vector<RgbImage>(kBatch), std::vector<RgbImage>(kBatch)};
+    auto decode = [&r](int64_t start, std::vector<RgbImage>* into) {
+      return std::async(std::launch::async, [&r, start, into] {
+        const int64_t n = std::min(kBatch, r.clip.last + 1 - start);
+        tbb::parallel_for(int64_t{0}, n, [&](int64_t i) {
+          readFrameInto(framePath(r.framesDir, start + i), (*into)[static_cast<size_t>(i)]);
+        });
+      });
     };
+    std::future<void> decoding = decode(r.clip.first, &batches[0]);
     for (int64_t f = r.clip.first; f <= r.clip.last; ++f) {
-      if (f > r.clip.first) reading.get();
-      const RgbImage& img = buffers[(f - r.clip.first) % 2];
-      readAhead(f + 1);  // into the other buffer
+      const int64_t inBatch = (f - r.clip.first) % kBatch, batch = (f - r.clip.first) / kBatch;
+      if (inBatch == 0) {
+        decoding.get();
+        if (f + kBatch <= r.clip.last) decoding = decode(f + kBatch, &batches[(batch + 1) % 2]);
+      }
+      const RgbImage& img = batches[batch % 2][static_cast<size_t>(inBatch)];
       if (img.width != first.width || img.height != first.height)
         throw InputError(fmt::format("{}: {}x{}, but the clip's first frame is {}x{}",
                                      framePath(r.framesDir, f).string(), img.width, img.height,
