@@ -3,13 +3,32 @@
 // reads some memory it never wrote, so its bytes depended on what the earlier stages had left
 // in the heap (identical pictures, different MP4s from run to run). A fresh process starts
 // from zeroed pages, as a standalone `animconv mux` does, and gives the same bytes every time.
+// The child is started before the render, with a pipe on its stdin, so it encodes each frame
+// as the render hands it over (video/frame_stream.h).
+#include <sys/types.h>
+
 #include <string>
 #include <vector>
 
 namespace animconv::cli {
 
-// Runs this executable with `args` (after argv[0]), stdin/stdout/stderr shared, and returns
-// its exit status; a child killed by a signal counts as a failure.
-int runSelf(const std::vector<std::string>& args);
+class ChildStage {
+ public:
+  // Starts this executable with `args` (after argv[0]); stdout and stderr are shared, stdin
+  // is the read end of a pipe whose write end is `input()`.
+  explicit ChildStage(const std::vector<std::string>& args);
+  ~ChildStage();  // stops a child that was never finished
+  ChildStage(const ChildStage&) = delete;
+  ChildStage& operator=(const ChildStage&) = delete;
+
+  int input() const { return input_; }
+
+  // Closes the pipe and waits: the child's exit status (a child killed by a signal fails).
+  int finish();
+
+ private:
+  pid_t pid_ = -1;
+  int input_ = -1;
+};
 
 }  // namespace animconv::cli

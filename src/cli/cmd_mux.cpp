@@ -29,6 +29,7 @@ void stageMux(const StageContext& ctx) {
   // A preview is for looking, soon: libx264's "veryfast" encodes it several times faster
   // than "medium" for a slightly larger file at the same quality.
   request.preset = ctx.preview ? "veryfast" : "medium";
+  if (ctx.framesFromStdin) request.streamFd = 0;
   request.quiet = ctx.quiet;
   video::muxClip(request);
 

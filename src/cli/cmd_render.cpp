@@ -19,6 +19,7 @@ void stageRender(const StageContext& ctx) {
   job.frames = ctx.frames;
   job.threads = ctx.threads;
   job.quiet = ctx.quiet;
+  job.onFrame = ctx.frameSink;
   const render::RenderReport r = render::renderAnimation(job);
   if (!ctx.quiet)
     fmt::print(stderr, "render: {} frames rendered, {} already done, {:.1f} s ({}x{}, {} spp)\n", r.rendered,

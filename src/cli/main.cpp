@@ -5,10 +5,12 @@
 #include <charconv>
 #include <chrono>
 #include <cstdio>
+#include <memory>
 #include <thread>
 
 #include "cli/child_stage.h"
 #include "cli/run_report.h"
+#include "video/frame_stream.h"
 #include "cli/stage_context.h"
 #include "core/error.h"
 #include "core/progress.h"
@@ -28,6 +30,7 @@ struct Options {
   std::string frames;
   bool discardFrames = false;
   bool trace = false;
+  bool framesFromStdin = false;
 };
 
 std::pair<int, int> parseResolution(const std::string& s) {
@@ -65,6 +68,7 @@ StageContext makeContext(const Options& o) {
   if (!o.frames.empty()) ctx.frames = parseFrames(o.frames);
   ctx.discardFrames = o.discardFrames;
   ctx.trace = o.trace;
+  ctx.framesFromStdin = o.framesFromStdin;
   ProgressReporter::setQuietByDefault(o.quiet);
   return ctx;
 }
@@ -137,14 +141,25 @@ int runPipeline(const Options& o) {
   StageContext ctx = makeContext(o);
   const auto& stages = pipelineStages();
   std::vector<StageTiming> timings;
+  std::unique_ptr<ChildStage> mux;
   for (size_t i = 0; i < stages.size(); ++i) {
     try {
       if (!ctx.quiet) fmt::print(stderr, "animconv: {}\n", stages[i].name);
       const auto stageStart = std::chrono::steady_clock::now();
-      if (std::string(stages[i].name) == "mux") {
-        // In a fresh process: libx264's bytes must not depend on the heap the other stages
-        // left behind (cli/child_stage.h).
-        if (const int code = runSelf(muxArguments(o, ctx)); code != kExitOk) return code;
+      const std::string name = stages[i].name;
+      if (name == "render") {
+        // The mux runs beside the render in a fresh process (cli/child_stage.h), and encodes
+        // each frame as the render hands it over.
+        std::vector<std::string> args = muxArguments(o, ctx);
+        args.push_back("--frames-from-stdin");
+        mux = std::make_unique<ChildStage>(args);
+        ctx.frameSink = [&mux](int64_t f, const std::vector<uint8_t>* rgb, int width, int height) {
+          video::writeStreamedFrame(mux->input(), f, rgb ? rgb->data() : nullptr, width, height);
+        };
+        stages[i].run(ctx);
+        ctx.frameSink = nullptr;
+      } else if (name == "mux") {
+        if (const int code = mux->finish(); code != kExitOk) return code;
       } else {
         stages[i].run(ctx);
       }
@@ -197,6 +212,8 @@ int main(int argc, char** argv) {
       cmd->add_flag("--discard-frames", o.discardFrames, "Delete frames/ after a successful mux");
       cmd->add_option("--frames", o.frames, "Only frames FIRST:LAST (inclusive), with their stretch of the speech");
       cmd->add_flag("--preview", o.preview, "Encode fast (libx264's veryfast preset) for a preview");
+      cmd->add_flag("--frames-from-stdin", o.framesFromStdin,
+                    "Take the frames from animconv run through stdin as they are rendered");
     }
     const StageInfo* info = &stage;
     cmd->callback([&o, &exitCode, info] { exitCode = runStage(*info, o); });

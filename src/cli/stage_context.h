@@ -1,7 +1,9 @@
 #pragma once
 // What every stage subcommand receives: the validated scene, the run folder, and the
 // command line's overrides. `animconv run` passes one context through every stage.
+#include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -23,6 +25,10 @@ struct StageContext {
   std::optional<std::pair<int64_t, int64_t>> frames;       // --frames A:B (inclusive)
   bool discardFrames = false;                              // --discard-frames
   bool trace = false;                                      // --trace: write the nets' transitions
+  bool framesFromStdin = false;                            // mux: run hands the frames over
+  // render: called in frame order with each frame's 8-bit sRGB pixels, or null for a frame
+  // already on disk (run hands them to its mux child, video/frame_stream.h).
+  std::function<void(int64_t frame, const std::vector<uint8_t>* rgb, int width, int height)> frameSink;
 };
 
 // Thrown by a stage whose code is not written yet; the CLI reports it and exits 3.

@@ -14,13 +14,15 @@ namespace animconv::render {
 
 namespace OIIO = OIIO_NAMESPACE;
 
-void writeImage(const std::filesystem::path& path, const Image& image, const ImageMetadata& metadata) {
-  const bool exr = path.extension() == ".exr";
+namespace {
+
+void writeWithOiio(const std::filesystem::path& path, bool exr, int width, int height, const void* pixels,
+                   const ImageMetadata& metadata) {
   AtomicFile file(path);
   // The temporary name hides the extension, so the format is named explicitly.
   auto out = OIIO::ImageOutput::create(exr ? "openexr" : "png");
   if (!out) throw Error("OpenImageIO: no " + std::string(exr ? "EXR" : "PNG") + " writer: " + OIIO::geterror());
-  OIIO::ImageSpec spec(image.width, image.height, 3, exr ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
+  OIIO::ImageSpec spec(width, height, 3, exr ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
   for (const auto& [key, value] : metadata) spec.attribute(key, value);
   if (exr) {
     spec.attribute("compression", "zip");
@@ -34,19 +36,32 @@ void writeImage(const std::filesystem::path& path, const Image& image, const Ima
   }
   if (!out->open(file.tempPath().string(), spec))
     throw Error("cannot write " + path.string() + ": " + out->geterror());
-  bool ok;
-  const size_t n = image.rgb.size();
-  if (exr) {
-    std::vector<Imath::half> px(n);
-    for (size_t i = 0; i < n; ++i) px[i] = Imath::half(image.rgb[i]);
-    ok = out->write_image(OIIO::TypeDesc::HALF, px.data());
-  } else {
-    std::vector<uint8_t> px(n);
-    for (size_t i = 0; i < n; ++i) px[i] = encodeSrgb8(image.rgb[i]);
-    ok = out->write_image(OIIO::TypeDesc::UINT8, px.data());
-  }
+  const bool ok = out->write_image(exr ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8, pixels);
   if (!ok || !out->close()) throw Error("cannot write " + path.string() + ": " + out->geterror());
   file.commit();
+}
+
+}  // namespace
+
+std::vector<uint8_t> toSrgb8(const Image& image) {
+  std::vector<uint8_t> px(image.rgb.size());
+  for (size_t i = 0; i < px.size(); ++i) px[i] = encodeSrgb8(image.rgb[i]);
+  return px;
+}
+
+void writePng(const std::filesystem::path& path, int width, int height, const std::vector<uint8_t>& rgb,
+              const ImageMetadata& metadata) {
+  writeWithOiio(path, false, width, height, rgb.data(), metadata);
+}
+
+void writeImage(const std::filesystem::path& path, const Image& image, const ImageMetadata& metadata) {
+  if (path.extension() == ".exr") {
+    std::vector<Imath::half> px(image.rgb.size());
+    for (size_t i = 0; i < px.size(); ++i) px[i] = Imath::half(image.rgb[i]);
+    writeWithOiio(path, true, image.width, image.height, px.data(), metadata);
+  } else {
+    writePng(path, image.width, image.height, toSrgb8(image), metadata);
+  }
 }
 
 ImageMetadata readImageMetadata(const std::filesystem::path& path) {

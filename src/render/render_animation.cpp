@@ -112,6 +112,10 @@ RenderReport renderAnimation(const RenderJob& job) {
     for (int64_t f = first; f <= last; ++f) {
       if (upToDate(f)) {
         ++report.skipped;
+        if (job.onFrame) {
+          if (writing.valid()) writing.get();  // the frames before it first: in order
+          job.onFrame(f, nullptr, job.width, job.height);
+        }
         progress.update();
         continue;
       }
@@ -121,8 +125,12 @@ RenderReport renderAnimation(const RenderJob& job) {
       report.updateSeconds += secondsSince(t0);
       auto image = std::make_shared<Image>(renderFrame(world, camera, lights, settings, f, &rays, nullptr, layer.get()));
       if (writing.valid()) writing.get();
-      writing = std::async(std::launch::async, [path = framePath(job.framesDir, f, job.extension), image, &metadata] {
-        writeImage(path, *image, metadata);
+      writing = std::async(std::launch::async, [path = framePath(job.framesDir, f, job.extension), image, &metadata,
+                                                &job, f] {
+        if (job.extension != ".png" || !job.onFrame) return writeImage(path, *image, metadata);
+        const std::vector<uint8_t> rgb = toSrgb8(*image);
+        writePng(path, image->width, image->height, rgb, metadata);
+        job.onFrame(f, &rgb, image->width, image->height);
       });
       ++report.rendered;
       progress.update();

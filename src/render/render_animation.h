@@ -5,6 +5,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <vector>
 #include <optional>
 #include <string>
 #include <utility>
@@ -23,6 +25,9 @@ struct RenderJob {
   bool quiet = false;
   std::string extension = ".png";                     // or ".exr" (linear half float)
   bool setLayer = true;                               // trace the still set once per clip
+  // Called in frame order for every frame of the range once it is on disk: with its 8-bit
+  // sRGB pixels when it was rendered now, with null when it was already there (PNG only).
+  std::function<void(int64_t frame, const std::vector<uint8_t>* rgb, int width, int height)> onFrame;
 };
 
 // The most memory the set layer may take (render/set_layer.h); above it (1920x1080 at 4 spp)

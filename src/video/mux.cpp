@@ -8,11 +8,13 @@
 #include <algorithm>
 #include <cmath>
 #include <future>
+#include <optional>
 #include <vector>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/progress.h"
+#include "video/frame_stream.h"
 #include "video/mp4_writer.h"
 #include "video/speech_audio.h"
 
@@ -41,11 +43,6 @@ void readFrameInto(const fs::path& path, RgbImage& img) {
     throw InputError(path.string() + ": cannot read the frame: " + in->geterror());
 }
 
-RgbImage readFrame(const fs::path& path) {
-  RgbImage img;
-  readFrameInto(path, img);
-  return img;
-}
 
 // Every frame of the clip must be there before the muxer starts: a missing one means the
 // render stage did not finish (or rendered another range).
@@ -55,6 +52,68 @@ void requireFrames(const MuxRequest& r) {
       throw InputError(fmt::format("{}: missing (frames {}:{} are needed; run 'animconv render' first)",
                                    framePath(r.framesDir, f).string(), r.clip.first, r.clip.last));
 }
+
+
+// The clip's frames, in order, from frames/: decoding PNGs costs more than encoding them,
+// so they are decoded eight at a time on all cores, the next eight while these encode, into
+// buffers reused from batch to batch.
+class FramesOnDisk {
+ public:
+  explicit FramesOnDisk(const MuxRequest& r) : r_(r) { decoding_ = decode(r.clip.first, 0); }
+
+  const RgbImage& frame(int64_t f) {
+    const int64_t inBatch = (f - r_.clip.first) % kBatch, batch = (f - r_.clip.first) / kBatch;
+    if (inBatch == 0) {
+      decoding_.get();
+      if (f + kBatch <= r_.clip.last) decoding_ = decode(f + kBatch, static_cast<size_t>((batch + 1) % 2));
+    }
+    return batches_[batch % 2][static_cast<size_t>(inBatch)];
+  }
+
+ private:
+  static constexpr int64_t kBatch = 8;
+
+  std::future<void> decode(int64_t start, size_t buffers) {
+    return std::async(std::launch::async, [this, start, buffers] {
+      const int64_t n = std::min(kBatch, r_.clip.last + 1 - start);
+      tbb::parallel_for(int64_t{0}, n, [&](int64_t i) {
+        readFrameInto(framePath(r_.framesDir, start + i), batches_[buffers][static_cast<size_t>(i)]);
+      });
+    });
+  }
+
+  const MuxRequest& r_;
+  std::vector<RgbImage> batches_[2] = {std::vector<RgbImage>(kBatch), std::vector<RgbImage>(kBatch)};
+  std::future<void> decoding_;
+};
+
+// The clip's frames as `animconv run` hands them over (video/frame_stream.h): rendered ones
+// with their pixels, those already on disk by number. Frames outside the clip are passed by.
+class StreamedFrames {
+ public:
+  explicit StreamedFrames(const MuxRequest& r) : r_(r) {}
+
+  const RgbImage& frame(int64_t f) {
+    while (true) {
+      if (!readStreamedFrame(r_.streamFd, record_))
+        throw Error(fmt::format("the run stopped handing over frames before frame {}", f));
+      if (record_.frame == f) break;
+      if (record_.frame > f) throw Error(fmt::format("the run handed over frame {} before frame {}", record_.frame, f));
+    }
+    if (record_.onDisk) {
+      readFrameInto(framePath(r_.framesDir, f), image_);
+    } else {
+      image_.width = record_.width, image_.height = record_.height;
+      std::swap(image_.pixels, record_.rgb);
+    }
+    return image_;
+  }
+
+ private:
+  const MuxRequest& r_;
+  StreamedFrame record_;
+  RgbImage image_;
+};
 
 }  // namespace
 
@@ -70,9 +129,16 @@ void removeStaleTemporaries(const fs::path& output) {
 }
 
 MuxResult muxClip(const MuxRequest& r) {
-  requireFrames(r);
+  const bool streamed = r.streamFd >= 0;
+  if (!streamed) requireFrames(r);
   const SpeechAudio audio = loadSpeechAudio(r.wav);
-  const RgbImage first = readFrame(framePath(r.framesDir, r.clip.first));
+  std::optional<FramesOnDisk> onDisk;
+  std::optional<StreamedFrames> handedOver;
+  if (streamed) handedOver.emplace(r);
+  else onDisk.emplace(r);
+  auto frameAt = [&](int64_t f) -> const RgbImage& { return streamed ? handedOver->frame(f) : onDisk->frame(f); };
+  // The first frame gives the video's size; it is copied, since the source reuses its buffer.
+  const RgbImage first = frameAt(r.clip.first);
 
   removeStaleTemporaries(r.output);
   AtomicFile file(r.output);
@@ -91,26 +157,8 @@ MuxResult muxClip(const MuxRequest& r) {
     // frame keeps the two streams interleaved and on one clock.
     const auto clipStartSample = static_cast<int64_t>(std::llround(r.clip.start() * as.sampleRate));
     int64_t audioSent = 0;
-    // PNG decoding costs more than encoding: the frames are decoded in batches on all cores,
-    // the next batch while this one encodes, into buffers reused from batch to batch.
-    static constexpr int64_t kBatch = 8;
-    std::vector<RgbImage> batches[2] = {std::vector<RgbImage>(kBatch), std::vector<RgbImage>(kBatch)};
-    auto decode = [&r](int64_t start, std::vector<RgbImage>* into) {
-      return std::async(std::launch::async, [&r, start, into] {
-        const int64_t n = std::min(kBatch, r.clip.last + 1 - start);
-        tbb::parallel_for(int64_t{0}, n, [&](int64_t i) {
-          readFrameInto(framePath(r.framesDir, start + i), (*into)[static_cast<size_t>(i)]);
-        });
-      });
-    };
-    std::future<void> decoding = decode(r.clip.first, &batches[0]);
     for (int64_t f = r.clip.first; f <= r.clip.last; ++f) {
-      const int64_t inBatch = (f - r.clip.first) % kBatch, batch = (f - r.clip.first) / kBatch;
-      if (inBatch == 0) {
-        decoding.get();
-        if (f + kBatch <= r.clip.last) decoding = decode(f + kBatch, &batches[(batch + 1) % 2]);
-      }
-      const RgbImage& img = batches[batch % 2][static_cast<size_t>(inBatch)];
+      const RgbImage& img = f == r.clip.first ? first : frameAt(f);
       if (img.width != first.width || img.height != first.height)
         throw InputError(fmt::format("{}: {}x{}, but the clip's first frame is {}x{}",
                                      framePath(r.framesDir, f).string(), img.width, img.height,

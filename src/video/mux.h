@@ -16,6 +16,7 @@ struct MuxRequest {
   ClipRange clip;
   int crf = 20;
   std::string preset = "medium";     // libx264's speed/size trade-off
+  int streamFd = -1;                 // >= 0: frames arrive here from run (video/frame_stream.h)
   bool quiet = false;                // no progress bar
 };
 

@@ -70,4 +70,13 @@ TEST_CASE("a run killed midway and run again gives the frames of an uninterrupte
   INFO(mux.output);
   REQUIRE(mux.exitCode == 0);
   CHECK(bytesOf(whole / "bank.mp4") == fromRun);
+  // A mux waiting for frames from run that never come fails with one message and no MP4.
+  fs::remove(whole / "bank.mp4");
+  const auto starved = test::runCommand(test::animconvBinary() + " mux " + test::kBankScene +
+                                        " -q --frames 0:44 --frames-from-stdin --out " + test::shellQuoted(whole) +
+                                        " < /dev/null");
+  INFO(starved.output);
+  CHECK(starved.exitCode == 1);
+  CHECK(starved.output.find("the run stopped handing over frames before frame 0") != std::string::npos);
+  CHECK_FALSE(fs::exists(whole / "bank.mp4"));
 }
