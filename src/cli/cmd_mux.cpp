@@ -26,9 +26,9 @@ void stageMux(const StageContext& ctx) {
   request.output = ctx.outDir / (ctx.scene.name + ".mp4");
   request.clip = clip;
   request.crf = ctx.scene.render.crf;
-  // A preview is for looking, soon: libx264's "veryfast" encodes it several times faster
+  // A preview is for looking, soon: libx264's "superfast" encodes it several times faster
   // than "medium" for a slightly larger file at the same quality.
-  request.preset = ctx.preview ? "veryfast" : "medium";
+  request.preset = ctx.preview ? "superfast" : "medium";
   if (ctx.framesFromStdin) request.streamFd = 0;
   request.quiet = ctx.quiet;
   video::muxClip(request);

@@ -21,6 +21,7 @@ struct Material {
 struct MorphTarget {
   std::vector<glm::vec3> positionDeltas;  // empty or one per vertex
   std::vector<glm::vec3> normalDeltas;    // empty or one per vertex
+  std::vector<uint32_t> moved;            // the vertices it moves or turns (RenderScene fills it)
 };
 
 struct Mesh {

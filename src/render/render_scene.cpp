@@ -103,6 +103,17 @@ int RenderScene::addObject(std::vector<Mesh> meshes, bool morphing) {
       target.normalDeltas = smoothNormals(moved, mesh.indices);
       for (size_t i = 0; i < moved.size(); ++i) target.normalDeltas[i] -= mesh.normals[i];
     }
+  // A target moves a few vertices (the brows, the lips): a frame visits only those.
+  for (auto& mesh : meshes)
+    for (auto& target : mesh.targets) {
+      target.moved.clear();
+      const size_t n = std::max(target.positionDeltas.size(), target.normalDeltas.size());
+      for (size_t i = 0; i < n; ++i) {
+        const bool moves = i < target.positionDeltas.size() && target.positionDeltas[i] != glm::vec3(0.0f);
+        const bool turns = i < target.normalDeltas.size() && target.normalDeltas[i] != glm::vec3(0.0f);
+        if (moves || turns) target.moved.push_back(static_cast<uint32_t>(i));
+      }
+    }
   Object o;
   o.scene = rtcNewScene(device_);
   o.morphing = morphing;
@@ -177,17 +188,26 @@ void RenderScene::morph(Object& o, const std::vector<float>& weights) {
       const float w = std::clamp(weights[t], -1.0f, 1.0f);  // the bounds assume |w| <= 1
       if (w == 0.0f) continue;
       const auto& target = mesh.targets[t];
-      for (size_t i = 0; i < target.positionDeltas.size(); ++i) p[i] += w * target.positionDeltas[i];
-      for (size_t i = 0; i < target.normalDeltas.size(); ++i) n[i] += w * target.normalDeltas[i];
-      normalDeltas = normalDeltas || !target.normalDeltas.empty();
-    }
-    if (normalDeltas)
-      for (auto& v : n) {
-        const float len = glm::length(v);
-        v = len > 0 ? v / len : glm::vec3(0, 1, 0);
+      const bool moves = !target.positionDeltas.empty(), turns = !target.normalDeltas.empty();
+      for (const uint32_t i : target.moved) {
+        if (moves) p[i] += w * target.positionDeltas[i];
+        if (turns) n[i] += w * target.normalDeltas[i];
       }
-    else if (!mesh.targets.empty())
+      normalDeltas = normalDeltas || turns;
+    }
+    if (normalDeltas) {
+      // Only the turned normals left the unit sphere; a vertex two targets share is
+      // normalized twice, which leaves it as it was.
+      for (size_t t = 0; t < mesh.targets.size() && t < weights.size(); ++t) {
+        if (weights[t] == 0.0f || mesh.targets[t].normalDeltas.empty()) continue;
+        for (const uint32_t i : mesh.targets[t].moved) {
+          const float len = glm::length(n[i]);
+          n[i] = len > 0 ? n[i] / len : glm::vec3(0, 1, 0);
+        }
+      }
+    } else if (!mesh.targets.empty()) {
       n = smoothNormals(p, mesh.indices);
+    }
     fillVertices(o.geometries[g], p, false);
     rtcUpdateGeometryBuffer(o.geometries[g], RTC_BUFFER_TYPE_VERTEX, 0);
     rtcCommitGeometry(o.geometries[g]);
