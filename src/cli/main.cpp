@@ -152,6 +152,8 @@ int runPipeline(const Options& o) {
         // each frame as the render hands it over.
         std::vector<std::string> args = muxArguments(o, ctx);
         args.push_back("--frames-from-stdin");
+        // Its progress would only repeat the render's, on the same terminal; errors still show.
+        if (!o.quiet) args.push_back("--quiet");
         mux = std::make_unique<ChildStage>(args);
         ctx.frameSink = [&mux](int64_t f, const std::vector<uint8_t>* rgb, int width, int height) {
           video::writeStreamedFrame(mux->input(), f, rgb ? rgb->data() : nullptr, width, height);
