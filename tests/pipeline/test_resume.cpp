@@ -2,6 +2,8 @@
 // had: the same frames and the same MP4 bytes as a run never interrupted.
 #include <catch2/catch.hpp>
 
+#include "core/atomic_file.h"
+
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -22,12 +24,6 @@ std::map<std::string, fs::file_time_type> framesIn(const fs::path& dir) {
   return frames;
 }
 
-std::string bytesOf(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 }  // namespace
 
@@ -59,17 +55,17 @@ TEST_CASE("a run killed midway and run again gives the frames of an uninterrupte
   const auto after = framesIn(killed / "frames");
   REQUIRE(after.size() == 45);
   for (const auto& [name, time] : before) CHECK(after.at(name) == time);  // kept, not rendered again
-  for (const auto& [name, time] : after) CHECK(bytesOf(killed / "frames" / name) == bytesOf(whole / "frames" / name));
+  for (const auto& [name, time] : after) CHECK(readFile(killed / "frames" / name) == readFile(whole / "frames" / name));
   // And the same MP4, byte for byte: run encodes in a fresh process, so libx264's reads of
   // memory it never wrote find the same zeroed pages every time (docs/video.md).
   CHECK(fs::file_size(killed / "bank.mp4") > 0);
-  CHECK(bytesOf(killed / "bank.mp4") == bytesOf(whole / "bank.mp4"));
+  CHECK(readFile(killed / "bank.mp4") == readFile(whole / "bank.mp4"));
   // A standalone mux of the same frames, in a fresh process, writes those bytes too.
-  const std::string fromRun = bytesOf(whole / "bank.mp4");
+  const std::string fromRun = readFile(whole / "bank.mp4");
   const auto mux = test::animconv(std::string("mux ") + test::kBankScene + " -q --frames 0:44", whole);
   INFO(mux.output);
   REQUIRE(mux.exitCode == 0);
-  CHECK(bytesOf(whole / "bank.mp4") == fromRun);
+  CHECK(readFile(whole / "bank.mp4") == fromRun);
   // A mux waiting for frames from run that never come fails with one message and no MP4.
   fs::remove(whole / "bank.mp4");
   const auto starved = test::runCommand(test::animconvBinary() + " mux " + test::kBankScene +

@@ -1,6 +1,8 @@
 // The MP4 writer on inputs made here: streams, tags, box order, one clock, same bytes.
 #include <catch2/catch.hpp>
 
+#include "core/atomic_file.h"
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -30,12 +32,6 @@ video::MuxRequest syntheticClip(const fs::path& dir, int frames = 37) {
 
 double number(const nlohmann::json& j, const char* key) { return std::stod(j.at(key).get<std::string>()); }
 
-std::string bytesOf(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 }  // namespace
 
@@ -125,8 +121,8 @@ TEST_CASE("the same frames and sound give the same bytes") {
   const fs::path dir = test::scratchDir("video-determinism");
   video::MuxRequest r = syntheticClip(dir);
   video::muxClip(r);
-  const std::string first = bytesOf(r.output);
+  const std::string first = readFile(r.output);
   r.output = dir / "again.mp4";
   video::muxClip(r);
-  CHECK(first == bytesOf(r.output));
+  CHECK(first == readFile(r.output));
 }
