@@ -4,9 +4,7 @@
 
 #include "core/atomic_file.h"
 
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "bank_clip.h"
 

@@ -4,8 +4,6 @@
 #include "core/atomic_file.h"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "media_probe.h"
 #include "synthetic_media.h"
