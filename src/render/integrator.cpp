@@ -57,7 +57,8 @@ class TileRenderer {
   TileRenderer(const RenderScene& scene, const CameraRig& camera, const LightRig& lights,
                const FrameSettings& s, int64_t frame, const SetLayer* layer)
       : scene_(scene), camera_(camera), lights_(lights), s_(s), frame_(frame), layer_(layer),
-        shadowLights_(shadowLightsOf(lights)) {}
+        shadowLights_(shadowLightsOf(lights)), filmSamples_(CmjTable::of(static_cast<uint32_t>(s.spp))),
+        lightSamplers_(static_cast<uint32_t>(s.spp), static_cast<uint32_t>(s.aoSamples)) {}
 
   void render(int x0, int y0, int x1, int y1, float* out, RayCounts* counts, RayLog* log) const {
     // A context per call: Embree keeps the instance stack of a traversal in it.
@@ -92,7 +93,7 @@ class TileRenderer {
               continue;
             }
           } else {
-            dir = camera_.direction(x, y, cmjSample(i, spp, film), s_.width, s_.height);
+            dir = camera_.direction(x, y, filmSamples_->square(i, film), s_.width, s_.height);
           }
           filmRay[k] = static_cast<uint32_t>(traced);
           RTCRayHit& rh = primary[traced++];
@@ -135,8 +136,8 @@ class TileRenderer {
             const glm::vec3 origin = prepareHit(sp.hit, sp.toViewer);
             sp.firstOcclusion = static_cast<uint32_t>(occlusion.size());
             sp.lightPoints = lightPoints.size();
-            appendOcclusionRays(sp.hit, origin, lights_, shadowLights_, patternsFor(sp.hit.figure), i, spp,
-                                s_.aoSamples, s_.aoDistance, occlusion, lightPoints);
+            appendOcclusionRays(sp.hit, origin, lights_, shadowLights_, patternsFor(sp.hit.figure), lightSamplers_,
+                                i, s_.aoDistance, occlusion, lightPoints);
           } else if (layer_) {
             addSetRays(k, sampleIndex(x, y, i), scratch);
           }
@@ -239,6 +240,8 @@ class TileRenderer {
   int64_t frame_;
   const SetLayer* layer_;
   std::vector<size_t> shadowLights_;
+  std::shared_ptr<const CmjTable> filmSamples_;
+  LightSamplers lightSamplers_;
 };
 
 }  // namespace

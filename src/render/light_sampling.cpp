@@ -14,8 +14,6 @@ namespace animconv::render {
 
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
-
 // An orthonormal basis around n (Duff et al., "Building an Orthonormal Basis, Revisited").
 void basis(glm::vec3 n, glm::vec3& t, glm::vec3& b) {
   const float sign = std::copysign(1.0f, n.z);
@@ -24,20 +22,19 @@ void basis(glm::vec3 n, glm::vec3& t, glm::vec3& b) {
   b = {c, sign + n.y * n.y * a, -n.y};
 }
 
-glm::vec3 cosineHemisphere(glm::vec2 u, glm::vec3 n) {
-  const float r = std::sqrt(u.x), phi = 2.0f * kPi * u.y;
+// Malley's method: a point of the unit disc lifted to the hemisphere of n is cosine-distributed.
+glm::vec3 cosineHemisphere(glm::vec2 disc, glm::vec3 n) {
   glm::vec3 t, b;
   basis(n, t, b);
-  return glm::normalize(r * std::cos(phi) * t + r * std::sin(phi) * b + std::sqrt(std::max(0.0f, 1.0f - u.x)) * n);
+  return disc.x * t + disc.y * b + std::sqrt(std::max(0.0f, 1.0f - disc.x * disc.x - disc.y * disc.y)) * n;
 }
 
 // A point on the disc of a sphere light as seen from p (uniform over the disc).
-glm::vec3 pointOnLight(const RenderLight& l, glm::vec3 p, glm::vec2 u) {
+glm::vec3 pointOnLight(const RenderLight& l, glm::vec3 p, glm::vec2 disc) {
   if (l.radius <= 0.0f) return l.position;
   glm::vec3 t, b;
   basis(glm::normalize(l.position - p), t, b);
-  const float r = l.radius * std::sqrt(u.x), phi = 2.0f * kPi * u.y;
-  return l.position + r * (std::cos(phi) * t + std::sin(phi) * b);
+  return l.position + l.radius * (disc.x * t + disc.y * b);
 }
 
 }  // namespace
@@ -65,18 +62,18 @@ glm::vec3 prepareHit(SurfaceHit& hit, glm::vec3 toViewer) {
 
 void appendOcclusionRays(const SurfaceHit& hit, glm::vec3 origin, const LightRig& rig,
                          const std::vector<size_t>& shadowLights, const LightPatterns& patterns,
-                         uint32_t i, uint32_t spp, int aoSamples, float aoDistance,
+                         const LightSamplers& samplers, uint32_t i, float aoDistance,
                          std::vector<RTCRay>& rays, std::vector<glm::vec3>& lightPoints) {
   for (size_t l = 0; l < shadowLights.size(); ++l) {
-    const glm::vec3 target = pointOnLight(rig.lights[shadowLights[l]], hit.position, cmjSample(i, spp, patterns.light[l]));
+    const glm::vec3 target = pointOnLight(rig.lights[shadowLights[l]], hit.position, samplers.light->disc(i, patterns.light[l]));
     lightPoints.push_back(target);
     const glm::vec3 d = target - origin;
     const float dist = glm::length(d);
-    rays.push_back(makeRay(origin, d / dist, dist * 0.999f));
+    rays.push_back(makeRay(origin, d * (1.0f / dist), dist * 0.999f));
   }
-  const auto ao = static_cast<uint32_t>(aoSamples);
+  const uint32_t ao = samplers.aoSamples;
   for (uint32_t a = 0; a < ao; ++a) {
-    glm::vec3 d = cosineHemisphere(cmjSample(i * ao + a, spp * ao, patterns.ambient), hit.normal);
+    glm::vec3 d = cosineHemisphere(samplers.ambient->disc(i * ao + a, patterns.ambient), hit.normal);
     if (glm::dot(d, hit.geometric) <= 0.0f) d = glm::reflect(d, hit.geometric);
     rays.push_back(makeRay(origin, d, aoDistance));
   }
@@ -90,9 +87,9 @@ glm::vec3 albedoAt(const SurfaceHit& hit) {
 glm::vec3 lightTerm(const RenderLight& light, const SurfaceHit& hit, glm::vec3 albedo, glm::vec3 toViewer,
                     glm::vec3 target) {
   const glm::vec3 d = target - hit.position;
-  const float d2 = std::max(glm::dot(d, d), 1e-4f);
-  const glm::vec3 e = light.irradiance * (light.referenceDistance2 / d2);
-  return e * reflectLight(*hit.material, albedo, hit.normal, toViewer, d / std::sqrt(d2));
+  const float inverse = 1.0f / std::sqrt(std::max(glm::dot(d, d), 1e-4f));
+  const glm::vec3 e = light.irradiance * (light.referenceDistance2 * inverse * inverse);
+  return e * reflectLight(*hit.material, albedo, hit.normal, toViewer, d * inverse);
 }
 
 std::vector<size_t> shadowLightsOf(const LightRig& rig) {

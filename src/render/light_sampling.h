@@ -8,12 +8,14 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
 #include "render/lights.h"
 #include "render/render_scene.h"
+#include "render/cmj_table.h"
 
 namespace animconv::render {
 
@@ -35,16 +37,25 @@ struct LightPatterns {
 };
 LightPatterns lightPatterns(uint64_t pixelKey, size_t shadowLights);  // render/sampler.h
 
+// The light samplers of a frame's settings: sample i of a pixel's `spp` draws its point on each
+// key light from `light` and its ambient directions i * aoSamples ... from `ambient`.
+struct LightSamplers {
+  LightSamplers(uint32_t spp, uint32_t aoPerSample)
+      : light(CmjTable::of(spp)), ambient(CmjTable::of(spp * aoPerSample)), aoSamples(aoPerSample) {}
+  std::shared_ptr<const CmjTable> light, ambient;
+  uint32_t aoSamples;
+};
+
 RTCRay makeRay(glm::vec3 org, glm::vec3 dir, float tfar);
 
 // Faces the hit's normals toward the viewer and returns the point occlusion rays start from.
 glm::vec3 prepareHit(SurfaceHit& hit, glm::vec3 toViewer);
 
-// Appends the occlusion rays of sample `i` of `spp` at the hit: one to each light of
-// `shadowLights` (its sampled point goes to `lightPoints`), then `aoSamples` ambient rays.
+// Appends the occlusion rays of a pixel's sample `i` at the hit: one to each light of
+// `shadowLights` (its sampled point goes to `lightPoints`), then the ambient rays.
 void appendOcclusionRays(const SurfaceHit& hit, glm::vec3 origin, const LightRig& lights,
                          const std::vector<size_t>& shadowLights, const LightPatterns& patterns,
-                         uint32_t i, uint32_t spp, int aoSamples, float aoDistance,
+                         const LightSamplers& samplers, uint32_t i, float aoDistance,
                          std::vector<RTCRay>& rays, std::vector<glm::vec3>& lightPoints);
 
 // The surface's diffuse colour at the hit (a check's print darkens it).

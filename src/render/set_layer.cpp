@@ -22,6 +22,8 @@ SetLayer::SetLayer(const RenderScene& scene, const CameraRig& camera, const Ligh
   const std::vector<size_t> shadowLights = shadowLightsOf(rig);
   raysPerSample_ = shadowLights.size() + static_cast<size_t>(s.aoSamples);
   const auto spp = static_cast<uint32_t>(s.spp);
+  const std::shared_ptr<const CmjTable> filmSamples = CmjTable::of(spp);
+  const LightSamplers lightSamplers(spp, static_cast<uint32_t>(s.aoSamples));
   samples_.resize(static_cast<size_t>(s.width) * static_cast<size_t>(s.height) * spp);
   rays_.resize(samples_.size() * raysPerSample_);
   tbb::parallel_for(tbb::blocked_range<int>(0, s.height), [&](const tbb::blocked_range<int>& rows) {
@@ -36,7 +38,7 @@ SetLayer::SetLayer(const RenderScene& scene, const CameraRig& camera, const Ligh
         const LightPatterns patterns = lightPatterns(key, shadowLights.size());
         for (uint32_t i = 0; i < spp; ++i) {
           const size_t k = (static_cast<size_t>(y) * static_cast<size_t>(s.width) + static_cast<size_t>(x)) * spp + i;
-          const glm::vec3 dir = camera.direction(x, y, cmjSample(i, spp, film), s.width, s.height);
+          const glm::vec3 dir = camera.direction(x, y, filmSamples->square(i, film), s.width, s.height);
           RTCRayHit rh;
           rh.ray = makeRay(camera.eye, dir, std::numeric_limits<float>::infinity());
           rh.hit.geomID = rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
@@ -54,8 +56,8 @@ SetLayer::SetLayer(const RenderScene& scene, const CameraRig& camera, const Ligh
           out.origin = prepareHit(hit, toViewer);
           occlusion.clear();
           lightPoints.clear();
-          appendOcclusionRays(hit, out.origin, rig, shadowLights, patterns, i, spp, s.aoSamples, s.aoDistance,
-                              occlusion, lightPoints);
+          appendOcclusionRays(hit, out.origin, rig, shadowLights, patterns, lightSamplers, i, s.aoDistance, occlusion,
+                              lightPoints);
           const glm::vec3 albedo = albedoAt(hit);
           for (const RenderLight& light : rig.lights)
             if (!light.castsShadow && lights(light, hit))
