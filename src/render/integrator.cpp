@@ -18,7 +18,7 @@ namespace animconv::render {
 
 namespace {
 
-constexpr int kTile = 16;
+constexpr int kTile = kTileSize;
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
 struct ShadePoint {
@@ -72,13 +72,15 @@ class TileRenderer {
     thread_local TileScratch scratch;
 
     // Film rays. With the set layer only the figures are traced, up to the set, and only the
-    // rays that pass through a figure's box go to Embree at all; the others see the set.
+    // rays that pass through a figure's box go to Embree at all; the others see the set. The
+    // layer's tile test (SetLayer::reach) spares the box tests where no figure is near.
     auto& primary = scratch.primary;
     auto& filmRay = scratch.filmRay;
     if (primary.size() < n) primary.resize(n);
     filmRay.resize(n);
     size_t traced = 0, k = 0;
     const auto& boxes = scene_.figureBoxes();
+    const SetLayer::TileReach reach = layer_ ? layer_->reach(boxes, x0, y0, x1, y1) : SetLayer::TileReach{};
     for (int y = y0; y < y1; ++y)
       for (int x = x0; x < x1; ++x) {
         const uint32_t film = layer_ ? 0 : pixelPattern(pixelKey(s_.seed, kStillFrame, x, y), kFilmDimension);
@@ -86,6 +88,10 @@ class TileRenderer {
           glm::vec3 dir;
           float tfar = kInfinity;
           if (layer_) {
+            if (!reach.film) {  // the tile is clear of every figure's outline
+              filmRay[k] = kNotTraced;
+              continue;
+            }
             const SetLayer::Sample& still = layer_->sample(sampleIndex(x, y, i));
             dir = still.dir, tfar = still.distance;
             if (!segmentMeetsAny(boxes, camera_.eye, dir, tfar)) {
@@ -139,7 +145,7 @@ class TileRenderer {
             appendOcclusionRays(sp.hit, origin, lights_, shadowLights_, patternsFor(sp.hit.figure), lightSamplers_,
                                 i, s_.aoDistance, occlusion, lightPoints);
           } else if (layer_) {
-            addSetRays(k, sampleIndex(x, y, i), scratch);
+            addSetRays(k, sampleIndex(x, y, i), reach, scratch);
           }
         }
       }
@@ -176,14 +182,14 @@ class TileRenderer {
 
   // Tile sample k sees the set (or the background) past every figure: it starts from the
   // layer's unshadowed light, and each ray the set left unblocked is traced past the figures.
-  void addSetRays(size_t k, size_t layerSample, TileScratch& scratch) const {
+  void addSetRays(size_t k, size_t layerSample, const SetLayer::TileReach& reach, TileScratch& scratch) const {
     const SetLayer::Sample& sample = layer_->sample(layerSample);
     scratch.setLight[k] = sample.base;
     const SetLayer::Ray* rays = layer_->rays(layerSample);
     const auto& boxes = scene_.figureBoxes();
     for (size_t j = 0; j < layer_->raysPerSample(); ++j) {
       if (rays[j].radiance == glm::vec3(0.0f)) continue;
-      if (!segmentMeetsAny(boxes, sample.origin, rays[j].dir, rays[j].tfar)) {
+      if (!reach.ray(j) || !segmentMeetsAny(boxes, sample.origin, rays[j].dir, rays[j].tfar)) {
         scratch.setLight[k] += rays[j].radiance;  // no figure is near enough to block it
         continue;
       }

@@ -16,6 +16,9 @@
 
 namespace animconv::render {
 
+// The side of a tile in pixels; the set layer keeps what it knows of the set per tile too.
+inline constexpr int kTileSize = 16;
+
 struct FrameSettings {
   int width = 1280;
   int height = 720;

@@ -3,6 +3,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "render/integrator.h"
@@ -18,8 +20,11 @@ size_t SetLayer::bytesFor(const FrameSettings& s, const LightRig& lights) {
   return samples * (sizeof(Sample) + rays * sizeof(Ray));
 }
 
-SetLayer::SetLayer(const RenderScene& scene, const CameraRig& camera, const LightRig& rig, const FrameSettings& s) {
+SetLayer::SetLayer(const RenderScene& scene, const CameraRig& camera, const LightRig& rig, const FrameSettings& s)
+    : camera_(camera), width_(s.width), height_(s.height), tilesX_((s.width + kTileSize - 1) / kTileSize),
+      aoDistance_(s.aoDistance) {
   const std::vector<size_t> shadowLights = shadowLightsOf(rig);
+  for (const size_t l : shadowLights) lights_.push_back({rig.lights[l].position, rig.lights[l].radius});
   raysPerSample_ = shadowLights.size() + static_cast<size_t>(s.aoSamples);
   const auto spp = static_cast<uint32_t>(s.spp);
   const std::shared_ptr<const CmjTable> filmSamples = CmjTable::of(spp);
@@ -78,6 +83,70 @@ SetLayer::SetLayer(const RenderScene& scene, const CameraRig& camera, const Ligh
         }
       }
   });
+  // Each tile's set points, for reach(): a pass over the samples once the rows are done.
+  tileOrigins_.resize(static_cast<size_t>(tilesX_) * static_cast<size_t>((s.height + kTileSize - 1) / kTileSize));
+  for (int y = 0; y < s.height; ++y)
+    for (int x = 0; x < s.width; ++x)
+      for (uint32_t i = 0; i < spp; ++i) {
+        const Sample& sample = samples_[(static_cast<size_t>(y) * static_cast<size_t>(s.width) + static_cast<size_t>(x)) * spp + i];
+        if (std::isfinite(sample.distance)) tileOrigins_[tileIndex(x, y)].extend(sample.origin);
+      }
+}
+
+size_t SetLayer::tileIndex(int x, int y) const {
+  return static_cast<size_t>(y / kTileSize) * static_cast<size_t>(tilesX_) + static_cast<size_t>(x / kTileSize);
+}
+
+namespace {
+
+bool isEmpty(const Box& b) { return b.lo.x > b.hi.x; }
+
+Box grown(const Box& b, float by) { return {b.lo - glm::vec3(by), b.hi + glm::vec3(by)}; }
+
+bool overlap(const Box& a, const Box& b) {
+  return a.lo.x <= b.hi.x && b.lo.x <= a.hi.x && a.lo.y <= b.hi.y && b.lo.y <= a.hi.y && a.lo.z <= b.hi.z &&
+         b.lo.z <= a.hi.z;
+}
+
+// Whether the box's outline on the film (the bounds of its projected corners, a pixel wider)
+// overlaps the pixels [x0, x1) x [y0, y1). A box reaching behind the camera may cover anything.
+bool outlineOverlaps(const CameraRig& c, const Box& b, int width, int height, int x0, int y0, int x1, int y1) {
+  float lx = 1e30f, ly = 1e30f, hx = -1e30f, hy = -1e30f;
+  for (int k = 0; k < 8; ++k) {
+    const glm::vec3 q = glm::vec3(k & 1 ? b.hi.x : b.lo.x, k & 2 ? b.hi.y : b.lo.y, k & 4 ? b.hi.z : b.lo.z) - c.eye;
+    const float z = glm::dot(q, c.forward);
+    if (z < 1e-3f) return true;
+    const float px = (glm::dot(q, c.right) / (z * c.tanHalfFov * c.aspect) + 1.0f) * 0.5f * static_cast<float>(width);
+    const float py = (1.0f - glm::dot(q, c.up) / (z * c.tanHalfFov)) * 0.5f * static_cast<float>(height);
+    lx = std::min(lx, px), hx = std::max(hx, px), ly = std::min(ly, py), hy = std::max(hy, py);
+  }
+  return hx + 1.0f >= static_cast<float>(x0) && lx - 1.0f <= static_cast<float>(x1) &&
+         hy + 1.0f >= static_cast<float>(y0) && ly - 1.0f <= static_cast<float>(y1);
+}
+
+}  // namespace
+
+SetLayer::TileReach SetLayer::reach(const std::vector<Box>& figureBoxes, int x0, int y0, int x1, int y1) const {
+  TileReach r;
+  r.film = r.ambient = false;
+  r.shadows = lights_.size();
+  const Box& origins = tileOrigins_[tileIndex(x0, y0)];
+  const glm::vec3 middle = 0.5f * (origins.lo + origins.hi);
+  const float spread = 0.5f * glm::length(origins.hi - origins.lo);
+  for (const Box& b : figureBoxes) {
+    if (isEmpty(b)) continue;
+    r.film = r.film || outlineOverlaps(camera_, b, width_, height_, x0, y0, x1, y1);
+    if (isEmpty(origins)) continue;  // the tile sees only the background
+    r.ambient = r.ambient || overlap(grown(b, aoDistance_), origins);
+    // A shadow ray runs from a set point to a point of the light's disc; every point of it
+    // lies within max(spread, radius) of the segment between the middles (convexity).
+    for (size_t l = 0; l < lights_.size(); ++l) {
+      if (r.shadow[l]) continue;
+      const glm::vec3 toLight = lights_[l].centre - middle;
+      r.shadow[l] = segmentMeets(grown(b, std::max(spread, lights_[l].radius)), middle, 1.0f / toLight, 1.0f);
+    }
+  }
+  return r;
 }
 
 }  // namespace animconv::render

@@ -7,12 +7,15 @@
 // sample only asks which of its unblocked rays a figure now blocks (its shadow, its ambient
 // occlusion). The result is the image the integrator computes without the layer, up to float
 // rounding (tested), at a fraction of the rays: most of a two-shot is the set.
+#include <array>
 #include <cstdint>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
+#include "render/box.h"
 #include "render/camera.h"
+#include "render/light_sampling.h"
 #include "render/lights.h"
 #include "render/render_scene.h"
 
@@ -36,6 +39,21 @@ class SetLayer {
     glm::vec3 base{0.0f};    // light that no shadow touches (the background, for a miss)
   };
 
+  // What of one tile the figures can reach this frame. A film ray of the tile can meet a
+  // figure only if the tile overlaps a figure box's outline on the film; a set sample's ray
+  // only if the figure box comes near the ray's bundle: for a shadow ray, the segment from the
+  // middle of the tile's set points to its light, widened by their spread and the light's
+  // radius; for an ambient ray, the tile's set points grown by the ray's length. Whatever
+  // cannot be reached is not tested sample by sample.
+  struct TileReach {
+    bool film = true;
+    std::array<bool, kMaxShadowLights> shadow{};
+    bool ambient = true;
+    bool ray(size_t j) const { return j < shadows ? shadow[j] : ambient; }
+    size_t shadows = 0;
+  };
+  TileReach reach(const std::vector<Box>& figureBoxes, int x0, int y0, int x1, int y1) const;
+
   // Bytes the layer of these settings takes; renderAnimation skips the layer above a budget.
   static size_t bytesFor(const FrameSettings& s, const LightRig& lights);
 
@@ -47,7 +65,20 @@ class SetLayer {
   size_t raysPerSample() const { return raysPerSample_; }
 
  private:
+  size_t tileIndex(int x, int y) const;
+
+  // A shadowing light as the tile test sees it.
+  struct LightReach {
+    glm::vec3 centre{0.0f};
+    float radius = 0.0f;
+  };
+
   size_t raysPerSample_ = 0;
+  CameraRig camera_;
+  int width_ = 0, height_ = 0, tilesX_ = 0;
+  float aoDistance_ = 0.0f;
+  std::vector<LightReach> lights_;
+  std::vector<Box> tileOrigins_;  // per tile: the points its set samples' rays start from
   std::vector<Sample> samples_;  // (y * width + x) * spp + i
   std::vector<Ray> rays_;
 };
