@@ -22,6 +22,7 @@ endforeach()
 find_package(OpenEXR REQUIRED)                  # OpenEXR::OpenEXR
 find_package(TinyGLTF REQUIRED)                 # TinyGLTF::TinyGLTF
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libswresample libavutil)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # PkgConfig::LIBDEFLATE: frames' PNGs
 
 # Festival and the Edinburgh Speech Tools ship no CMake or pkg-config files.
 find_path(FESTIVAL_INCLUDE_DIR festival.h PATH_SUFFIXES festival REQUIRED)

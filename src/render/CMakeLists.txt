@@ -1,9 +1,9 @@
 # The Embree renderer (docs/render.md): animation.glb + the scene's stage -> frames/NNNNN.png.
 animconv_library(render
   SOURCES mesh.cpp animation_clip.cpp gltf_accessor.cpp set_builder.cpp render_scene.cpp camera.cpp
-          lights.cpp cmj_table.cpp light_sampling.cpp set_layer.cpp integrator.cpp shading.cpp image_io.cpp render_animation.cpp
+          lights.cpp cmj_table.cpp light_sampling.cpp set_layer.cpp integrator.cpp shading.cpp png_file.cpp image_io.cpp render_animation.cpp
   DEPS animconv::core animconv::scene embree TBB::tbb OpenImageIO::OpenImageIO
-       OpenEXR::OpenEXR TinyGLTF::TinyGLTF glm::glm fmt::fmt)
+       OpenEXR::OpenEXR PkgConfig::LIBDEFLATE TinyGLTF::TinyGLTF glm::glm fmt::fmt)
 
 # The raw-Embree limit and the renderer's own rays per second on one frame (scripts/bench.d/60-render).
 add_executable(animconv-render-bench render_bench.cpp)

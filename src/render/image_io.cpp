@@ -8,6 +8,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "render/png_file.h"
 #include "render/shading.h"
 
 namespace animconv::render {
@@ -16,27 +17,19 @@ namespace OIIO = OIIO_NAMESPACE;
 
 namespace {
 
-void writeWithOiio(const std::filesystem::path& path, bool exr, int width, int height, const void* pixels,
-                   const ImageMetadata& metadata) {
+void writeExr(const std::filesystem::path& path, int width, int height, const Imath::half* pixels,
+              const ImageMetadata& metadata) {
   AtomicFile file(path);
   // The temporary name hides the extension, so the format is named explicitly.
-  auto out = OIIO::ImageOutput::create(exr ? "openexr" : "png");
-  if (!out) throw Error("OpenImageIO: no " + std::string(exr ? "EXR" : "PNG") + " writer: " + OIIO::geterror());
-  OIIO::ImageSpec spec(width, height, 3, exr ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
+  auto out = OIIO::ImageOutput::create("openexr");
+  if (!out) throw Error("OpenImageIO: no EXR writer: " + OIIO::geterror());
+  OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::HALF);
   for (const auto& [key, value] : metadata) spec.attribute(key, value);
-  if (exr) {
-    spec.attribute("compression", "zip");
-    spec.attribute("oiio:ColorSpace", "Linear");
-  } else {
-    // Fast: frames are many and the muxer re-encodes them. zlib's level 1 behind libpng's
-    // "sub" filter alone (PNG_FILTER_SUB) costs a fraction of the adaptive filter search.
-    spec.attribute("png:compressionLevel", 1);
-    spec.attribute("png:filter", 0x10);
-    spec.attribute("oiio:ColorSpace", "sRGB");
-  }
+  spec.attribute("compression", "zip");
+  spec.attribute("oiio:ColorSpace", "Linear");
   if (!out->open(file.tempPath().string(), spec))
     throw Error("cannot write " + path.string() + ": " + out->geterror());
-  const bool ok = out->write_image(exr ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8, pixels);
+  const bool ok = out->write_image(OIIO::TypeDesc::HALF, pixels);
   if (!ok || !out->close()) throw Error("cannot write " + path.string() + ": " + out->geterror());
   file.commit();
 }
@@ -51,14 +44,14 @@ std::vector<uint8_t> toSrgb8(const Image& image) {
 
 void writePng(const std::filesystem::path& path, int width, int height, const std::vector<uint8_t>& rgb,
               const ImageMetadata& metadata) {
-  writeWithOiio(path, false, width, height, rgb.data(), metadata);
+  writeFileAtomic(path, encodePng(width, height, rgb, metadata));
 }
 
 void writeImage(const std::filesystem::path& path, const Image& image, const ImageMetadata& metadata) {
   if (path.extension() == ".exr") {
     std::vector<Imath::half> px(image.rgb.size());
     for (size_t i = 0; i < px.size(); ++i) px[i] = Imath::half(image.rgb[i]);
-    writeWithOiio(path, true, image.width, image.height, px.data(), metadata);
+    writeExr(path, image.width, image.height, px.data(), metadata);
   } else {
     writePng(path, image.width, image.height, toSrgb8(image), metadata);
   }

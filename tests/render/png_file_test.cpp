@@ -1,0 +1,45 @@
+// The frames' PNG encoder (render/png_file.h): OpenImageIO reads back every pixel and every
+// text entry, for odd sizes too, and a wrong pixel count is one clear error.
+#include <catch2/catch.hpp>
+
+#include <OpenImageIO/imageio.h>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "render/image_io.h"
+#include "render/png_file.h"
+#include "test_support.h"
+
+using namespace animconv;
+using namespace animconv::render;
+
+TEST_CASE("a PNG frame reads back through OpenImageIO with its pixels and text", "[render]") {
+  const auto dir = test::scratchDir("render-png");
+  for (const auto& [w, h] : std::vector<std::pair<int, int>>{{1, 1}, {7, 3}, {64, 36}}) {
+    std::vector<uint8_t> rgb(static_cast<size_t>(w * h * 3));
+    for (size_t i = 0; i < rgb.size(); ++i) rgb[i] = static_cast<uint8_t>((i * 37u + i / 5u) & 0xFFu);
+    const auto path = dir / ("frame-" + std::to_string(w) + ".png");
+    writePng(path, w, h, rgb, {{"animconv:hash", "abc123"}, {"Software", "animconv-render"}});
+    auto in = OIIO::ImageInput::open(path.string());
+    REQUIRE(in);
+    const OIIO::ImageSpec& spec = in->spec();
+    CHECK(spec.width == w);
+    CHECK(spec.height == h);
+    CHECK(spec.nchannels == 3);
+    CHECK(spec.format == OIIO::TypeDesc::UINT8);
+    std::vector<uint8_t> back(rgb.size());
+    REQUIRE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, back.data()));
+    in->close();
+    CHECK(back == rgb);
+    const ImageMetadata m = readImageMetadata(path);
+    CHECK(m.at("animconv:hash") == "abc123");
+    CHECK(m.at("Software") == "animconv-render");
+  }
+}
+
+TEST_CASE("a PNG of the wrong pixel count or text key is refused", "[render]") {
+  CHECK_THROWS_AS(encodePng(4, 4, std::vector<uint8_t>(10), {}), Error);
+  CHECK_THROWS_AS(encodePng(0, 4, {}, {}), Error);
+  CHECK_THROWS_AS(encodePng(1, 1, std::vector<uint8_t>(3), {{"", "x"}}), Error);
+  CHECK_NOTHROW(encodePng(1, 1, std::vector<uint8_t>(3), {{"k", "v"}}));
+}
