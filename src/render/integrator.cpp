@@ -200,13 +200,13 @@ class TileRenderer {
 
   void trace(RTCScene scene, RTCIntersectContext& ctx, RTCRayHit* rays, size_t count) const {
     if (count == 0) return;
-    if (s_.rayStreams) rtcIntersect1M(scene, &ctx, rays, static_cast<unsigned>(count), sizeof(RTCRayHit));
+    if (s_.primaryStreams) rtcIntersect1M(scene, &ctx, rays, static_cast<unsigned>(count), sizeof(RTCRayHit));
     else for (size_t i = 0; i < count; ++i) rtcIntersect1(scene, &ctx, &rays[i]);
   }
 
   void occlude(RTCScene scene, RTCIntersectContext& ctx, std::vector<RTCRay>& rays) const {
     if (rays.empty()) return;
-    if (s_.rayStreams) rtcOccluded1M(scene, &ctx, rays.data(), static_cast<unsigned>(rays.size()), sizeof(RTCRay));
+    if (s_.occlusionStreams) rtcOccluded1M(scene, &ctx, rays.data(), static_cast<unsigned>(rays.size()), sizeof(RTCRay));
     else for (auto& r : rays) rtcOccluded1(scene, &ctx, &r);
   }
 

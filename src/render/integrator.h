@@ -1,7 +1,7 @@
 #pragma once
 // Ray tracing one frame: tiles in parallel (a plain tbb::parallel_for over 16x16 tiles, as
 // pbrt-v4 does), each tile traced as a wavefront: its primary rays as one coherent Embree
-// stream, then its shadow and ambient-occlusion rays as occlusion streams, then shading.
+// stream, then its shadow and ambient-occlusion rays, then shading.
 // Given the clip's set layer (render/set_layer.h), a frame traces the figures only.
 #include <embree3/rtcore.h>
 
@@ -25,7 +25,11 @@ struct FrameSettings {
   int spp = 4;
   int aoSamples = 1;            // ambient-occlusion rays per pixel sample
   float aoDistance = 0.5f;      // metres: occluders farther than this do not darken
-  bool rayStreams = true;       // rtcIntersect1M/rtcOccluded1M; false: one ray at a time
+  // How rays go to Embree: a tile's film rays as one coherent stream (rtcIntersect1M), its
+  // shadow and ambient rays one at a time (rtcOccluded1). On these incoherent rays the stream
+  // (rtcOccluded1M) measured 10-20 % slower; scripts/bench.d/60-render measures each mix.
+  bool primaryStreams = true;
+  bool occlusionStreams = false;
   uint64_t seed = 1;            // the scene's seed
 };
 

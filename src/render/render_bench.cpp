@@ -1,7 +1,8 @@
 // animconv-render-bench: on one frame of an animation, in one run, the raw Embree limit
-// (rays per second of bare rtcIntersect1M/rtcOccluded1M on the frame's scene, with the very
-// rays the renderer traced, no shading), the renderer's own rays per second and their ratio,
-// seconds per frame and the share of it spent updating the scene. scripts/bench.d/60-render.
+// (rays per second of bare rtcIntersect/rtcOccluded, as streams or one by one, the fastest mix,
+// on the frame's scene with the very rays the renderer traced, no shading), the renderer's own
+// rays per second and their ratio, seconds per frame and the share of it spent updating the
+// scene. scripts/bench.d/60-render.
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -13,6 +14,9 @@
 #include <cstdlib>
 #include <memory>
 #include <string>
+#include <vector>
+
+#include <fmt/core.h>
 
 #include "core/error.h"
 #include "render/animation_clip.h"
@@ -54,7 +58,14 @@ Timing timed(F&& f) {
 }
 
 // Bare Embree on a batch of logged rays, in chunks of a tile's size, over the same threads.
-Timing traceRaw(const RenderScene& scene, const RayLog& log, bool streams) {
+// How a measurement sends rays to Embree: film rays, occlusion rays as streams or one by one.
+struct RayMix {
+  bool primaryStreams, occlusionStreams;
+  const char* name;
+};
+constexpr RayMix kMixes[] = {{true, false, "stream+single"}, {true, true, "streams"}, {false, false, "single rays"}};
+
+Timing traceRaw(const RenderScene& scene, const RayLog& log, RayMix mix) {
   const size_t chunk = 1024;
   std::vector<RTCRayHit> primary(log.primary.size());
   for (size_t i = 0; i < primary.size(); ++i) {
@@ -70,7 +81,7 @@ Timing traceRaw(const RenderScene& scene, const RayLog& log, bool streams) {
     ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     for (size_t c = r.begin(); c != r.end(); ++c) {
       const size_t b = c * chunk, n = std::min(chunk, primary.size() - b);
-      if (streams) rtcIntersect1M(scene.scene(), &ctx, &primary[b], static_cast<unsigned>(n), sizeof(RTCRayHit));
+      if (mix.primaryStreams) rtcIntersect1M(scene.scene(), &ctx, &primary[b], static_cast<unsigned>(n), sizeof(RTCRayHit));
       else for (size_t i = b; i < b + n; ++i) rtcIntersect1(scene.scene(), &ctx, &primary[i]);
     }
   });
@@ -80,7 +91,7 @@ Timing traceRaw(const RenderScene& scene, const RayLog& log, bool streams) {
     ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
     for (size_t c = r.begin(); c != r.end(); ++c) {
       const size_t b = c * chunk, n = std::min(chunk, occlusion.size() - b);
-      if (streams) rtcOccluded1M(scene.scene(), &ctx, &occlusion[b], static_cast<unsigned>(n), sizeof(RTCRay));
+      if (mix.occlusionStreams) rtcOccluded1M(scene.scene(), &ctx, &occlusion[b], static_cast<unsigned>(n), sizeof(RTCRay));
       else for (size_t i = b; i < b + n; ++i) rtcOccluded1(scene.scene(), &ctx, &occlusion[i]);
     }
   });
@@ -113,6 +124,20 @@ int main(int argc, char** argv) {
       const CameraRig camera = cameraFor(sc, hi.y, static_cast<float>(s.width) / static_cast<float>(s.height));
       const LightRig lights = lightsFor(sc);
 
+      // For a profiler: ANIMCONV_BENCH_REPEAT=N renders the frame N times (with the set layer
+      // if ANIMCONV_BENCH_LAYER is set), prints CPU-s per frame and stops.
+      if (const char* repeat = std::getenv("ANIMCONV_BENCH_REPEAT")) {
+        world.update(clip.pose(frame));
+        std::unique_ptr<SetLayer> layer;
+        if (std::getenv("ANIMCONV_BENCH_LAYER")) layer = std::make_unique<SetLayer>(world, camera, lights, s);
+        renderFrame(world, camera, lights, s, frame, nullptr, nullptr, layer.get());
+        const int n = std::max(1, std::atoi(repeat));
+        const Timing t = timed([&] {
+          for (int i = 0; i < n; ++i) renderFrame(world, camera, lights, s, frame, nullptr, nullptr, layer.get());
+        });
+        std::printf("render repeated: %.4f CPU-s per frame over %d frames\n", t.cpu / n, n);
+        return;
+      }
       // The scene update, averaged over the frames before the measured one.
       const int updates = static_cast<int>(std::min<int64_t>(10, frame + 1));
       Timing update = timed([&] {
@@ -122,21 +147,31 @@ int main(int argc, char** argv) {
 
       RayLog log;
       renderFrame(world, camera, lights, s, frame, nullptr, &log);  // warm up and record the rays
-      Timing stream, single;
+      // Each mix twice, the faster kept: one sample of a shared machine is noisy.
+      auto faster = [](Timing x, Timing y) { return x.cpu <= y.cpu ? x : y; };
+      std::vector<Timing> renderer, rawMix;
       uint64_t rays = 0;
-      for (bool streams : {true, false}) {
-        s.rayStreams = streams;
-        RayCounts counts;
-        (streams ? stream : single) = timed([&] {
-          world.update(clip.pose(frame));
-          renderFrame(world, camera, lights, s, frame, &counts);
-        });
-        rays = counts.total();
+      for (const RayMix& mix : kMixes) {
+        s.primaryStreams = mix.primaryStreams, s.occlusionStreams = mix.occlusionStreams;
+        Timing t{1e30, 1e30};
+        for (int run = 0; run < 2; ++run) {
+          RayCounts counts;
+          t = faster(t, timed([&] {
+            world.update(clip.pose(frame));
+            renderFrame(world, camera, lights, s, frame, &counts);
+          }));
+          rays = counts.total();
+        }
+        renderer.push_back(t);
+        rawMix.push_back(faster(traceRaw(world, log, mix), traceRaw(world, log, mix)));
       }
-      const Timing best = stream.cpu <= single.cpu ? stream : single;
+      // The renderer as `animconv render` runs it (the first mix) against the fastest bare Embree.
+      const Timing best = renderer[0];
+      Timing raw = rawMix[0];
+      for (const Timing& t : rawMix) raw = faster(raw, t);
+      s.primaryStreams = kMixes[0].primaryStreams, s.occlusionStreams = kMixes[0].occlusionStreams;
       // What `animconv render` does per frame: the set traced once for the clip, then only
       // the figures each frame (render/set_layer.h).
-      s.rayStreams = true;
       std::unique_ptr<SetLayer> layer;
       const Timing layerBuild = timed([&] { layer = std::make_unique<SetLayer>(world, camera, lights, s); });
       RayCounts layerCounts;
@@ -144,12 +179,9 @@ int main(int argc, char** argv) {
         world.update(clip.pose(frame));
         renderFrame(world, camera, lights, s, frame, &layerCounts, nullptr, layer.get());
       });
-      const Timing rawStream = traceRaw(world, log, true), rawSingle = traceRaw(world, log, false);
-      const Timing raw = rawStream.cpu <= rawSingle.cpu ? rawStream : rawSingle;
       const auto total = static_cast<double>(log.primary.size() + log.occlusion.size());
       const auto traced = static_cast<double>(rays);
       if (const char* image = std::getenv("ANIMCONV_BENCH_IMAGE")) {  // keep the measured frame to look at
-        s.rayStreams = true;
         writeImage(image, renderFrame(world, camera, lights, s, frame), {});
       }
       if (const char* px = std::getenv("ANIMCONV_BENCH_PROBE")) {  // what the pixel "x,y" sees
@@ -175,13 +207,18 @@ int main(int argc, char** argv) {
                   world.instanceCount(), world.morphMeshCount(), arena.max_concurrency());
       std::printf("render scene build (once): %.3f s\n", buildSeconds);
       std::printf("render rays per frame: %.0f rays\n", total);
-      std::printf("render raw embree limit: %.2f Mrays/s per CPU-second (streams %.2f, single rays %.2f; wall %.2f Mrays/s)\n",
-                  total / raw.cpu / 1e6, total / rawStream.cpu / 1e6, total / rawSingle.cpu / 1e6, total / raw.wall / 1e6);
-      std::printf("render renderer rays/s: %.2f Mrays/s per CPU-second (streams %.2f, single rays %.2f; wall %.2f Mrays/s)\n",
-                  traced / best.cpu / 1e6, traced / stream.cpu / 1e6, traced / single.cpu / 1e6, traced / best.wall / 1e6);
+      auto perMix = [&](const std::vector<Timing>& t, double count) {
+        std::string out;
+        for (size_t i = 0; i < t.size(); ++i)
+          out += std::string(i ? ", " : "") + kMixes[i].name + " " + fmt::format("{:.2f}", count / t[i].cpu / 1e6);
+        return out;
+      };
+      std::printf("render raw embree limit: %.2f Mrays/s per CPU-second, the fastest of (%s; wall %.2f Mrays/s)\n",
+                  total / raw.cpu / 1e6, perMix(rawMix, total).c_str(), total / raw.wall / 1e6);
+      std::printf("render renderer rays/s: %.2f Mrays/s per CPU-second as it runs, %s (%s; wall %.2f Mrays/s)\n",
+                  traced / best.cpu / 1e6, kMixes[0].name, perMix(renderer, traced).c_str(), traced / best.wall / 1e6);
       std::printf("render ratio to embree limit: %.2f (goal >= 0.7)\n", raw.cpu / best.cpu);
-      std::printf("render seconds per frame: %.3f s wall, %.3f CPU-s (streams %.3f, single rays %.3f CPU-s)\n", best.wall,
-                  best.cpu, stream.cpu, single.cpu);
+      std::printf("render seconds per frame: %.3f s wall, %.3f CPU-s\n", best.wall, best.cpu);
       std::printf("render scene update: %.4f CPU-s per frame, %.2f %% of a frame (goal < 5 %%)\n", update.cpu,
                   100.0 * update.cpu / best.cpu);
       std::printf("render set layer: built once in %.3f CPU-s (%.0f MiB); then %.3f CPU-s per frame, %.0f rays, "
