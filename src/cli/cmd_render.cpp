@@ -1,3 +1,5 @@
+#include <malloc.h>
+
 #include <fmt/core.h>
 
 #include "cli/stage_context.h"
@@ -5,8 +7,19 @@
 
 namespace animconv::cli {
 
+// Each frame allocates and frees some megabytes (the film, its bytes, the PNG). glibc would
+// hand them back to the kernel and fault them in again, zeroed, for the next frame: about 5 %
+// of a preview frame. Keeping freed memory in the heap spares that. Only the render's
+// process does this: the mux runs in a fresh process, where libx264 finds zeroed pages
+// (docs/video.md, determinism).
+void keepFreedMemory() {
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+}
+
 // Reads animation.glb from the run folder and writes frames/NNNNN.png (docs/render.md).
 void stageRender(const StageContext& ctx) {
+  keepFreedMemory();
   render::RenderJob job;
   job.scene = &ctx.scene;
   job.animation = ctx.outDir / "animation.glb";
