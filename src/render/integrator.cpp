@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "render/light_sampling.h"
+#include "render/ray_packets.h"
 #include "render/sampler.h"
 #include "render/set_layer.h"
 #include "render/shading.h"
@@ -58,7 +59,8 @@ class TileRenderer {
                const FrameSettings& s, int64_t frame, const SetLayer* layer)
       : scene_(scene), camera_(camera), lights_(lights), s_(s), frame_(frame), layer_(layer),
         shadowLights_(shadowLightsOf(lights)), filmSamples_(CmjTable::of(static_cast<uint32_t>(s.spp))),
-        lightSamplers_(static_cast<uint32_t>(s.spp), static_cast<uint32_t>(s.aoSamples)) {}
+        lightSamplers_(static_cast<uint32_t>(s.spp), static_cast<uint32_t>(s.aoSamples)),
+        packetWidth_(nativePacketWidth(scene.device())) {}
 
   void render(int x0, int y0, int x1, int y1, float* out, RayCounts* counts, RayLog* log) const {
     // A context per call: Embree keeps the instance stack of a traversal in it.
@@ -206,8 +208,11 @@ class TileRenderer {
 
   void occlude(RTCScene scene, RTCIntersectContext& ctx, std::vector<RTCRay>& rays) const {
     if (rays.empty()) return;
-    if (s_.occlusionStreams) rtcOccluded1M(scene, &ctx, rays.data(), static_cast<unsigned>(rays.size()), sizeof(RTCRay));
-    else for (auto& r : rays) rtcOccluded1(scene, &ctx, &r);
+    if (s_.occlusionRays == FrameSettings::OcclusionRays::Stream)
+      rtcOccluded1M(scene, &ctx, rays.data(), static_cast<unsigned>(rays.size()), sizeof(RTCRay));
+    else
+      occludePackets(scene, ctx, rays.data(), rays.size(),
+                     s_.occlusionRays == FrameSettings::OcclusionRays::Packets ? packetWidth_ : 1);
   }
 
   template <typename R>
@@ -248,6 +253,7 @@ class TileRenderer {
   std::vector<size_t> shadowLights_;
   std::shared_ptr<const CmjTable> filmSamples_;
   LightSamplers lightSamplers_;
+  int packetWidth_;
 };
 
 }  // namespace

@@ -26,10 +26,11 @@ struct FrameSettings {
   int aoSamples = 1;            // ambient-occlusion rays per pixel sample
   float aoDistance = 0.5f;      // metres: occluders farther than this do not darken
   // How rays go to Embree: a tile's film rays as one coherent stream (rtcIntersect1M), its
-  // shadow and ambient rays one at a time (rtcOccluded1). On these incoherent rays the stream
-  // (rtcOccluded1M) measured 10-20 % slower; scripts/bench.d/60-render measures each mix.
+  // shadow and ambient rays as packets of the device's width (render/ray_packets.h).
+  // scripts/bench.d/60-render measures each mix.
+  enum class OcclusionRays { Packets, OneByOne, Stream };
   bool primaryStreams = true;
-  bool occlusionStreams = false;
+  OcclusionRays occlusionRays = OcclusionRays::Packets;
   uint64_t seed = 1;            // the scene's seed
 };
 

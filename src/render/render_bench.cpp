@@ -24,6 +24,7 @@
 #include "render/image_io.h"
 #include "render/integrator.h"
 #include "render/lights.h"
+#include "render/ray_packets.h"
 #include "render/render_scene.h"
 #include "render/set_builder.h"
 #include "render/set_layer.h"
@@ -59,11 +60,16 @@ Timing timed(F&& f) {
 
 // Bare Embree on a batch of logged rays, in chunks of a tile's size, over the same threads.
 // How a measurement sends rays to Embree: film rays, occlusion rays as streams or one by one.
+using Occlusion = FrameSettings::OcclusionRays;
 struct RayMix {
-  bool primaryStreams, occlusionStreams;
+  bool primaryStreams;
+  Occlusion occlusion;
   const char* name;
 };
-constexpr RayMix kMixes[] = {{true, false, "stream+single"}, {true, true, "streams"}, {false, false, "single rays"}};
+constexpr RayMix kMixes[] = {{true, Occlusion::Packets, "stream+packets"},
+                             {true, Occlusion::OneByOne, "stream+single"},
+                             {true, Occlusion::Stream, "streams"},
+                             {false, Occlusion::OneByOne, "single rays"}};
 
 Timing traceRaw(const RenderScene& scene, const RayLog& log, RayMix mix) {
   const size_t chunk = 1024;
@@ -91,8 +97,11 @@ Timing traceRaw(const RenderScene& scene, const RayLog& log, RayMix mix) {
     ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
     for (size_t c = r.begin(); c != r.end(); ++c) {
       const size_t b = c * chunk, n = std::min(chunk, occlusion.size() - b);
-      if (mix.occlusionStreams) rtcOccluded1M(scene.scene(), &ctx, &occlusion[b], static_cast<unsigned>(n), sizeof(RTCRay));
-      else for (size_t i = b; i < b + n; ++i) rtcOccluded1(scene.scene(), &ctx, &occlusion[i]);
+      if (mix.occlusion == Occlusion::Stream)
+        rtcOccluded1M(scene.scene(), &ctx, &occlusion[b], static_cast<unsigned>(n), sizeof(RTCRay));
+      else
+        occludePackets(scene.scene(), ctx, &occlusion[b], n,
+                       mix.occlusion == Occlusion::Packets ? nativePacketWidth(scene.device()) : 1);
     }
   });
   });
@@ -152,7 +161,7 @@ int main(int argc, char** argv) {
       std::vector<Timing> renderer, rawMix;
       uint64_t rays = 0;
       for (const RayMix& mix : kMixes) {
-        s.primaryStreams = mix.primaryStreams, s.occlusionStreams = mix.occlusionStreams;
+        s.primaryStreams = mix.primaryStreams, s.occlusionRays = mix.occlusion;
         Timing t{1e30, 1e30};
         for (int run = 0; run < 2; ++run) {
           RayCounts counts;
@@ -169,7 +178,7 @@ int main(int argc, char** argv) {
       const Timing best = renderer[0];
       Timing raw = rawMix[0];
       for (const Timing& t : rawMix) raw = faster(raw, t);
-      s.primaryStreams = kMixes[0].primaryStreams, s.occlusionStreams = kMixes[0].occlusionStreams;
+      s.primaryStreams = kMixes[0].primaryStreams, s.occlusionRays = kMixes[0].occlusion;
       // What `animconv render` does per frame: the set traced once for the clip, then only
       // the figures each frame (render/set_layer.h).
       std::unique_ptr<SetLayer> layer;

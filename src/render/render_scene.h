@@ -43,6 +43,7 @@ class RenderScene {
   RTCScene figureScene() const { return figures_; }
   RTCScene setScene() const { return set_; }
   // World bounds of each figure (the meshes under one root node) at the last update.
+  RTCDevice device() const { return device_; }
   const std::vector<Box>& figureBoxes() const { return figureBoxes_; }
   SurfaceHit surface(const RTCRayHit& hit) const;
 
