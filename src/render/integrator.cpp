@@ -119,8 +119,10 @@ class TileRenderer {
     auto& lightPoints = scratch.lightPoints;
     auto& occlusion = scratch.occlusion;
     if (points.size() < n) points.resize(n);
-    lightPoints.clear();
-    occlusion.clear();
+    const size_t raysPerSample = shadowLights_.size() + static_cast<size_t>(s_.aoSamples);
+    if (occlusion.size() < n * raysPerSample) occlusion.resize(n * raysPerSample);
+    if (lightPoints.size() < n * shadowLights_.size()) lightPoints.resize(n * shadowLights_.size());
+    size_t rays = 0, lit = 0;  // of occlusion and lightPoints, written so far
     scratch.setOcclusion.clear();
     scratch.setRays.clear();
     if (scratch.setLight.size() < n) scratch.setLight.resize(n);
@@ -142,23 +144,24 @@ class TileRenderer {
             sp.hit = scene_.surface(*rh);
             sp.toViewer = -glm::vec3(rh->ray.dir_x, rh->ray.dir_y, rh->ray.dir_z);
             const glm::vec3 origin = prepareHit(sp.hit, sp.toViewer);
-            sp.firstOcclusion = static_cast<uint32_t>(occlusion.size());
-            sp.lightPoints = lightPoints.size();
-            appendOcclusionRays(sp.hit, origin, lights_, shadowLights_, patternsFor(sp.hit.figure), lightSamplers_,
-                                i, s_.aoDistance, occlusion, lightPoints);
+            sp.firstOcclusion = static_cast<uint32_t>(rays);
+            sp.lightPoints = lit;
+            rays += writeOcclusionRays(sp.hit, origin, lights_, shadowLights_, patternsFor(sp.hit.figure),
+                                       lightSamplers_, i, s_.aoDistance, &occlusion[rays], &lightPoints[lit]);
+            lit += shadowLights_.size();
           } else if (layer_) {
             addSetRays(k, sampleIndex(x, y, i), reach, scratch);
           }
         }
       }
-    if (log) record(log->occlusion, occlusion.data(), occlusion.size(), log->mutex);
-    occlude(scene_.scene(), incoherent, occlusion);
-    occlude(scene_.figureScene(), incoherent, scratch.setOcclusion);
+    if (log) record(log->occlusion, occlusion.data(), rays, log->mutex);
+    occlude(scene_.scene(), incoherent, occlusion.data(), rays);
+    occlude(scene_.figureScene(), incoherent, scratch.setOcclusion.data(), scratch.setOcclusion.size());
     for (size_t r = 0; r < scratch.setRays.size(); ++r)
       if (!occluded(scratch.setOcclusion[r])) scratch.setLight[scratch.setRays[r].sample] += scratch.setRays[r].radiance;
     if (counts) {
       counts->primary += traced;
-      counts->occlusion += occlusion.size() + scratch.setOcclusion.size();
+      counts->occlusion += rays + scratch.setOcclusion.size();
     }
 
     k = 0;
@@ -206,13 +209,12 @@ class TileRenderer {
     else for (size_t i = 0; i < count; ++i) rtcIntersect1(scene, &ctx, &rays[i]);
   }
 
-  void occlude(RTCScene scene, RTCIntersectContext& ctx, std::vector<RTCRay>& rays) const {
-    if (rays.empty()) return;
+  void occlude(RTCScene scene, RTCIntersectContext& ctx, RTCRay* rays, size_t count) const {
+    if (count == 0) return;
     if (s_.occlusionRays == FrameSettings::OcclusionRays::Stream)
-      rtcOccluded1M(scene, &ctx, rays.data(), static_cast<unsigned>(rays.size()), sizeof(RTCRay));
+      rtcOccluded1M(scene, &ctx, rays, static_cast<unsigned>(count), sizeof(RTCRay));
     else
-      occludePackets(scene, ctx, rays.data(), rays.size(),
-                     s_.occlusionRays == FrameSettings::OcclusionRays::Packets ? packetWidth_ : 1);
+      occludePackets(scene, ctx, rays, count, s_.occlusionRays == FrameSettings::OcclusionRays::Packets ? packetWidth_ : 1);
   }
 
   template <typename R>

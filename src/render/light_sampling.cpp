@@ -60,36 +60,30 @@ glm::vec3 prepareHit(SurfaceHit& hit, glm::vec3 toViewer) {
   return hit.position + 2e-4f * hit.geometric;
 }
 
-void appendOcclusionRays(const SurfaceHit& hit, glm::vec3 origin, const LightRig& rig,
-                         const std::vector<size_t>& shadowLights, const LightPatterns& patterns,
-                         const LightSamplers& samplers, uint32_t i, float aoDistance,
-                         std::vector<RTCRay>& rays, std::vector<glm::vec3>& lightPoints) {
+size_t writeOcclusionRays(const SurfaceHit& hit, glm::vec3 origin, const LightRig& rig,
+                          const std::vector<size_t>& shadowLights, const LightPatterns& patterns,
+                          const LightSamplers& samplers, uint32_t i, float aoDistance, RTCRay* rays,
+                          glm::vec3* lightPoints) {
+  size_t n = 0;
   for (size_t l = 0; l < shadowLights.size(); ++l) {
     const glm::vec3 target = pointOnLight(rig.lights[shadowLights[l]], hit.position, samplers.light->disc(i, patterns.light[l]));
-    lightPoints.push_back(target);
-    const glm::vec3 d = target - origin;
-    const float dist = glm::length(d);
-    rays.push_back(makeRay(origin, d * (1.0f / dist), dist * 0.999f));
+    lightPoints[l] = target;
+    // Embree takes the direction as it is: the segment to the light is t in [0, 0.999] along
+    // target - origin, with no square root or division to make it unit.
+    rays[n++] = makeRay(origin, target - origin, 0.999f);
   }
   const uint32_t ao = samplers.aoSamples;
   for (uint32_t a = 0; a < ao; ++a) {
     glm::vec3 d = cosineHemisphere(samplers.ambient->disc(i * ao + a, patterns.ambient), hit.normal);
     if (glm::dot(d, hit.geometric) <= 0.0f) d = glm::reflect(d, hit.geometric);
-    rays.push_back(makeRay(origin, d, aoDistance));
+    rays[n++] = makeRay(origin, d, aoDistance);
   }
+  return n;
 }
 
 glm::vec3 albedoAt(const SurfaceHit& hit) {
   const Material& m = *hit.material;
   return m.checkPattern > 0 ? m.albedo * checkPrint(hit.uvw) : m.albedo;
-}
-
-glm::vec3 lightTerm(const RenderLight& light, const SurfaceHit& hit, glm::vec3 albedo, glm::vec3 toViewer,
-                    glm::vec3 target) {
-  const glm::vec3 d = target - hit.position;
-  const float inverse = 1.0f / std::sqrt(std::max(glm::dot(d, d), 1e-4f));
-  const glm::vec3 e = light.irradiance * (light.referenceDistance2 * inverse * inverse);
-  return e * reflectLight(*hit.material, albedo, hit.normal, toViewer, d * inverse);
 }
 
 std::vector<size_t> shadowLightsOf(const LightRig& rig) {

@@ -6,15 +6,19 @@
 // layer and the same point lit directly get the same light.
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <vector>
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include "render/lights.h"
 #include "render/render_scene.h"
+#include "render/shading.h"
 #include "render/cmj_table.h"
 
 namespace animconv::render {
@@ -51,19 +55,25 @@ RTCRay makeRay(glm::vec3 org, glm::vec3 dir, float tfar);
 // Faces the hit's normals toward the viewer and returns the point occlusion rays start from.
 glm::vec3 prepareHit(SurfaceHit& hit, glm::vec3 toViewer);
 
-// Appends the occlusion rays of a pixel's sample `i` at the hit: one to each light of
-// `shadowLights` (its sampled point goes to `lightPoints`), then the ambient rays.
-void appendOcclusionRays(const SurfaceHit& hit, glm::vec3 origin, const LightRig& lights,
-                         const std::vector<size_t>& shadowLights, const LightPatterns& patterns,
-                         const LightSamplers& samplers, uint32_t i, float aoDistance,
-                         std::vector<RTCRay>& rays, std::vector<glm::vec3>& lightPoints);
+// Writes the occlusion rays of a pixel's sample `i` at the hit to `rays`: one to each light
+// of `shadowLights` (its sampled point to `lightPoints`), then the ambient rays; returns how
+// many. The caller sizes both arrays once per tile, so no ray pays for a vector's growth.
+size_t writeOcclusionRays(const SurfaceHit& hit, glm::vec3 origin, const LightRig& lights,
+                          const std::vector<size_t>& shadowLights, const LightPatterns& patterns,
+                          const LightSamplers& samplers, uint32_t i, float aoDistance, RTCRay* rays,
+                          glm::vec3* lightPoints);
 
 // The surface's diffuse colour at the hit (a check's print darkens it).
 glm::vec3 albedoAt(const SurfaceHit& hit);
 
 // The radiance `light` adds at the hit from its point `target` when nothing blocks it.
-glm::vec3 lightTerm(const RenderLight& light, const SurfaceHit& hit, glm::vec3 albedo, glm::vec3 toViewer,
-                    glm::vec3 target);
+inline glm::vec3 lightTerm(const RenderLight& light, const SurfaceHit& hit, glm::vec3 albedo, glm::vec3 toViewer,
+                           glm::vec3 target) {
+  const glm::vec3 d = target - hit.position;
+  const float inverse = 1.0f / std::sqrt(std::max(glm::dot(d, d), 1e-4f));
+  const glm::vec3 e = light.irradiance * (light.referenceDistance2 * inverse * inverse);
+  return e * reflectLight(*hit.material, albedo, hit.normal, toViewer, d * inverse);
+}
 
 // Whether `light` shines on the hit at all (the rim lights the figures only).
 inline bool lights(const RenderLight& light, const SurfaceHit& hit) { return hit.figure || !light.figuresOnly; }

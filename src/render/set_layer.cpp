@@ -59,10 +59,10 @@ SetLayer::SetLayer(const RenderScene& scene, const CameraRig& camera, const Ligh
           const glm::vec3 toViewer = -dir;
           out.distance = rh.ray.tfar;
           out.origin = prepareHit(hit, toViewer);
-          occlusion.clear();
-          lightPoints.clear();
-          appendOcclusionRays(hit, out.origin, rig, shadowLights, patterns, lightSamplers, i, s.aoDistance, occlusion,
-                              lightPoints);
+          occlusion.resize(raysPerSample_);
+          lightPoints.resize(shadowLights.size());
+          writeOcclusionRays(hit, out.origin, rig, shadowLights, patterns, lightSamplers, i, s.aoDistance,
+                             occlusion.data(), lightPoints.data());
           const glm::vec3 albedo = albedoAt(hit);
           for (const RenderLight& light : rig.lights)
             if (!light.castsShadow && lights(light, hit))

@@ -35,19 +35,6 @@ Material materialForPart(const std::string& part, glm::vec3 color) {
   return m;
 }
 
-glm::vec3 reflectLight(const Material& m, glm::vec3 albedo, glm::vec3 n, glm::vec3 v, glm::vec3 l) {
-  const float ndotl = glm::dot(n, l);
-  if (ndotl <= 0.0f) return glm::vec3(0.0f);
-  const glm::vec3 h = glm::normalize(l + v);
-  const float ndoth = std::max(glm::dot(n, h), 0.0f);
-  // Normalized Blinn-Phong: the highlight's energy stays put as it narrows. The power is
-  // Schlick's rational stand-in, x / (n - n x + x) ("An Inexpensive BRDF Model for
-  // Physically-based Rendering", 1994): the same lobe to the eye, without a pow per light.
-  const float lobe = ndoth / (m.shininess - m.shininess * ndoth + ndoth);
-  const float spec = m.specular * (m.shininess + 8.0f) / 8.0f * lobe;
-  return (albedo + glm::vec3(spec)) * ndotl;
-}
-
 float checkPrint(glm::vec3 uvw) {
   if (uvw.y < 0.5f) return 1.0f;  // only the top face is printed
   const float x = uvw.x, z = uvw.z;

@@ -2,9 +2,11 @@
 // Surface appearance: the materials of the figures' parts and the set, and the small
 // functions of the shading model (docs/render.md): diffuse with a soft normalized
 // Blinn-Phong highlight, sharp for the eyes so they catch the key light.
+#include <algorithm>
 #include <cstdint>
 #include <string>
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include "render/mesh.h"
@@ -15,8 +17,19 @@ namespace animconv::render {
 Material materialForPart(const std::string& part, glm::vec3 color);
 
 // Diffuse plus highlight for one light direction (all vectors unit, facing the viewer).
-glm::vec3 reflectLight(const Material& m, glm::vec3 albedo, glm::vec3 n, glm::vec3 toViewer,
-                       glm::vec3 toLight);
+// Inline: it runs for every light of every sample, and a call cost a tenth of a frame.
+inline glm::vec3 reflectLight(const Material& m, glm::vec3 albedo, glm::vec3 n, glm::vec3 v, glm::vec3 l) {
+  const float ndotl = glm::dot(n, l);
+  if (ndotl <= 0.0f) return glm::vec3(0.0f);
+  const glm::vec3 h = glm::normalize(l + v);
+  const float ndoth = std::max(glm::dot(n, h), 0.0f);
+  // Normalized Blinn-Phong: the highlight's energy stays put as it narrows. The power is
+  // Schlick's rational stand-in, x / (n - n x + x) ("An Inexpensive BRDF Model for
+  // Physically-based Rendering", 1994): the same lobe to the eye, without a pow per light.
+  const float lobe = ndoth / (m.shininess - m.shininess * ndoth + ndoth);
+  const float spec = m.specular * (m.shininess + 8.0f) / 8.0f * lobe;
+  return (albedo + glm::vec3(spec)) * ndotl;
+}
 
 // The printed lines and amount box of a check, as a darkening factor on its top face.
 float checkPrint(glm::vec3 uvw);
