@@ -19,7 +19,6 @@ namespace animconv::render {
 
 namespace {
 
-constexpr int kTile = kTileSize;
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
 struct ShadePoint {
@@ -268,11 +267,11 @@ Image renderFrame(const RenderScene& scene, const CameraRig& camera, const Light
   image.height = settings.height;
   image.rgb.assign(static_cast<size_t>(settings.width) * static_cast<size_t>(settings.height) * 3, 0.0f);
   const TileRenderer tiles(scene, camera, lights, settings, frame, layer);
-  const int tx = (settings.width + kTile - 1) / kTile, ty = (settings.height + kTile - 1) / kTile;
+  const int tx = (settings.width + kTileSize - 1) / kTileSize, ty = (settings.height + kTileSize - 1) / kTileSize;
   tbb::parallel_for(tbb::blocked_range<int>(0, tx * ty, 1), [&](const tbb::blocked_range<int>& r) {
     for (int t = r.begin(); t != r.end(); ++t) {
-      const int x0 = (t % tx) * kTile, y0 = (t / tx) * kTile;
-      tiles.render(x0, y0, std::min(x0 + kTile, settings.width), std::min(y0 + kTile, settings.height),
+      const int x0 = (t % tx) * kTileSize, y0 = (t / tx) * kTileSize;
+      tiles.render(x0, y0, std::min(x0 + kTileSize, settings.width), std::min(y0 + kTileSize, settings.height),
                    image.rgb.data(), counts, log);
     }
   });
