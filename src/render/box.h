@@ -1,6 +1,7 @@
 #pragma once
-// An axis-aligned box and the slab test of a ray segment against it: the set layer asks it
-// before sending a ray to Embree, since most of a frame's rays pass far from the figures.
+// An axis-aligned box, its overlap with another and the slab test of a ray segment against
+// it: the set layer asks these before sending a ray to Embree, since most of a frame's rays
+// pass far from the figures.
 #include <algorithm>
 #include <vector>
 
@@ -12,7 +13,14 @@ namespace animconv::render {
 struct Box {
   glm::vec3 lo{1e30f}, hi{-1e30f};
   void extend(glm::vec3 p) { lo = glm::min(lo, p), hi = glm::max(hi, p); }
+  bool empty() const { return lo.x > hi.x; }
+  Box grown(float by) const { return {lo - glm::vec3(by), hi + glm::vec3(by)}; }
 };
+
+inline bool overlap(const Box& a, const Box& b) {
+  return a.lo.x <= b.hi.x && b.lo.x <= a.hi.x && a.lo.y <= b.hi.y && b.lo.y <= a.hi.y && a.lo.z <= b.hi.z &&
+         b.lo.z <= a.hi.z;
+}
 
 // Whether the segment from `org` along `dir` (components of 1/dir in `invDir`) up to
 // distance `tfar` meets the box.

@@ -59,7 +59,8 @@ class TileRenderer {
       : scene_(scene), camera_(camera), lights_(lights), s_(s), frame_(frame), layer_(layer),
         shadowLights_(shadowLightsOf(lights)), filmSamples_(CmjTable::of(static_cast<uint32_t>(s.spp))),
         lightSamplers_(static_cast<uint32_t>(s.spp), static_cast<uint32_t>(s.aoSamples)),
-        packetWidth_(nativePacketWidth(scene.device())) {}
+        packetWidth_(nativePacketWidth(scene.device())),
+        figureReach_(layer ? layer->figures(scene.figureBoxes()) : SetLayer::FigureReach{}) {}
 
   void render(int x0, int y0, int x1, int y1, float* out, RayCounts* counts, RayLog* log) const {
     // A context per call: Embree keeps the instance stack of a traversal in it.
@@ -81,7 +82,7 @@ class TileRenderer {
     filmRay.resize(n);
     size_t traced = 0, k = 0;
     const auto& boxes = scene_.figureBoxes();
-    const SetLayer::TileReach reach = layer_ ? layer_->reach(boxes, x0, y0, x1, y1) : SetLayer::TileReach{};
+    const SetLayer::TileReach reach = layer_ ? layer_->reach(figureReach_, x0, y0, x1, y1) : SetLayer::TileReach{};
     for (int y = y0; y < y1; ++y)
       for (int x = x0; x < x1; ++x) {
         const uint32_t film = layer_ ? 0 : pixelPattern(pixelKey(s_.seed, kStillFrame, x, y), kFilmDimension);
@@ -255,6 +256,7 @@ class TileRenderer {
   std::shared_ptr<const CmjTable> filmSamples_;
   LightSamplers lightSamplers_;
   int packetWidth_;
+  SetLayer::FigureReach figureReach_;  // this frame's figures, for the layer's tile test
 };
 
 }  // namespace

@@ -99,51 +99,54 @@ size_t SetLayer::tileIndex(int x, int y) const {
 
 namespace {
 
-bool isEmpty(const Box& b) { return b.lo.x > b.hi.x; }
-
-Box grown(const Box& b, float by) { return {b.lo - glm::vec3(by), b.hi + glm::vec3(by)}; }
-
-bool overlap(const Box& a, const Box& b) {
-  return a.lo.x <= b.hi.x && b.lo.x <= a.hi.x && a.lo.y <= b.hi.y && b.lo.y <= a.hi.y && a.lo.z <= b.hi.z &&
-         b.lo.z <= a.hi.z;
-}
-
-// Whether the box's outline on the film (the bounds of its projected corners, a pixel wider)
-// overlaps the pixels [x0, x1) x [y0, y1). A box reaching behind the camera may cover anything.
-bool outlineOverlaps(const CameraRig& c, const Box& b, int width, int height, int x0, int y0, int x1, int y1) {
-  float lx = 1e30f, ly = 1e30f, hx = -1e30f, hy = -1e30f;
+// The box's outline on the film: the pixel bounds of its projected corners, a pixel wider.
+// A box reaching behind the camera may cover anything: the whole film.
+SetLayer::Outline outlineOf(const CameraRig& c, const Box& b, int width, int height) {
+  SetLayer::Outline o{1e30f, 1e30f, -1e30f, -1e30f};
   for (int k = 0; k < 8; ++k) {
     const glm::vec3 q = glm::vec3(k & 1 ? b.hi.x : b.lo.x, k & 2 ? b.hi.y : b.lo.y, k & 4 ? b.hi.z : b.lo.z) - c.eye;
     const float z = glm::dot(q, c.forward);
-    if (z < 1e-3f) return true;
+    if (z < 1e-3f) return {-1e30f, -1e30f, 1e30f, 1e30f};
     const float px = (glm::dot(q, c.right) / (z * c.tanHalfFov * c.aspect) + 1.0f) * 0.5f * static_cast<float>(width);
     const float py = (1.0f - glm::dot(q, c.up) / (z * c.tanHalfFov)) * 0.5f * static_cast<float>(height);
-    lx = std::min(lx, px), hx = std::max(hx, px), ly = std::min(ly, py), hy = std::max(hy, py);
+    o.lx = std::min(o.lx, px - 1.0f), o.hx = std::max(o.hx, px + 1.0f);
+    o.ly = std::min(o.ly, py - 1.0f), o.hy = std::max(o.hy, py + 1.0f);
   }
-  return hx + 1.0f >= static_cast<float>(x0) && lx - 1.0f <= static_cast<float>(x1) &&
-         hy + 1.0f >= static_cast<float>(y0) && ly - 1.0f <= static_cast<float>(y1);
+  return o;
 }
 
 }  // namespace
 
-SetLayer::TileReach SetLayer::reach(const std::vector<Box>& figureBoxes, int x0, int y0, int x1, int y1) const {
+SetLayer::FigureReach SetLayer::figures(const std::vector<Box>& figureBoxes) const {
+  FigureReach f;
+  for (const Box& b : figureBoxes) {
+    if (b.empty()) continue;
+    f.boxes.push_back(b);
+    f.outlines.push_back(outlineOf(camera_, b, width_, height_));
+  }
+  return f;
+}
+
+SetLayer::TileReach SetLayer::reach(const FigureReach& figures, int x0, int y0, int x1, int y1) const {
   TileReach r;
   r.film = r.ambient = false;
   r.shadows = lights_.size();
   const Box& origins = tileOrigins_[tileIndex(x0, y0)];
   const glm::vec3 middle = 0.5f * (origins.lo + origins.hi);
   const float spread = 0.5f * glm::length(origins.hi - origins.lo);
-  for (const Box& b : figureBoxes) {
-    if (isEmpty(b)) continue;
-    r.film = r.film || outlineOverlaps(camera_, b, width_, height_, x0, y0, x1, y1);
-    if (isEmpty(origins)) continue;  // the tile sees only the background
-    r.ambient = r.ambient || overlap(grown(b, aoDistance_), origins);
+  for (size_t f = 0; f < figures.boxes.size(); ++f) {
+    const Box& b = figures.boxes[f];
+    const Outline& o = figures.outlines[f];
+    r.film = r.film || (o.hx >= static_cast<float>(x0) && o.lx <= static_cast<float>(x1) &&
+                        o.hy >= static_cast<float>(y0) && o.ly <= static_cast<float>(y1));
+    if (origins.empty()) continue;  // the tile sees only the background
+    r.ambient = r.ambient || overlap(b.grown(aoDistance_), origins);
     // A shadow ray runs from a set point to a point of the light's disc; every point of it
     // lies within max(spread, radius) of the segment between the middles (convexity).
     for (size_t l = 0; l < lights_.size(); ++l) {
       if (r.shadow[l]) continue;
       const glm::vec3 toLight = lights_[l].centre - middle;
-      r.shadow[l] = segmentMeets(grown(b, std::max(spread, lights_[l].radius)), middle, 1.0f / toLight, 1.0f);
+      r.shadow[l] = segmentMeets(b.grown(std::max(spread, lights_[l].radius)), middle, 1.0f / toLight, 1.0f);
     }
   }
   return r;

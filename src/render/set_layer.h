@@ -52,7 +52,17 @@ class SetLayer {
     bool ray(size_t j) const { return j < shadows ? shadow[j] : ambient; }
     size_t shadows = 0;
   };
-  TileReach reach(const std::vector<Box>& figureBoxes, int x0, int y0, int x1, int y1) const;
+  // A figure box's outline on the film, in pixels.
+  struct Outline {
+    float lx, ly, hx, hy;
+  };
+  // The figures as the tile test sees them in one frame: made once per frame, asked per tile.
+  struct FigureReach {
+    std::vector<Box> boxes;
+    std::vector<Outline> outlines;
+  };
+  FigureReach figures(const std::vector<Box>& figureBoxes) const;
+  TileReach reach(const FigureReach& figures, int x0, int y0, int x1, int y1) const;
 
   // Bytes the layer of these settings takes; renderAnimation skips the layer above a budget.
   static size_t bytesFor(const FrameSettings& s, const LightRig& lights);

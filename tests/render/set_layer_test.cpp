@@ -35,10 +35,11 @@ TEST_CASE("the set layer's tile test skips only rays that no figure box can meet
   for (int64_t f = 0; f < clip.frameCount; ++f) {
     world.update(clip.pose(f));
     const auto& boxes = world.figureBoxes();
+    const SetLayer::FigureReach figures = layer.figures(boxes);
     for (int y0 = 0; y0 < s.height; y0 += kTileSize)
       for (int x0 = 0; x0 < s.width; x0 += kTileSize) {
         const int x1 = std::min(x0 + kTileSize, s.width), y1 = std::min(y0 + kTileSize, s.height);
-        const SetLayer::TileReach reach = layer.reach(boxes, x0, y0, x1, y1);
+        const SetLayer::TileReach reach = layer.reach(figures, x0, y0, x1, y1);
         skipped += (reach.film ? 0 : 1) + (reach.ambient ? 0 : 1);
         for (size_t l = 0; l < reach.shadows; ++l) skipped += reach.shadow[l] ? 0 : 1;
         for (int y = y0; y < y1; ++y)
