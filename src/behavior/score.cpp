@@ -42,12 +42,7 @@ const AgentScore& Score::agent(const std::string& name) const {
 void writeScore(const std::filesystem::path& path, const Score& s) { writeJsonAtomic(path, Json(s)); }
 
 Score readScore(const std::filesystem::path& path) {
-  Json j = readJsonFile(path, "behave");
-  try {
-    return j.get<Score>();
-  } catch (const Json::exception& e) {
-    throw Error(path.string() + ": not a valid score: " + e.what());
-  }
+  return readContract<Score>(path, "behave", "score");
 }
 
 }  // namespace animconv::behavior

@@ -95,12 +95,7 @@ void from_json(const Json& j, Dialogue& d) {
 void writeDialogue(const std::filesystem::path& path, const Dialogue& d) { writeJsonAtomic(path, Json(d)); }
 
 Dialogue readDialogue(const std::filesystem::path& path) {
-  Json j = readJsonFile(path, "plan");
-  try {
-    return j.get<Dialogue>();
-  } catch (const Json::exception& e) {
-    throw Error(path.string() + ": not a valid dialogue file: " + e.what());
-  }
+  return readContract<Dialogue>(path, "plan", "dialogue file");
 }
 
 }  // namespace animconv::dialogue

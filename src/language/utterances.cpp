@@ -36,12 +36,7 @@ void writeUtterances(const std::filesystem::path& path, const Utterances& u) {
 }
 
 Utterances readUtterances(const std::filesystem::path& path) {
-  Json j = readJsonFile(path, "say");
-  try {
-    return j.get<Utterances>();
-  } catch (const Json::exception& e) {
-    throw Error(path.string() + ": not a valid utterances file: " + e.what());
-  }
+  return readContract<Utterances>(path, "say", "utterances file");
 }
 
 }  // namespace animconv::language

@@ -40,12 +40,7 @@ void writeTimeline(const std::filesystem::path& path, const Timeline& t) {
 }
 
 Timeline readTimeline(const std::filesystem::path& path) {
-  Json j = readJsonFile(path, "speak");
-  try {
-    return j.get<Timeline>();
-  } catch (const Json::exception& e) {
-    throw Error(path.string() + ": not a valid speech timeline: " + e.what());
-  }
+  return readContract<Timeline>(path, "speak", "speech timeline");
 }
 
 std::vector<PhonemeRef> phonemesOf(const Turn& turn) {
