@@ -1,0 +1,61 @@
+// Occlusion packets (render/ray_packets.h): the same rays give the same answers one by one and
+// in packets of 4, 8 and 16, a short last packet included, on the bank set with the synthetic
+// figures in it.
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "render/animation_clip.h"
+#include "render/light_sampling.h"
+#include "render/ray_packets.h"
+#include "render/render_scene.h"
+#include "render/set_builder.h"
+#include "scene/scene.h"
+#include "synthetic_clip.h"
+#include "test_support.h"
+
+using namespace animconv;
+using namespace animconv::render;
+
+TEST_CASE("occlusion packets of every width answer as single rays do", "[render]") {
+  const scene::Scene scene = scene::loadScene("scenes/bank.json");
+  auto dir = test::scratchDir("render-packets");
+  test::writeSyntheticClip(dir / "animation.glb");
+  const AnimationClip clip = AnimationClip::load(dir / "animation.glb");
+  RenderScene world(clip, buildSet(scene.stage));
+  world.update(clip.pose(3));
+  glm::vec3 lo, hi;
+  world.figureBounds(clip.pose(3), lo, hi);
+
+  // Rays from points around the figures, in every direction, 1 to 3 m long: 1001 of them, so
+  // no packet width divides the count.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  std::vector<RTCRay> rays;
+  for (int i = 0; i < 1001; ++i) {
+    const glm::vec3 o = lo - glm::vec3(0.3f) + (hi - lo + glm::vec3(0.6f)) * glm::vec3(u(rng), u(rng), u(rng));
+    glm::vec3 d(u(rng) - 0.5f, u(rng) - 0.5f, u(rng) - 0.5f);
+    d = glm::normalize(d + glm::vec3(0, 0, 1e-3f));
+    rays.push_back(makeRay(o, d, 1.0f + 2.0f * u(rng)));
+  }
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  std::vector<RTCRay> single = rays;
+  occludePackets(world.scene(), ctx, single.data(), single.size(), 1);
+  size_t blocked = 0;
+  for (const RTCRay& r : single) blocked += r.tfar < 0.0f ? 1 : 0;
+  CHECK(blocked > 100);                 // the rays do meet the figures and the set
+  CHECK(blocked < single.size() - 100);  // and many pass
+  for (const int width : {4, 8, 16}) {
+    std::vector<RTCRay> packed = rays;
+    occludePackets(world.scene(), ctx, packed.data(), packed.size(), width);
+    size_t differ = 0;
+    for (size_t i = 0; i < rays.size(); ++i) differ += (packed[i].tfar < 0.0f) != (single[i].tfar < 0.0f) ? 1 : 0;
+    INFO("packets of " << width);
+    CHECK(differ <= 2);  // a grazing ray may fall either way in another kernel, no more
+    // A ray that is not blocked keeps its tfar.
+    for (size_t i = 0; i < rays.size(); ++i)
+      if (packed[i].tfar >= 0.0f) CHECK(packed[i].tfar == rays[i].tfar);
+  }
+  CHECK(nativePacketWidth(world.device()) >= 1);
+}
