@@ -9,20 +9,15 @@
 #include "render/light_sampling.h"
 #include "render/ray_packets.h"
 #include "render/render_scene.h"
-#include "render/set_builder.h"
-#include "scene/scene.h"
 #include "synthetic_clip.h"
-#include "test_support.h"
 
 using namespace animconv;
 using namespace animconv::render;
 
 TEST_CASE("occlusion packets of every width answer as single rays do", "[render]") {
-  const scene::Scene scene = scene::loadScene("scenes/bank.json");
-  auto dir = test::scratchDir("render-packets");
-  test::writeSyntheticClip(dir / "animation.glb");
-  const AnimationClip clip = AnimationClip::load(dir / "animation.glb");
-  RenderScene world(clip, buildSet(scene.stage));
+  test::SyntheticWorld synthetic("render-packets");
+  const AnimationClip& clip = synthetic.clip;
+  RenderScene& world = synthetic.world;
   world.update(clip.pose(3));
   glm::vec3 lo, hi;
   world.figureBounds(clip.pose(3), lo, hi);

@@ -9,21 +9,18 @@
 #include "render/integrator.h"
 #include "render/lights.h"
 #include "render/render_scene.h"
-#include "render/set_builder.h"
 #include "render/set_layer.h"
 #include "scene/scene.h"
 #include "synthetic_clip.h"
-#include "test_support.h"
 
 using namespace animconv;
 using namespace animconv::render;
 
 TEST_CASE("the set layer's tile test skips only rays that no figure box can meet", "[render]") {
-  const scene::Scene scene = scene::loadScene("scenes/bank.json");
-  auto dir = test::scratchDir("render-tile-reach");
-  test::writeSyntheticClip(dir / "animation.glb");
-  const AnimationClip clip = AnimationClip::load(dir / "animation.glb");
-  RenderScene world(clip, buildSet(scene.stage));
+  test::SyntheticWorld synthetic("render-tile-reach");
+  const scene::Scene& scene = synthetic.scene;
+  const AnimationClip& clip = synthetic.clip;
+  RenderScene& world = synthetic.world;
   FrameSettings s;
   s.width = 160, s.height = 90, s.spp = 4, s.seed = scene.seed;
   glm::vec3 lo, hi;

@@ -7,6 +7,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include "render/set_builder.h"
+#include "test_support.h"
+
 namespace animconv::test {
 
 namespace {
@@ -223,5 +226,20 @@ void writeSyntheticClip(const std::filesystem::path& glb, const SyntheticClipOpt
   if (!writer.WriteGltfSceneToFile(&b.model, glb.string(), true, true, false, true))
     throw std::runtime_error("cannot write " + glb.string());
 }
+
+namespace {
+
+render::AnimationClip writeAndLoad(const std::string& scratchName) {
+  const auto glb = scratchDir(scratchName) / "animation.glb";
+  writeSyntheticClip(glb);
+  return render::AnimationClip::load(glb);
+}
+
+}  // namespace
+
+SyntheticWorld::SyntheticWorld(const std::string& scratchName)
+    : scene(scene::loadScene("scenes/bank.json")),
+      clip(writeAndLoad(scratchName)),
+      world(clip, render::buildSet(scene.stage)) {}
 
 }  // namespace animconv::test

@@ -5,6 +5,10 @@
 #include <filesystem>
 #include <string>
 
+#include "render/animation_clip.h"
+#include "render/render_scene.h"
+#include "scene/scene.h"
+
 namespace animconv::test {
 
 struct SyntheticClipOptions {
@@ -15,5 +19,14 @@ struct SyntheticClipOptions {
 };
 
 void writeSyntheticClip(const std::filesystem::path& glb, const SyntheticClipOptions& options = {});
+
+// The bank scene with the synthetic clip written to a scratch folder of this name, loaded,
+// and placed with the set in an Embree scene (its pose not yet set: call world.update).
+struct SyntheticWorld {
+  explicit SyntheticWorld(const std::string& scratchName);
+  scene::Scene scene;
+  render::AnimationClip clip;
+  render::RenderScene world;
+};
 
 }  // namespace animconv::test
