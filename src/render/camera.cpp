@@ -26,12 +26,6 @@ CameraRig CameraRig::lookAt(glm::vec3 eye, glm::vec3 target, float fovDegrees, f
   return c;
 }
 
-glm::vec3 CameraRig::direction(float sx, float sy) const {
-  const float x = (2.0f * sx - 1.0f) * tanHalfFov * aspect;
-  const float y = (1.0f - 2.0f * sy) * tanHalfFov;
-  return glm::normalize(forward + x * right + y * up);
-}
-
 CameraRig defaultTwoShot(const scene::Scene& scene, float figureTop, float aspect) {
   const glm::vec3 a = vec(scene.agents[0].position), b = vec(scene.agents[1].position);
   const glm::vec3 mid = 0.5f * (a + b);

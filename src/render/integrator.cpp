@@ -5,10 +5,13 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 #include <type_traits>
 
 #include <glm/geometric.hpp>
 
+#include "render/hit_batch.h"
+#include "render/tile_lanes.h"
 #include "render/light_sampling.h"
 #include "render/ray_packets.h"
 #include "render/sampler.h"
@@ -21,13 +24,6 @@ namespace {
 
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
-struct ShadePoint {
-  SurfaceHit hit;
-  glm::vec3 toViewer{0.0f};
-  uint32_t firstOcclusion = 0;  // its shadow rays, then its ambient rays, in the tile's stream
-  size_t lightPoints = 0;       // its sampled light positions in lightPoints
-};
-
 // A set sample's occlusion ray, traced against the figures only: which sample it lights.
 struct SetRay {
   size_t sample;
@@ -38,9 +34,9 @@ struct SetRay {
 // than the shading itself.
 struct TileScratch {
   std::vector<RTCRayHit> primary;       // the film rays Embree traces (grown, never shrunk)
-  std::vector<ShadePoint> points;
-  std::vector<glm::vec3> lightPoints;
-  std::vector<RTCRay> occlusion;        // against the whole scene
+  HitBatch hits;                        // what they hit, as arrays of lanes
+  std::vector<uint32_t> hitOf;          // per sample: its hit in `hits`, or kNoHit
+  std::optional<OcclusionPackets> packets;  // one kind of the hits' occlusion rays at a time
   std::vector<RTCRay> setOcclusion;     // set samples' rays, against the figures alone
   std::vector<SetRay> setRays;
   std::vector<glm::vec3> setLight;      // per sample: what the set layer says reaches it
@@ -48,6 +44,7 @@ struct TileScratch {
 };
 
 constexpr uint32_t kNotTraced = 0xFFFFFFFFu;  // a film ray that passes no figure
+constexpr uint32_t kNoHit = 0xFFFFFFFFu;      // a sample that sees the set's layer or the background
 
 bool occluded(const RTCRay& r) { return r.tfar < 0.0f; }  // Embree sets -inf on a hit
 bool hitSomething(const RTCRayHit& rh) { return rh.hit.geomID != RTC_INVALID_GEOMETRY_ID; }
@@ -81,48 +78,47 @@ class TileRenderer {
     if (primary.size() < n) primary.resize(n);
     filmRay.resize(n);
     size_t traced = 0, k = 0;
-    const auto& boxes = scene_.figureBoxes();
+    HitBatch& hits = scratch.hits;
+    const size_t shadowLights = shadowLights_.size(), aoSamples = static_cast<size_t>(s_.aoSamples);
+    hits.reset(std::max(n, hits.capacity()), shadowLights, aoSamples);
     const SetLayer::TileReach reach = layer_ ? layer_->reach(figureReach_, x0, y0, x1, y1) : SetLayer::TileReach{};
-    for (int y = y0; y < y1; ++y)
-      for (int x = x0; x < x1; ++x) {
-        const uint32_t film = layer_ ? 0 : pixelPattern(pixelKey(s_.seed, kStillFrame, x, y), kFilmDimension);
-        for (uint32_t i = 0; i < spp; ++i, ++k) {
-          glm::vec3 dir;
-          float tfar = kInfinity;
-          if (layer_) {
-            if (!reach.film) {  // the tile is clear of every figure's outline
-              filmRay[k] = kNotTraced;
-              continue;
-            }
+    auto addFilmRay = [&](size_t sample, glm::vec3 dir, float tfar) {
+      filmRay[sample] = static_cast<uint32_t>(traced);
+      RTCRayHit& rh = primary[traced++];
+      rh.ray = makeRay(camera_.eye, dir, tfar);
+      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    };
+    if (layer_) {
+      const auto& boxes = scene_.figureBoxes();
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x)
+          for (uint32_t i = 0; i < spp; ++i, ++k) {
+            filmRay[k] = kNotTraced;
+            if (!reach.film) continue;  // the tile is clear of every figure's outline
             const SetLayer::Sample& still = layer_->sample(sampleIndex(x, y, i));
-            dir = still.dir, tfar = still.distance;
-            if (!segmentMeetsAny(boxes, camera_.eye, dir, tfar)) {
-              filmRay[k] = kNotTraced;
-              continue;
-            }
-          } else {
-            dir = camera_.direction(x, y, filmSamples_->square(i, film), s_.width, s_.height);
+            if (segmentMeetsAny(boxes, camera_.eye, still.dir, still.distance)) addFilmRay(k, still.dir, still.distance);
           }
-          filmRay[k] = static_cast<uint32_t>(traced);
-          RTCRayHit& rh = primary[traced++];
-          rh.ray = makeRay(camera_.eye, dir, tfar);
-          rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-          rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    } else {
+      // Every sample's point on the film, then their directions in SIMD lanes.
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) {
+          const uint32_t film = pixelPattern(pixelKey(s_.seed, kStillFrame, x, y), kFilmDimension);
+          for (uint32_t i = 0; i < spp; ++i, ++k) {
+            const glm::vec2 u = filmSamples_->square(i, film);
+            hits.film.set(k, {static_cast<float>(x) + u.x, static_cast<float>(y) + u.y});
+          }
         }
-      }
+      aimFilmRays(camera_, s_.width, s_.height, hits.film, hits.rayDir, n);
+      for (k = 0; k < n; ++k) addFilmRay(k, hits.rayDir[k], kInfinity);
+    }
     if (log) record(log->primary, primary.data(), traced, log->mutex);
     trace(layer_ ? scene_.figureScene() : scene_.scene(), coherent, primary.data(), traced);
 
-    // Occlusion rays: a surface hit here sends its own; a set sample behind no figure sends
+    // The hits, gathered into arrays of lanes. A set sample behind no figure instead sends
     // the rays the set left unblocked, to learn which ones a figure blocks now.
-    auto& points = scratch.points;
-    auto& lightPoints = scratch.lightPoints;
-    auto& occlusion = scratch.occlusion;
-    if (points.size() < n) points.resize(n);
-    const size_t raysPerSample = shadowLights_.size() + static_cast<size_t>(s_.aoSamples);
-    if (occlusion.size() < n * raysPerSample) occlusion.resize(n * raysPerSample);
-    if (lightPoints.size() < n * shadowLights_.size()) lightPoints.resize(n * shadowLights_.size());
-    size_t rays = 0, lit = 0;  // of occlusion and lightPoints, written so far
+    auto& hitOf = scratch.hitOf;
+    hitOf.assign(n, kNoHit);
     scratch.setOcclusion.clear();
     scratch.setRays.clear();
     if (scratch.setLight.size() < n) scratch.setLight.resize(n);
@@ -133,46 +129,64 @@ class TileRenderer {
         LightPatterns moving, still;
         bool haveMoving = false, haveStill = false;
         auto patternsFor = [&](bool figure) -> const LightPatterns& {
-          if (figure && !haveMoving) moving = lightPatterns(pixelKey(s_.seed, frame_, x, y), shadowLights_.size()), haveMoving = true;
-          if (!figure && !haveStill) still = lightPatterns(pixelKey(s_.seed, kStillFrame, x, y), shadowLights_.size()), haveStill = true;
+          if (figure && !haveMoving) moving = lightPatterns(pixelKey(s_.seed, frame_, x, y), shadowLights), haveMoving = true;
+          if (!figure && !haveStill) still = lightPatterns(pixelKey(s_.seed, kStillFrame, x, y), shadowLights), haveStill = true;
           return figure ? moving : still;
         };
         for (uint32_t i = 0; i < spp; ++i, ++k) {
           const RTCRayHit* rh = filmRay[k] == kNotTraced ? nullptr : &primary[filmRay[k]];
           if (rh && hitSomething(*rh)) {
-            ShadePoint& sp = points[k];
-            sp.hit = scene_.surface(*rh);
-            sp.toViewer = -glm::vec3(rh->ray.dir_x, rh->ray.dir_y, rh->ray.dir_z);
-            const glm::vec3 origin = prepareHit(sp.hit, sp.toViewer);
-            sp.firstOcclusion = static_cast<uint32_t>(rays);
-            sp.lightPoints = lit;
-            rays += writeOcclusionRays(sp.hit, origin, lights_, shadowLights_, patternsFor(sp.hit.figure),
-                                       lightSamplers_, i, s_.aoDistance, &occlusion[rays], &lightPoints[lit]);
-            lit += shadowLights_.size();
+            hitOf[k] = static_cast<uint32_t>(hits.size());
+            gather(*rh, i, patternsFor, hits.add(static_cast<uint32_t>(k)), hits);
           } else if (layer_) {
             addSetRays(k, sampleIndex(x, y, i), reach, scratch);
           }
         }
       }
-    if (log) record(log->occlusion, occlusion.data(), rays, log->mutex);
-    occlude(scene_.scene(), incoherent, occlusion.data(), rays);
+
+    finishHits(hits);
+
+    // The hits' occlusion rays, one kind at a time: toward each shadowing light, then each
+    // ambient direction.
+    if (!scratch.packets) scratch.packets.emplace(packetWidth_);
+    OcclusionPackets& packets = *scratch.packets;
+    auto traceKind = [&](float tfar, float* open) {
+      packets.load(hits.size(), hits.origin, hits.rayDir, tfar);
+      if (log) {
+        std::lock_guard<std::mutex> lock(log->mutex);
+        packets.appendTo(log->occlusion);
+      }
+      packets.occlude(scene_.scene(), incoherent, s_.occlusionRays);
+      packets.countOpen(open);
+    };
+    for (size_t l = 0; l < shadowLights; ++l) {
+      aimShadowRays(hits, lights_.lights[shadowLights_[l]], l);
+      std::fill_n(hits.lightOpen[l], hits.size(), 0.0f);
+      traceKind(0.999f, hits.lightOpen[l]);
+    }
+    std::fill_n(hits.ambientOpen, hits.size(), 0.0f);
+    for (size_t a = 0; a < aoSamples; ++a) {
+      aimAmbientRays(hits, a);
+      traceKind(s_.aoDistance, hits.ambientOpen);
+    }
     occlude(scene_.figureScene(), incoherent, scratch.setOcclusion.data(), scratch.setOcclusion.size());
     for (size_t r = 0; r < scratch.setRays.size(); ++r)
       if (!occluded(scratch.setOcclusion[r])) scratch.setLight[scratch.setRays[r].sample] += scratch.setRays[r].radiance;
     if (counts) {
       counts->primary += traced;
-      counts->occlusion += rays + scratch.setOcclusion.size();
+      counts->occlusion += hits.size() * (shadowLights + aoSamples) + scratch.setOcclusion.size();
     }
+    shadeHits(hits, lights_, s_.aoSamples);
 
     k = 0;
+    const Vec3Lanes radiance = hits.radiance;
     for (int y = y0; y < y1; ++y)
       for (int x = x0; x < x1; ++x) {
         glm::vec3 sum(0.0f);
         for (uint32_t i = 0; i < spp; ++i, ++k) {
-          const RTCRayHit* rh = filmRay[k] == kNotTraced ? nullptr : &primary[filmRay[k]];
-          if (rh && hitSomething(*rh)) sum += shade(points[k], occlusion, lightPoints);
+          if (hitOf[k] != kNoHit) sum += radiance[hitOf[k]];
           else if (layer_) sum += scratch.setLight[k];
-          else sum += background(glm::vec3(rh->ray.dir_x, rh->ray.dir_y, rh->ray.dir_z));
+          else sum += background(glm::vec3(primary[filmRay[k]].ray.dir_x, primary[filmRay[k]].ray.dir_y, primary[filmRay[k]].ray.dir_z));
         }
         const glm::vec3 c = sum / static_cast<float>(spp);
         float* px = out + 3 * (static_cast<size_t>(y) * static_cast<size_t>(s_.width) + static_cast<size_t>(x));
@@ -183,6 +197,27 @@ class TileRenderer {
  private:
   size_t sampleIndex(int x, int y, uint32_t i) const {
     return (static_cast<size_t>(y) * static_cast<size_t>(s_.width) + static_cast<size_t>(x)) * static_cast<size_t>(s_.spp) + i;
+  }
+
+  // What film ray `rh`, sample i of its pixel, hit: its lanes j of the batch, with the samples
+  // its shadow and ambient rays will take. Only the gathering is done here, one hit at a time;
+  // the arithmetic on it runs in SIMD lanes (render/tile_lanes.h).
+  template <typename PatternsFor>
+  void gather(const RTCRayHit& rh, uint32_t i, PatternsFor& patternsFor, size_t j, HitBatch& hits) const {
+    const SurfaceHit hit = scene_.surfaceBeforeUnit(rh);  // finishHits() makes its normals unit
+    const glm::vec3 toViewer = -glm::vec3(rh.ray.dir_x, rh.ray.dir_y, rh.ray.dir_z);
+    hits.position.set(j, hit.position);
+    hits.normal.set(j, hit.normal);
+    hits.geometric.set(j, hit.geometric);
+    hits.toViewer.set(j, toViewer);
+    hits.albedo.set(j, albedoAt(hit));
+    const Reflectance r = Reflectance::of(*hit.material);
+    hits.specular[j] = r.specular, hits.shininess[j] = r.shininess;
+    hits.figure[j] = hit.figure ? 1.0f : 0.0f;
+    const LightPatterns& patterns = patternsFor(hit.figure);
+    for (size_t l = 0; l < shadowLights_.size(); ++l) hits.lightDisc[l].set(j, lightSamplers_.light->disc(i, patterns.light[l]));
+    const uint32_t ao = lightSamplers_.aoSamples;
+    for (uint32_t a = 0; a < ao; ++a) hits.ambientDisc[a].set(j, lightSamplers_.ambient->disc(i * ao + a, patterns.ambient));
   }
 
   // Tile sample k sees the set (or the background) past every figure: it starts from the
@@ -224,26 +259,6 @@ class TileRenderer {
       if constexpr (std::is_same_v<R, RTCRayHit>) into.push_back(rays[i].ray);
       else into.push_back(rays[i]);
     }
-  }
-
-  glm::vec3 shade(const ShadePoint& sp, const std::vector<RTCRay>& occlusion,
-                  const std::vector<glm::vec3>& lightPoints) const {
-    const glm::vec3 albedo = albedoAt(sp.hit);
-    uint32_t next = sp.firstOcclusion;
-    size_t shadowed = 0;
-    glm::vec3 radiance(0.0f);
-    for (const RenderLight& light : lights_.lights) {
-      glm::vec3 target = light.position;
-      if (light.castsShadow) {
-        target = lightPoints[sp.lightPoints + shadowed++];
-        if (occluded(occlusion[next++])) continue;
-      }
-      if (lights(light, sp.hit)) radiance += lightTerm(light, sp.hit, albedo, sp.toViewer, target);
-    }
-    float open = 0.0f;
-    for (int a = 0; a < s_.aoSamples; ++a) open += occluded(occlusion[next++]) ? 0.0f : 1.0f;
-    radiance += lights_.ambient * albedo * (open / static_cast<float>(std::max(s_.aoSamples, 1)));
-    return radiance;
   }
 
   const RenderScene& scene_;

@@ -12,6 +12,7 @@
 
 #include "render/camera.h"
 #include "render/lights.h"
+#include "render/ray_packets.h"
 #include "render/render_scene.h"
 
 namespace animconv::render {
@@ -28,7 +29,7 @@ struct FrameSettings {
   // How rays go to Embree: a tile's film rays as one coherent stream (rtcIntersect1M), its
   // shadow and ambient rays as packets of the device's width (render/ray_packets.h).
   // scripts/bench.d/60-render measures each mix.
-  enum class OcclusionRays { Packets, OneByOne, Stream };
+  using OcclusionRays = render::OcclusionRays;
   bool primaryStreams = true;
   OcclusionRays occlusionRays = OcclusionRays::Packets;
   uint64_t seed = 1;            // the scene's seed

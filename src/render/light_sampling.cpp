@@ -12,52 +12,12 @@
 
 namespace animconv::render {
 
-namespace {
-
-// An orthonormal basis around n (Duff et al., "Building an Orthonormal Basis, Revisited").
-void basis(glm::vec3 n, glm::vec3& t, glm::vec3& b) {
-  const float sign = std::copysign(1.0f, n.z);
-  const float a = -1.0f / (sign + n.z), c = n.x * n.y * a;
-  t = {1.0f + sign * n.x * n.x * a, sign * c, -sign * n.x};
-  b = {c, sign + n.y * n.y * a, -n.y};
-}
-
-// Malley's method: a point of the unit disc lifted to the hemisphere of n is cosine-distributed.
-glm::vec3 cosineHemisphere(glm::vec2 disc, glm::vec3 n) {
-  glm::vec3 t, b;
-  basis(n, t, b);
-  return disc.x * t + disc.y * b + std::sqrt(std::max(0.0f, 1.0f - disc.x * disc.x - disc.y * disc.y)) * n;
-}
-
-// A point on the disc of a sphere light as seen from p (uniform over the disc).
-glm::vec3 pointOnLight(const RenderLight& l, glm::vec3 p, glm::vec2 disc) {
-  if (l.radius <= 0.0f) return l.position;
-  glm::vec3 t, b;
-  basis(glm::normalize(l.position - p), t, b);
-  return l.position + l.radius * (disc.x * t + disc.y * b);
-}
-
-}  // namespace
 
 LightPatterns lightPatterns(uint64_t key, size_t shadowLights) {
   LightPatterns p;
   p.ambient = pixelPattern(key, kAmbientDimension);
   for (size_t l = 0; l < shadowLights; ++l) p.light[l] = pixelPattern(key, kLightDimension + static_cast<uint32_t>(l));
   return p;
-}
-
-RTCRay makeRay(glm::vec3 org, glm::vec3 dir, float tfar) {
-  RTCRay r;
-  r.org_x = org.x, r.org_y = org.y, r.org_z = org.z, r.tnear = 0.0f;
-  r.dir_x = dir.x, r.dir_y = dir.y, r.dir_z = dir.z, r.time = 0.0f;
-  r.tfar = tfar, r.mask = 0xFFFFFFFFu, r.id = 0, r.flags = 0;
-  return r;
-}
-
-glm::vec3 prepareHit(SurfaceHit& hit, glm::vec3 toViewer) {
-  if (glm::dot(hit.geometric, toViewer) < 0) hit.geometric = -hit.geometric;
-  if (glm::dot(hit.normal, hit.geometric) < 0) hit.normal = -hit.normal;
-  return hit.position + 2e-4f * hit.geometric;
 }
 
 size_t writeOcclusionRays(const SurfaceHit& hit, glm::vec3 origin, const LightRig& rig,
@@ -73,11 +33,9 @@ size_t writeOcclusionRays(const SurfaceHit& hit, glm::vec3 origin, const LightRi
     rays[n++] = makeRay(origin, target - origin, 0.999f);
   }
   const uint32_t ao = samplers.aoSamples;
-  for (uint32_t a = 0; a < ao; ++a) {
-    glm::vec3 d = cosineHemisphere(samplers.ambient->disc(i * ao + a, patterns.ambient), hit.normal);
-    if (glm::dot(d, hit.geometric) <= 0.0f) d = glm::reflect(d, hit.geometric);
-    rays[n++] = makeRay(origin, d, aoDistance);
-  }
+  for (uint32_t a = 0; a < ao; ++a)
+    rays[n++] = makeRay(origin, ambientDirection(samplers.ambient->disc(i * ao + a, patterns.ambient), hit.normal, hit.geometric),
+                        aoDistance);
   return n;
 }
 

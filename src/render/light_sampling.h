@@ -50,10 +50,64 @@ struct LightSamplers {
   uint32_t aoSamples;
 };
 
-RTCRay makeRay(glm::vec3 org, glm::vec3 dir, float tfar);
+// Inline, written straight into the caller's ray: built out of line and copied, a film ray
+// stalled on the copy (its fields stored one by one, then loaded 16 bytes at a time).
+inline RTCRay makeRay(glm::vec3 org, glm::vec3 dir, float tfar) {
+  RTCRay r;
+  r.org_x = org.x, r.org_y = org.y, r.org_z = org.z, r.tnear = 0.0f;
+  r.dir_x = dir.x, r.dir_y = dir.y, r.dir_z = dir.z, r.time = 0.0f;
+  r.tfar = tfar, r.mask = 0xFFFFFFFFu, r.id = 0, r.flags = 0;
+  return r;
+}
 
-// Faces the hit's normals toward the viewer and returns the point occlusion rays start from.
-glm::vec3 prepareHit(SurfaceHit& hit, glm::vec3 toViewer);
+// The functions below run for every sample, once per lane of the tile's SIMD loops
+// (render/tile_lanes.h) and one by one for the set layer. They have no branches, only
+// selects, so a loop over hits vectorizes, and a lane computes what one call computes, bit
+// for bit: the layer and the tile loops light a point alike.
+
+// An orthonormal basis around n (Duff et al., "Building an Orthonormal Basis, Revisited").
+inline void orthonormalBasis(glm::vec3 n, glm::vec3& t, glm::vec3& b) {
+  const float sign = std::copysign(1.0f, n.z);
+  const float a = -1.0f / (sign + n.z), c = n.x * n.y * a;
+  t = {1.0f + sign * n.x * n.x * a, sign * c, -sign * n.x};
+  b = {c, sign + n.y * n.y * a, -n.y};
+}
+
+// A point on the disc of a sphere light (centre, radius > 0) as seen from p, uniform over
+// the disc.
+inline glm::vec3 pointOnSphereLight(glm::vec3 centre, float radius, glm::vec3 p, glm::vec2 disc) {
+  glm::vec3 t, b;
+  orthonormalBasis(glm::normalize(centre - p), t, b);
+  return centre + radius * (disc.x * t + disc.y * b);
+}
+
+inline glm::vec3 pointOnLight(const RenderLight& l, glm::vec3 p, glm::vec2 disc) {
+  return l.radius > 0.0f ? pointOnSphereLight(l.position, l.radius, p, disc) : l.position;
+}
+
+// An ambient-occlusion direction: Malley's method lifts a point of the unit disc to the
+// hemisphere of the shading normal n, cosine-distributed; one that dips below the surface
+// (n and the geometric normal g disagree) is mirrored back above it.
+inline glm::vec3 ambientDirection(glm::vec2 disc, glm::vec3 n, glm::vec3 g) {
+  glm::vec3 t, b;
+  orthonormalBasis(n, t, b);
+  const glm::vec3 d = disc.x * t + disc.y * b + std::sqrt(std::max(0.0f, 1.0f - disc.x * disc.x - disc.y * disc.y)) * n;
+  const float below = glm::dot(g, d);
+  const glm::vec3 mirrored = d - 2.0f * below * g;  // glm::reflect(d, g)
+  return {below <= 0.0f ? mirrored.x : d.x, below <= 0.0f ? mirrored.y : d.y, below <= 0.0f ? mirrored.z : d.z};
+}
+
+// Turns the geometric normal g toward the viewer and the shading normal n to g's side, and
+// returns the point just off the surface at p where occlusion rays start.
+inline glm::vec3 faceViewer(glm::vec3 p, glm::vec3& n, glm::vec3& g, glm::vec3 toViewer) {
+  g *= glm::dot(g, toViewer) < 0.0f ? -1.0f : 1.0f;
+  n *= glm::dot(n, g) < 0.0f ? -1.0f : 1.0f;
+  return p + 2e-4f * g;
+}
+
+inline glm::vec3 prepareHit(SurfaceHit& hit, glm::vec3 toViewer) {
+  return faceViewer(hit.position, hit.normal, hit.geometric, toViewer);
+}
 
 // Writes the occlusion rays of a pixel's sample `i` at the hit to `rays`: one to each light
 // of `shadowLights` (its sampled point to `lightPoints`), then the ambient rays; returns how
@@ -66,13 +120,20 @@ size_t writeOcclusionRays(const SurfaceHit& hit, glm::vec3 origin, const LightRi
 // The surface's diffuse colour at the hit (a check's print darkens it).
 glm::vec3 albedoAt(const SurfaceHit& hit);
 
-// The radiance `light` adds at the hit from its point `target` when nothing blocks it.
+// The radiance a light (irradiance at reference distance^2) adds at p from its point
+// `target` when nothing blocks it.
+inline glm::vec3 lightTerm(glm::vec3 irradiance, float referenceDistance2, glm::vec3 p, glm::vec3 n, glm::vec3 toViewer,
+                           glm::vec3 albedo, const Reflectance& r, glm::vec3 target) {
+  const glm::vec3 d = target - p;
+  const float inverse = 1.0f / std::sqrt(std::max(glm::dot(d, d), 1e-4f));
+  const glm::vec3 e = irradiance * (referenceDistance2 * inverse * inverse);
+  return e * reflectLight(r, albedo, n, toViewer, d * inverse);
+}
+
 inline glm::vec3 lightTerm(const RenderLight& light, const SurfaceHit& hit, glm::vec3 albedo, glm::vec3 toViewer,
                            glm::vec3 target) {
-  const glm::vec3 d = target - hit.position;
-  const float inverse = 1.0f / std::sqrt(std::max(glm::dot(d, d), 1e-4f));
-  const glm::vec3 e = light.irradiance * (light.referenceDistance2 * inverse * inverse);
-  return e * reflectLight(*hit.material, albedo, hit.normal, toViewer, d * inverse);
+  return lightTerm(light.irradiance, light.referenceDistance2, hit.position, hit.normal, toViewer, albedo,
+                   Reflectance::of(*hit.material), target);
 }
 
 // Whether `light` shines on the hit at all (the rim lights the figures only).

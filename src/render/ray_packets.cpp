@@ -1,6 +1,7 @@
 #include "render/ray_packets.h"
 
 #include <algorithm>
+#include <cstring>
 
 namespace animconv::render {
 
@@ -43,6 +44,87 @@ void occludePackets(RTCScene scene, RTCIntersectContext& ctx, RTCRay* rays, size
     default:
       for (size_t i = 0; i < count; ++i) rtcOccluded1(scene, &ctx, &rays[i]);
   }
+}
+
+OcclusionPackets::OcclusionPackets(int width)
+    : width_(width >= 16 ? 16 : width >= 8 ? 8 : 4), shift_(width_ == 16 ? 4 : width_ == 8 ? 3 : 2), native_(width >= 4) {
+  std::fill_n(full_, 16, -1);
+  std::fill_n(last_, 16, 0);
+}
+
+void OcclusionPackets::load(size_t count, Vec3Lanes origin, Vec3Lanes dir, float tfar) {
+  count_ = count;
+  packets_ = (count + width_ - 1) / width_;
+  const size_t blocks = packets_ * kFields * width_ / 16;  // kFields * width_ is a multiple of 16
+  if (storage_.size() < blocks) {
+    // The fields no ray changes are written once, when the packets are made.
+    const size_t had = storage_.size() * 16 / (kFields * width_);
+    storage_.resize(blocks);
+    for (size_t p = had; p < storage_.size() * 16 / (kFields * width_); ++p) {
+      std::fill_n(field(p, kTnear), width_, 0.0f);
+      std::fill_n(field(p, kTime), width_, 0.0f);
+      std::fill_n(reinterpret_cast<unsigned*>(field(p, kMask)), width_, 0xFFFFFFFFu);
+      std::fill_n(reinterpret_cast<unsigned*>(field(p, kId)), width_, 0u);
+      std::fill_n(reinterpret_cast<unsigned*>(field(p, kFlags)), width_, 0u);
+    }
+  }
+  const size_t bytes = width_ * sizeof(float);
+  for (size_t p = 0; p < packets_; ++p) {
+    const size_t j = p * width_;
+    if (j + width_ <= count) {
+      std::memcpy(field(p, kOrgX), origin.x + j, bytes), std::memcpy(field(p, kOrgY), origin.y + j, bytes);
+      std::memcpy(field(p, kOrgZ), origin.z + j, bytes), std::memcpy(field(p, kDirX), dir.x + j, bytes);
+      std::memcpy(field(p, kDirY), dir.y + j, bytes), std::memcpy(field(p, kDirZ), dir.z + j, bytes);
+    } else {
+      // A short last packet repeats its first ray in the idle lanes, which stay invalid.
+      for (size_t l = 0; l < width_; ++l) {
+        const size_t r = j + (j + l < count ? l : 0);
+        field(p, kOrgX)[l] = origin.x[r], field(p, kOrgY)[l] = origin.y[r], field(p, kOrgZ)[l] = origin.z[r];
+        field(p, kDirX)[l] = dir.x[r], field(p, kDirY)[l] = dir.y[r], field(p, kDirZ)[l] = dir.z[r];
+        last_[l] = j + l < count ? -1 : 0;
+      }
+    }
+    std::fill_n(field(p, kTfar), width_, tfar);
+  }
+}
+
+RTCRay OcclusionPackets::single(size_t j) const {
+  RTCRay r;
+  r.org_x = lane(j, kOrgX), r.org_y = lane(j, kOrgY), r.org_z = lane(j, kOrgZ), r.tnear = 0.0f;
+  r.dir_x = lane(j, kDirX), r.dir_y = lane(j, kDirY), r.dir_z = lane(j, kDirZ), r.time = 0.0f;
+  r.tfar = lane(j, kTfar), r.mask = 0xFFFFFFFFu, r.id = 0, r.flags = 0;
+  return r;
+}
+
+void OcclusionPackets::occlude(RTCScene scene, RTCIntersectContext& ctx, OcclusionRays how) {
+  if (count_ == 0) return;
+  if (how == OcclusionRays::Packets && native_) {
+    for (size_t p = 0; p < packets_; ++p) {
+      const int* valid = (p + 1) * width_ <= count_ ? full_ : last_;
+      void* packet = field(p, kOrgX);
+      if (width_ == 16) rtcOccluded16(valid, scene, &ctx, static_cast<RTCRay16*>(packet));
+      else if (width_ == 8) rtcOccluded8(valid, scene, &ctx, static_cast<RTCRay8*>(packet));
+      else rtcOccluded4(valid, scene, &ctx, static_cast<RTCRay4*>(packet));
+    }
+    return;
+  }
+  std::vector<RTCRay> rays;
+  appendTo(rays);
+  if (how == OcclusionRays::Stream) rtcOccluded1M(scene, &ctx, rays.data(), static_cast<unsigned>(rays.size()), sizeof(RTCRay));
+  else for (RTCRay& r : rays) rtcOccluded1(scene, &ctx, &r);
+  for (size_t j = 0; j < count_; ++j) field(j >> shift_, kTfar)[j & (width_ - 1)] = rays[j].tfar;
+}
+
+void OcclusionPackets::countOpen(float* open) const {
+  for (size_t p = 0; p < packets_; ++p) {
+    const float* tfar = data() + p * kFields * width_ + kTfar * width_;
+    const size_t n = std::min(width_, count_ - p * width_);
+    for (size_t l = 0; l < n; ++l) open[p * width_ + l] += tfar[l] < 0.0f ? 0.0f : 1.0f;
+  }
+}
+
+void OcclusionPackets::appendTo(std::vector<RTCRay>& rays) const {
+  for (size_t j = 0; j < count_; ++j) rays.push_back(single(j));
 }
 
 }  // namespace animconv::render

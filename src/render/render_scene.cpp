@@ -247,6 +247,12 @@ void RenderScene::update(const Pose& pose) {
 }
 
 SurfaceHit RenderScene::surface(const RTCRayHit& rh) const {
+  SurfaceHit s = surfaceBeforeUnit(rh);
+  unitNormals(s.normal, s.geometric);
+  return s;
+}
+
+SurfaceHit RenderScene::surfaceBeforeUnit(const RTCRayHit& rh) const {
   const Instance& inst = instances_[rh.hit.instID[0]];
   const Object& o = objects_[static_cast<size_t>(inst.object)];
   const Mesh& mesh = o.meshes[rh.hit.geomID];
@@ -261,9 +267,6 @@ SurfaceHit RenderScene::surface(const RTCRayHit& rh) const {
   const glm::vec3 ng = glm::cross(pos[tri[1]] - pos[tri[0]], pos[tri[2]] - pos[tri[0]]);
   s.normal = inst.normalToWorld * n;
   s.geometric = inst.normalToWorld * ng;
-  const float ln = glm::length(s.normal), lg = glm::length(s.geometric);
-  s.geometric = lg > 0 ? s.geometric / lg : glm::vec3(0, 1, 0);
-  s.normal = ln > 0 ? s.normal / ln : s.geometric;
   if (!mesh.uvw.empty()) s.uvw = w * mesh.uvw[tri[0]] + u * mesh.uvw[tri[1]] + v * mesh.uvw[tri[2]];
   s.material = &mesh.material;
   s.figure = inst.node >= 0;

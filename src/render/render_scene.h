@@ -9,7 +9,9 @@
 #include <vector>
 
 #include <glm/mat3x3.hpp>
+#include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
 
 #include "render/animation_clip.h"
 #include "render/box.h"
@@ -27,6 +29,15 @@ struct SurfaceHit {
   bool figure = false;            // part of a figure (not the set)
 };
 
+// Makes the interpolated normal n and the triangle's normal g unit; a degenerate g becomes
+// +y, a degenerate n becomes g. Branch-free, so a loop over hits vectorizes.
+inline void unitNormals(glm::vec3& n, glm::vec3& g) {
+  const float ln = glm::length(n), lg = glm::length(g);
+  const glm::vec3 gu = g / lg, nu = n / ln;
+  g = {lg > 0 ? gu.x : 0.0f, lg > 0 ? gu.y : 1.0f, lg > 0 ? gu.z : 0.0f};
+  n = {ln > 0 ? nu.x : g.x, ln > 0 ? nu.y : g.y, ln > 0 ? nu.z : g.z};
+}
+
 class RenderScene {
  public:
   RenderScene(const AnimationClip& clip, std::vector<Mesh> setMeshes);
@@ -42,10 +53,14 @@ class RenderScene {
   // (still for the whole clip), for the set layer (render/set_layer.h).
   RTCScene figureScene() const { return figures_; }
   RTCScene setScene() const { return set_; }
-  // World bounds of each figure (the meshes under one root node) at the last update.
   RTCDevice device() const { return device_; }
+  // World bounds of each figure (the meshes under one root node) at the last update.
   const std::vector<Box>& figureBoxes() const { return figureBoxes_; }
+  // What a film ray hit, its normals unit.
   SurfaceHit surface(const RTCRayHit& hit) const;
+  // The same with its normals as they leave the instance's transform, not yet unit: the
+  // tile's SIMD loops make them unit (render/tile_lanes.h), as unitNormals() does here.
+  SurfaceHit surfaceBeforeUnit(const RTCRayHit& hit) const;
 
   // World bounds of the figures (all animated meshes) at `pose`: the camera frames them.
   void figureBounds(const Pose& pose, glm::vec3& lo, glm::vec3& hi) const;

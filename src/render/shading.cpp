@@ -11,12 +11,12 @@
 namespace animconv::render {
 
 Material materialForPart(const std::string& part, glm::vec3 color) {
-  struct Reflectance {
+  struct Highlight {
     float specular, shininess;
   };
   // Skin and cloth get broad, faint highlights; varnish and shoes a tighter sheen; the eyes a
   // strong narrow one, which reads as the highlight that makes a face look alive.
-  static const std::map<std::string, Reflectance> table = {
+  static const std::map<std::string, Highlight> table = {
       {"skin", {0.05f, 14.0f}},      {"lips", {0.10f, 28.0f}},   {"hair", {0.04f, 10.0f}},
       {"brows", {0.02f, 8.0f}},      {"shirt", {0.02f, 6.0f}},   {"trousers", {0.02f, 6.0f}},
       {"shoes", {0.12f, 40.0f}},     {"eye-white", {0.5f, 150.0f}}, {"iris", {0.9f, 120.0f}},
