@@ -5,6 +5,7 @@
 // sample of every pixel; a lookup costs a load. A pixel's pattern key picks one of
 // kPatterns tabulated patterns and one of its four mirror images: mirroring keeps each
 // sample in its strata, so every pixel's samples stay stratified in 2D and in each axis.
+#include <bit>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -25,20 +26,28 @@ class CmjTable {
   // Sample s of pattern key p in the unit square.
   glm::vec2 square(uint32_t s, uint32_t p) const {
     const glm::vec2 u = square_[index(s, p)];
-    return {p & kMirrorX ? 1.0f - u.x : u.x, p & kMirrorY ? 1.0f - u.y : u.y};
+    return {pick(p & kMirrorX, 1.0f - u.x, u.x), pick(p & kMirrorY, 1.0f - u.y, u.y)};
   }
 
   // The same sample carried to the unit disc, area-preserving (r = sqrt(u.x), phi = 2 pi u.y),
   // as lights' discs and cosine-weighted hemispheres need it.
   glm::vec2 disc(uint32_t s, uint32_t p) const {
     const glm::vec2 d = disc_[index(s, p)];
-    return {p & kMirrorX ? -d.x : d.x, p & kMirrorY ? -d.y : d.y};
+    // A mirror bit, moved to the sign bit, negates the coordinate.
+    return {flipSign(d.x, p & kMirrorX), flipSign(d.y, (p & kMirrorY) << 1)};
   }
 
   explicit CmjTable(uint32_t n);
 
  private:
   static constexpr uint32_t kMirrorX = 1u << 31, kMirrorY = 1u << 30;
+  // The mirror bits are random per pixel, so a branch on them would be mispredicted half the
+  // time: they choose by masks instead.
+  static float flipSign(float x, uint32_t signBit) { return std::bit_cast<float>(std::bit_cast<uint32_t>(x) ^ signBit); }
+  static float pick(uint32_t bit, float yes, float no) {
+    const uint32_t mask = 0u - static_cast<uint32_t>(bit != 0);
+    return std::bit_cast<float>((std::bit_cast<uint32_t>(yes) & mask) | (std::bit_cast<uint32_t>(no) & ~mask));
+  }
   size_t index(uint32_t s, uint32_t p) const { return static_cast<size_t>(p & (kPatterns - 1)) * n_ + s; }
 
   uint32_t n_;
