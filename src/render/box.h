@@ -27,8 +27,9 @@ inline bool overlap(const Box& a, const Box& b) {
 inline bool segmentMeets(const Box& b, glm::vec3 org, glm::vec3 invDir, float tfar) {
   const glm::vec3 t0 = (b.lo - org) * invDir, t1 = (b.hi - org) * invDir;
   const glm::vec3 near = glm::min(t0, t1), far = glm::max(t0, t1);
-  const float enter = std::max({near.x, near.y, near.z, 0.0f});
-  const float leave = std::min({far.x, far.y, far.z, tfar});
+  // Pairwise, not std::max({...}): the initializer list became a loop the compiler kept.
+  const float enter = std::max(std::max(near.x, near.y), std::max(near.z, 0.0f));
+  const float leave = std::min(std::min(far.x, far.y), std::min(far.z, tfar));
   return enter <= leave;
 }
 

@@ -24,7 +24,8 @@ namespace {
 
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
-// A set sample's occlusion ray, traced against the figures only: which sample it lights.
+// A set sample's occlusion ray, traced against the figures only: the sample it darkens, and
+// by how much, when a figure blocks it.
 struct SetRay {
   size_t sample;
   glm::vec3 radiance;
@@ -171,7 +172,7 @@ class TileRenderer {
     }
     occlude(scene_.figureScene(), incoherent, scratch.setOcclusion.data(), scratch.setOcclusion.size());
     for (size_t r = 0; r < scratch.setRays.size(); ++r)
-      if (!occluded(scratch.setOcclusion[r])) scratch.setLight[scratch.setRays[r].sample] += scratch.setRays[r].radiance;
+      if (occluded(scratch.setOcclusion[r])) scratch.setLight[scratch.setRays[r].sample] -= scratch.setRays[r].radiance;
     if (counts) {
       counts->primary += traced;
       counts->occlusion += hits.size() * (shadowLights + aoSamples) + scratch.setOcclusion.size();
@@ -221,18 +222,18 @@ class TileRenderer {
   }
 
   // Tile sample k sees the set (or the background) past every figure: it starts from the
-  // layer's unshadowed light, and each ray the set left unblocked is traced past the figures.
+  // light the layer says reaches it, and each of its rays that a figure's box comes near is
+  // traced past the figures, to take off what a figure blocks. A tile no figure comes near
+  // reads the light alone.
   void addSetRays(size_t k, size_t layerSample, const SetLayer::TileReach& reach, TileScratch& scratch) const {
+    scratch.setLight[k] = layer_->light(layerSample);
+    if (!reach.anyRay()) return;
     const SetLayer::Sample& sample = layer_->sample(layerSample);
-    scratch.setLight[k] = sample.base;
     const SetLayer::Ray* rays = layer_->rays(layerSample);
     const auto& boxes = scene_.figureBoxes();
     for (size_t j = 0; j < layer_->raysPerSample(); ++j) {
-      if (rays[j].radiance == glm::vec3(0.0f)) continue;
-      if (!reach.ray(j) || !segmentMeetsAny(boxes, sample.origin, rays[j].dir, rays[j].tfar)) {
-        scratch.setLight[k] += rays[j].radiance;  // no figure is near enough to block it
-        continue;
-      }
+      if (rays[j].radiance == glm::vec3(0.0f)) continue;  // the set blocks it: nothing to take off
+      if (!reach.ray(j) || !segmentMeetsAny(boxes, sample.origin, rays[j].dir, rays[j].tfar)) continue;
       scratch.setOcclusion.push_back(makeRay(sample.origin, rays[j].dir, rays[j].tfar));
       scratch.setRays.push_back({k, rays[j].radiance});
     }

@@ -17,7 +17,7 @@ namespace animconv::render {
 size_t SetLayer::bytesFor(const FrameSettings& s, const LightRig& lights) {
   const size_t samples = static_cast<size_t>(s.width) * static_cast<size_t>(s.height) * static_cast<size_t>(s.spp);
   const size_t rays = shadowLightsOf(lights).size() + static_cast<size_t>(s.aoSamples);
-  return samples * (sizeof(Sample) + rays * sizeof(Ray));
+  return samples * (sizeof(Sample) + sizeof(glm::vec3) + rays * sizeof(Ray));
 }
 
 SetLayer::SetLayer(const RenderScene& scene, const CameraRig& camera, const LightRig& rig, const FrameSettings& s)
@@ -30,6 +30,7 @@ SetLayer::SetLayer(const RenderScene& scene, const CameraRig& camera, const Ligh
   const std::shared_ptr<const CmjTable> filmSamples = CmjTable::of(spp);
   const LightSamplers lightSamplers(spp, static_cast<uint32_t>(s.aoSamples));
   samples_.resize(static_cast<size_t>(s.width) * static_cast<size_t>(s.height) * spp);
+  light_.assign(samples_.size(), glm::vec3(0.0f));
   rays_.resize(samples_.size() * raysPerSample_);
   tbb::parallel_for(tbb::blocked_range<int>(0, s.height), [&](const tbb::blocked_range<int>& rows) {
     RTCIntersectContext ctx;
@@ -52,7 +53,7 @@ SetLayer::SetLayer(const RenderScene& scene, const CameraRig& camera, const Ligh
           out.dir = dir;
           if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
             out.distance = std::numeric_limits<float>::infinity();
-            out.base = background(dir);
+            light_[k] = background(dir);
             continue;  // its rays stay empty: they carry no light
           }
           SurfaceHit hit = scene.surface(rh);
@@ -66,7 +67,7 @@ SetLayer::SetLayer(const RenderScene& scene, const CameraRig& camera, const Ligh
           const glm::vec3 albedo = albedoAt(hit);
           for (const RenderLight& light : rig.lights)
             if (!light.castsShadow && lights(light, hit))
-              out.base += lightTerm(light, hit, albedo, toViewer, light.position);
+              light_[k] += lightTerm(light, hit, albedo, toViewer, light.position);
           Ray* r = &rays_[k * raysPerSample_];
           for (size_t j = 0; j < occlusion.size(); ++j) {
             r[j].dir = {occlusion[j].dir_x, occlusion[j].dir_y, occlusion[j].dir_z};
@@ -80,6 +81,7 @@ SetLayer::SetLayer(const RenderScene& scene, const CameraRig& camera, const Ligh
               r[j].radiance = rig.ambient * albedo / static_cast<float>(s.aoSamples);
             }
           }
+          for (size_t j = 0; j < occlusion.size(); ++j) light_[k] += r[j].radiance;  // in ray order, as frames did
         }
       }
   });

@@ -36,7 +36,6 @@ class SetLayer {
     glm::vec3 dir{0.0f};     // the film ray
     float distance = 0.0f;   // along it to the set; infinite: the background
     glm::vec3 origin{0.0f};  // where its occlusion rays start
-    glm::vec3 base{0.0f};    // light that no shadow touches (the background, for a miss)
   };
 
   // What of one tile the figures can reach this frame. A film ray of the tile can meet a
@@ -50,6 +49,11 @@ class SetLayer {
     std::array<bool, kMaxShadowLights> shadow{};
     bool ambient = true;
     bool ray(size_t j) const { return j < shadows ? shadow[j] : ambient; }
+    bool anyRay() const {
+      for (size_t l = 0; l < shadows; ++l)
+        if (shadow[l]) return true;
+      return ambient;
+    }
     size_t shadows = 0;
   };
   // A figure box's outline on the film, in pixels.
@@ -71,6 +75,11 @@ class SetLayer {
   SetLayer(const RenderScene& scene, const CameraRig& camera, const LightRig& lights, const FrameSettings& s);
 
   const Sample& sample(size_t k) const { return samples_[k]; }
+  // The light sample k gets while no figure is in the way: from the lights that cast no
+  // shadow, plus what each ray the set leaves open carries (the background, for a miss). A
+  // frame takes off what the figures block. Kept apart from the samples, so a tile no figure
+  // comes near reads this alone.
+  const glm::vec3& light(size_t k) const { return light_[k]; }
   const Ray* rays(size_t k) const { return &rays_[k * raysPerSample_]; }
   size_t raysPerSample() const { return raysPerSample_; }
 
@@ -90,6 +99,7 @@ class SetLayer {
   std::vector<LightReach> lights_;
   std::vector<Box> tileOrigins_;  // per tile: the points its set samples' rays start from
   std::vector<Sample> samples_;  // (y * width + x) * spp + i
+  std::vector<glm::vec3> light_;
   std::vector<Ray> rays_;
 };
 
