@@ -230,10 +230,11 @@ int main(int argc, char** argv) {
       std::printf("render seconds per frame: %.3f s wall, %.3f CPU-s\n", best.wall, best.cpu);
       std::printf("render scene update: %.4f CPU-s per frame, %.2f %% of a frame (goal < 5 %%)\n", update.cpu,
                   100.0 * update.cpu / best.cpu);
-      std::printf("render set layer: built once in %.3f CPU-s (%.0f MiB); then %.3f CPU-s per frame, %.0f rays, "
-                  "%.2fx faster than the whole scene; scene update %.2f %% of it\n",
+      std::printf("render set layer: built once in %.3f CPU-s (%.0f MiB); then %.3f CPU-s per frame, %.0f rays "
+                  "(%.0f film, %.0f occlusion), %.2fx faster than the whole scene; scene update %.2f %% of it\n",
                   layerBuild.cpu, static_cast<double>(SetLayer::bytesFor(s, lights)) / (1 << 20), layered.cpu,
-                  static_cast<double>(layerCounts.total()), best.cpu / layered.cpu, 100.0 * update.cpu / layered.cpu);
+                  static_cast<double>(layerCounts.total()), static_cast<double>(layerCounts.primary.load()),
+                  static_cast<double>(layerCounts.occlusion.load()), best.cpu / layered.cpu, 100.0 * update.cpu / layered.cpu);
     });
   } catch (const Error& e) {
     std::fprintf(stderr, "animconv-render-bench: %s\n", e.what());

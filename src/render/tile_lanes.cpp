@@ -10,7 +10,11 @@
 #include "render/light_sampling.h"
 #include "render/shading.h"
 
+#if defined(__x86_64__) && defined(__GNUC__)
 #define ANIMCONV_SIMD_CLONES __attribute__((target_clones("default", "avx2", "avx512f")))
+#else
+#define ANIMCONV_SIMD_CLONES  // elsewhere the baseline vector unit serves
+#endif
 
 namespace animconv::render {
 
