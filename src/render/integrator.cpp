@@ -71,9 +71,7 @@ class TileRenderer {
     const size_t n = static_cast<size_t>((x1 - x0) * (y1 - y0)) * spp;
     thread_local TileScratch scratch;
 
-    // Film rays. With the set layer only the figures are traced, up to the set, and only the
-    // rays that pass through a figure's box go to Embree at all; the others see the set. The
-    // layer's tile test (SetLayer::reach) spares the box tests where no figure is near.
+    // Film rays.
     auto& primary = scratch.primary;
     auto& filmRay = scratch.filmRay;
     if (primary.size() < n) primary.resize(n);
@@ -90,28 +88,35 @@ class TileRenderer {
       rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
       rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     };
-    if (layer_) {
-      const auto& boxes = scene_.figureBoxes();
-      for (int y = y0; y < y1; ++y)
-        for (int x = x0; x < x1; ++x)
-          for (uint32_t i = 0; i < spp; ++i, ++k) {
-            filmRay[k] = kNotTraced;
-            if (!reach.film) continue;  // the tile is clear of every figure's outline
-            const SetLayer::Sample& still = layer_->sample(sampleIndex(x, y, i));
-            if (segmentMeetsAny(boxes, camera_.eye, still.dir, still.distance)) addFilmRay(k, still.dir, still.distance);
-          }
-    } else {
-      // Every sample's point on the film, then their directions in SIMD lanes.
+    // Every sample's point on the film, then their directions in SIMD lanes. With the set
+    // layer only the figures are traced, up to the set, and only the rays that pass through a
+    // figure's box go to Embree at all; the others see the set. The layer's tile test
+    // (SetLayer::reach) spares all of it where no figure is near.
+    const bool film = !layer_ || reach.film;
+    if (film) {
       for (int y = y0; y < y1; ++y)
         for (int x = x0; x < x1; ++x) {
-          const uint32_t film = pixelPattern(pixelKey(s_.seed, kStillFrame, x, y), kFilmDimension);
+          const uint32_t pattern = pixelPattern(pixelKey(s_.seed, kStillFrame, x, y), kFilmDimension);
           for (uint32_t i = 0; i < spp; ++i, ++k) {
-            const glm::vec2 u = filmSamples_->square(i, film);
+            const glm::vec2 u = filmSamples_->square(i, pattern);
             hits.film.set(k, {static_cast<float>(x) + u.x, static_cast<float>(y) + u.y});
           }
         }
       aimFilmRays(camera_, s_.width, s_.height, hits.film, hits.rayDir, n);
+    }
+    if (!layer_) {
       for (k = 0; k < n; ++k) addFilmRay(k, hits.rayDir[k], kInfinity);
+    } else {
+      const auto& boxes = scene_.figureBoxes();
+      k = 0;
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x)
+          for (uint32_t i = 0; i < spp; ++i, ++k) {
+            filmRay[k] = kNotTraced;
+            if (!film) continue;
+            const float distance = layer_->distance(sampleIndex(x, y, i));
+            if (segmentMeetsAny(boxes, camera_.eye, hits.rayDir[k], distance)) addFilmRay(k, hits.rayDir[k], distance);
+          }
     }
     if (log) record(log->primary, primary.data(), traced, log->mutex);
     trace(layer_ ? scene_.figureScene() : scene_.scene(), coherent, primary.data(), traced);
@@ -227,14 +232,15 @@ class TileRenderer {
   // reads the light alone.
   void addSetRays(size_t k, size_t layerSample, const SetLayer::TileReach& reach, TileScratch& scratch) const {
     scratch.setLight[k] = layer_->light(layerSample);
-    if (!reach.anyRay()) return;
-    const SetLayer::Sample& sample = layer_->sample(layerSample);
+    if (!reach.anyRay() || !layer_->reachable(layerSample)) return;
+    const glm::vec3 origin = layer_->origin(layerSample);
     const SetLayer::Ray* rays = layer_->rays(layerSample);
     const auto& boxes = scene_.figureBoxes();
     for (size_t j = 0; j < layer_->raysPerSample(); ++j) {
-      if (rays[j].radiance == glm::vec3(0.0f)) continue;  // the set blocks it: nothing to take off
-      if (!reach.ray(j) || !segmentMeetsAny(boxes, sample.origin, rays[j].dir, rays[j].tfar)) continue;
-      scratch.setOcclusion.push_back(makeRay(sample.origin, rays[j].dir, rays[j].tfar));
+      if (rays[j].radiance == glm::vec3(0.0f)) continue;  // nothing to take off
+      const float tfar = layer_->rayLength(j);
+      if (!reach.ray(j) || !segmentMeetsAny(boxes, origin, rays[j].dir, tfar)) continue;
+      scratch.setOcclusion.push_back(makeRay(origin, rays[j].dir, tfar));
       scratch.setRays.push_back({k, rays[j].radiance});
     }
   }

@@ -104,7 +104,7 @@ RenderReport renderAnimation(const RenderJob& job) {
     const CameraRig camera = cameraFor(scene, figureTop, aspect);  // fixed for the whole clip
     const LightRig lights = lightsFor(scene);
     std::unique_ptr<SetLayer> layer;  // made when the first frame is drawn, not on a full resume
-    const bool useLayer = job.setLayer && SetLayer::bytesFor(settings, lights) <= kSetLayerBudget;
+    bool useLayer = job.setLayer && SetLayer::fixedBytesFor(settings) <= kSetLayerBudget;
     // A frame is written while the next one renders: encoding a PNG would otherwise leave
     // every core but one idle. One write at a time keeps the frames in order on disk.
     std::future<void> writing;
@@ -119,7 +119,12 @@ RenderReport renderAnimation(const RenderJob& job) {
         progress.update();
         continue;
       }
-      if (useLayer && !layer) layer = std::make_unique<SetLayer>(world, camera, lights, settings);
+      if (useLayer && !layer) {
+        // Only set samples that a figure may shadow in these frames keep their rays.
+        layer = std::make_unique<SetLayer>(world, camera, lights, settings, world.figureSpace(clip, first, last),
+                                           kSetLayerBudget - SetLayer::fixedBytesFor(settings));
+        if (!layer->complete()) layer.reset(), useLayer = false;  // over budget: trace the whole scene
+      }
       const auto t0 = std::chrono::steady_clock::now();
       world.update(clip.pose(f));
       report.updateSeconds += secondsSince(t0);

@@ -30,8 +30,8 @@ struct RenderJob {
   std::function<void(int64_t frame, const std::vector<uint8_t>* rgb, int width, int height)> onFrame;
 };
 
-// The most memory the set layer may take (render/set_layer.h); above it (1920x1080 at 4 spp)
-// every frame traces the whole scene, which gives the same image more slowly.
+// The most memory the set layer may take (render/set_layer.h); above it every frame traces
+// the whole scene, which gives the same image more slowly.
 inline constexpr size_t kSetLayerBudget = size_t{384} << 20;
 
 struct RenderReport {

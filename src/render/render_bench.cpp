@@ -138,7 +138,8 @@ int main(int argc, char** argv) {
       if (const char* repeat = std::getenv("ANIMCONV_BENCH_REPEAT")) {
         world.update(clip.pose(frame));
         std::unique_ptr<SetLayer> layer;
-        if (std::getenv("ANIMCONV_BENCH_LAYER")) layer = std::make_unique<SetLayer>(world, camera, lights, s);
+        if (std::getenv("ANIMCONV_BENCH_LAYER"))
+          layer = std::make_unique<SetLayer>(world, camera, lights, s, world.figureSpace(clip, 0, clip.frameCount - 1));
         renderFrame(world, camera, lights, s, frame, nullptr, nullptr, layer.get());
         const int n = std::max(1, std::atoi(repeat));
         const Timing t = timed([&] {
@@ -182,7 +183,9 @@ int main(int argc, char** argv) {
       // What `animconv render` does per frame: the set traced once for the clip, then only
       // the figures each frame (render/set_layer.h).
       std::unique_ptr<SetLayer> layer;
-      const Timing layerBuild = timed([&] { layer = std::make_unique<SetLayer>(world, camera, lights, s); });
+      // Built for the whole clip, as `animconv render` builds it.
+      const std::vector<Box> figureSpace = world.figureSpace(clip, 0, clip.frameCount - 1);
+      const Timing layerBuild = timed([&] { layer = std::make_unique<SetLayer>(world, camera, lights, s, figureSpace); });
       RayCounts layerCounts;
       const Timing layered = timed([&] {
         world.update(clip.pose(frame));
@@ -230,9 +233,12 @@ int main(int argc, char** argv) {
       std::printf("render seconds per frame: %.3f s wall, %.3f CPU-s\n", best.wall, best.cpu);
       std::printf("render scene update: %.4f CPU-s per frame, %.2f %% of a frame (goal < 5 %%)\n", update.cpu,
                   100.0 * update.cpu / best.cpu);
-      std::printf("render set layer: built once in %.3f CPU-s (%.0f MiB); then %.3f CPU-s per frame, %.0f rays "
-                  "(%.0f film, %.0f occlusion), %.2fx faster than the whole scene; scene update %.2f %% of it\n",
-                  layerBuild.cpu, static_cast<double>(SetLayer::bytesFor(s, lights)) / (1 << 20), layered.cpu,
+      std::printf("render set layer: built once in %.3f CPU-s (%.0f MiB, %.1f %% of samples keep rays); then %.3f "
+                  "CPU-s per frame, %.0f rays (%.0f film, %.0f occlusion), %.2fx faster than the whole scene; scene "
+                  "update %.2f %% of it\n",
+                  layerBuild.cpu, static_cast<double>(layer->bytes()) / (1 << 20),
+                  100.0 * static_cast<double>(layer->recordCount()) / (static_cast<double>(s.width) * s.height * s.spp),
+                  layered.cpu,
                   static_cast<double>(layerCounts.total()), static_cast<double>(layerCounts.primary.load()),
                   static_cast<double>(layerCounts.occlusion.load()), best.cpu / layered.cpu, 100.0 * update.cpu / layered.cpu);
     });

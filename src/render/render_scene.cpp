@@ -216,12 +216,12 @@ void RenderScene::morph(Object& o, const std::vector<float>& weights) {
 }
 
 // The instance's object bounds, carried to the world by their corners.
-void RenderScene::extendWorldBox(Box& box, const Instance& inst) const {
+void RenderScene::extendWorldBox(Box& box, const Instance& inst, const glm::mat4& toWorld) const {
   const Object& o = objects_[static_cast<size_t>(inst.object)];
   const glm::vec3 lo = o.bounds.lo, hi = o.bounds.hi;
   for (int c = 0; c < 8; ++c) {
     const glm::vec3 corner(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z);
-    box.extend(glm::vec3(inst.toWorld * glm::vec4(corner, 1.0f)));
+    box.extend(glm::vec3(toWorld * glm::vec4(corner, 1.0f)));
   }
 }
 
@@ -239,11 +239,29 @@ void RenderScene::update(const Pose& pose) {
     inst.normalToWorld = glm::transpose(glm::inverse(glm::mat3(inst.toWorld)));
     rtcSetGeometryTransform(inst.geometry, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, &inst.toWorld[0][0]);
     rtcCommitGeometry(inst.geometry);
-    if (inst.figure >= 0) extendWorldBox(figureBoxes_[static_cast<size_t>(inst.figure)], inst);
+    if (inst.figure >= 0) extendWorldBox(figureBoxes_[static_cast<size_t>(inst.figure)], inst, inst.toWorld);
   }
   rtcCommitScene(top_);
   rtcCommitScene(figures_);
   checkDevice();
+}
+
+std::vector<Box> RenderScene::figureBoxesAt(const Pose& pose) const {
+  std::vector<Box> boxes(figureBoxes_.size());
+  for (const Instance& inst : instances_)
+    if (inst.figure >= 0)
+      extendWorldBox(boxes[static_cast<size_t>(inst.figure)], inst, pose.world[static_cast<size_t>(inst.node)]);
+  return boxes;
+}
+
+std::vector<Box> RenderScene::figureSpace(const AnimationClip& clip, int64_t first, int64_t last) const {
+  std::vector<Box> space(figureBoxes_.size());
+  for (int64_t f = first; f <= last; ++f) {
+    const std::vector<Box> boxes = figureBoxesAt(clip.pose(f));
+    for (size_t i = 0; i < boxes.size(); ++i)
+      if (!boxes[i].empty()) space[i].extend(boxes[i].lo), space[i].extend(boxes[i].hi);
+  }
+  return space;
 }
 
 SurfaceHit RenderScene::surface(const RTCRayHit& rh) const {

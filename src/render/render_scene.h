@@ -62,6 +62,12 @@ class RenderScene {
   // tile's SIMD loops make them unit (render/tile_lanes.h), as unitNormals() does here.
   SurfaceHit surfaceBeforeUnit(const RTCRayHit& hit) const;
 
+  // Each figure's world box at `pose`, as update(pose) would make figureBoxes(), without
+  // touching the scene: the set layer asks where the figures will be in every frame.
+  std::vector<Box> figureBoxesAt(const Pose& pose) const;
+  // Where each figure goes in frames first..last of the clip: the union of its boxes.
+  std::vector<Box> figureSpace(const AnimationClip& clip, int64_t first, int64_t last) const;
+
   // World bounds of the figures (all animated meshes) at `pose`: the camera frames them.
   void figureBounds(const Pose& pose, glm::vec3& lo, glm::vec3& hi) const;
 
@@ -91,7 +97,7 @@ class RenderScene {
   int addObject(std::vector<Mesh> meshes, bool morphing);
   void addInstance(int object, int node);
   void morph(Object& object, const std::vector<float>& weights);
-  void extendWorldBox(Box& box, const Instance& inst) const;
+  void extendWorldBox(Box& box, const Instance& inst, const glm::mat4& toWorld) const;
 
   RTCDevice device_ = nullptr;
   RTCScene top_ = nullptr, figures_ = nullptr, set_ = nullptr;

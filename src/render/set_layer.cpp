@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -14,13 +15,29 @@
 
 namespace animconv::render {
 
-size_t SetLayer::bytesFor(const FrameSettings& s, const LightRig& lights) {
+size_t SetLayer::fixedBytesFor(const FrameSettings& s) {
   const size_t samples = static_cast<size_t>(s.width) * static_cast<size_t>(s.height) * static_cast<size_t>(s.spp);
-  const size_t rays = shadowLightsOf(lights).size() + static_cast<size_t>(s.aoSamples);
-  return samples * (sizeof(Sample) + sizeof(glm::vec3) + rays * sizeof(Ray));
+  return samples * (sizeof(float) + sizeof(glm::vec3) + sizeof(uint32_t));
 }
 
-SetLayer::SetLayer(const RenderScene& scene, const CameraRig& camera, const LightRig& rig, const FrameSettings& s)
+size_t SetLayer::bytes() const {
+  return distance_.size() * (sizeof(float) + sizeof(glm::vec3) + sizeof(uint32_t)) +
+         origins_.size() * sizeof(glm::vec3) + rays_.size() * sizeof(Ray);
+}
+
+namespace {
+
+// One row of film samples as the layer's build leaves it, before the rows are joined.
+struct RowRecords {
+  std::vector<uint32_t> sample;  // the sample each record belongs to, in the row
+  std::vector<glm::vec3> origins;
+  std::vector<SetLayer::Ray> rays;
+};
+
+}  // namespace
+
+SetLayer::SetLayer(const RenderScene& scene, const CameraRig& camera, const LightRig& rig, const FrameSettings& s,
+                   const std::vector<Box>& figureSpace, size_t recordBudget)
     : camera_(camera), width_(s.width), height_(s.height), tilesX_((s.width + kTileSize - 1) / kTileSize),
       aoDistance_(s.aoDistance) {
   const std::vector<size_t> shadowLights = shadowLightsOf(rig);
@@ -29,15 +46,22 @@ SetLayer::SetLayer(const RenderScene& scene, const CameraRig& camera, const Ligh
   const auto spp = static_cast<uint32_t>(s.spp);
   const std::shared_ptr<const CmjTable> filmSamples = CmjTable::of(spp);
   const LightSamplers lightSamplers(spp, static_cast<uint32_t>(s.aoSamples));
-  samples_.resize(static_cast<size_t>(s.width) * static_cast<size_t>(s.height) * spp);
-  light_.assign(samples_.size(), glm::vec3(0.0f));
-  rays_.resize(samples_.size() * raysPerSample_);
-  tbb::parallel_for(tbb::blocked_range<int>(0, s.height), [&](const tbb::blocked_range<int>& rows) {
+  const size_t samples = static_cast<size_t>(s.width) * static_cast<size_t>(s.height) * spp;
+  distance_.assign(samples, std::numeric_limits<float>::infinity());
+  light_.assign(samples, glm::vec3(0.0f));
+  record_.assign(samples, kNoRecord);
+  std::vector<RowRecords> rows(static_cast<size_t>(s.height));
+  const size_t recordBytes = sizeof(glm::vec3) + raysPerSample_ * sizeof(Ray);
+  std::atomic<size_t> recorded{0};
+  std::atomic<bool> overBudget{false};
+  tbb::parallel_for(tbb::blocked_range<int>(0, s.height), [&](const tbb::blocked_range<int>& range) {
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
-    std::vector<RTCRay> occlusion;
-    std::vector<glm::vec3> lightPoints;
-    for (int y = rows.begin(); y != rows.end(); ++y)
+    std::vector<RTCRay> occlusion(raysPerSample_);
+    std::vector<glm::vec3> lightPoints(shadowLights.size());
+    std::vector<Ray> r(raysPerSample_);
+    for (int y = range.begin(); y != range.end() && !overBudget; ++y) {
+      RowRecords& row = rows[static_cast<size_t>(y)];
       for (int x = 0; x < s.width; ++x) {
         const uint64_t key = pixelKey(s.seed, kStillFrame, x, y);
         const uint32_t film = pixelPattern(key, kFilmDimension);
@@ -49,29 +73,24 @@ SetLayer::SetLayer(const RenderScene& scene, const CameraRig& camera, const Ligh
           rh.ray = makeRay(camera.eye, dir, std::numeric_limits<float>::infinity());
           rh.hit.geomID = rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
           rtcIntersect1(scene.setScene(), &ctx, &rh);
-          Sample& out = samples_[k];
-          out.dir = dir;
           if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
-            out.distance = std::numeric_limits<float>::infinity();
             light_[k] = background(dir);
-            continue;  // its rays stay empty: they carry no light
+            continue;  // no rays: the background has no shadows
           }
           SurfaceHit hit = scene.surface(rh);
           const glm::vec3 toViewer = -dir;
-          out.distance = rh.ray.tfar;
-          out.origin = prepareHit(hit, toViewer);
-          occlusion.resize(raysPerSample_);
-          lightPoints.resize(shadowLights.size());
-          writeOcclusionRays(hit, out.origin, rig, shadowLights, patterns, lightSamplers, i, s.aoDistance,
+          distance_[k] = rh.ray.tfar;
+          const glm::vec3 origin = prepareHit(hit, toViewer);
+          writeOcclusionRays(hit, origin, rig, shadowLights, patterns, lightSamplers, i, s.aoDistance,
                              occlusion.data(), lightPoints.data());
           const glm::vec3 albedo = albedoAt(hit);
           for (const RenderLight& light : rig.lights)
             if (!light.castsShadow && lights(light, hit))
               light_[k] += lightTerm(light, hit, albedo, toViewer, light.position);
-          Ray* r = &rays_[k * raysPerSample_];
-          for (size_t j = 0; j < occlusion.size(); ++j) {
-            r[j].dir = {occlusion[j].dir_x, occlusion[j].dir_y, occlusion[j].dir_z};
-            r[j].tfar = occlusion[j].tfar;
+          bool reachable = false;
+          for (size_t j = 0; j < raysPerSample_; ++j) {
+            r[j] = {{occlusion[j].dir_x, occlusion[j].dir_y, occlusion[j].dir_z}, glm::vec3(0.0f)};
+            const float tfar = occlusion[j].tfar;
             rtcOccluded1(scene.setScene(), &ctx, &occlusion[j]);
             if (occlusion[j].tfar < 0.0f) continue;  // the set blocks it: it carries nothing
             if (j < shadowLights.size()) {
@@ -80,19 +99,40 @@ SetLayer::SetLayer(const RenderScene& scene, const CameraRig& camera, const Ligh
             } else {
               r[j].radiance = rig.ambient * albedo / static_cast<float>(s.aoSamples);
             }
+            light_[k] += r[j].radiance;  // in ray order, as the frames before the layer's records did
+            // A ray no figure can come near in these frames is never asked again.
+            if (segmentMeetsAny(figureSpace, origin, r[j].dir, tfar)) reachable = reachable || r[j].radiance != glm::vec3(0.0f);
+            else r[j].radiance = glm::vec3(0.0f);
           }
-          for (size_t j = 0; j < occlusion.size(); ++j) light_[k] += r[j].radiance;  // in ray order, as frames did
+          if (!reachable) continue;
+          row.sample.push_back(static_cast<uint32_t>(k - static_cast<size_t>(y) * static_cast<size_t>(s.width) * spp));
+          row.origins.push_back(origin);
+          row.rays.insert(row.rays.end(), r.begin(), r.end());
         }
       }
+      if ((recorded += row.origins.size()) * recordBytes > recordBudget) overBudget = true;
+    }
   });
-  // Each tile's set points, for reach(): a pass over the samples once the rows are done.
+  if (overBudget) {
+    complete_ = false;
+    return;
+  }
+  // The rows joined in order, so the records do not depend on which thread traced which row.
+  origins_.reserve(recorded), rays_.reserve(recorded * raysPerSample_);
   tileOrigins_.resize(static_cast<size_t>(tilesX_) * static_cast<size_t>((s.height + kTileSize - 1) / kTileSize));
-  for (int y = 0; y < s.height; ++y)
-    for (int x = 0; x < s.width; ++x)
-      for (uint32_t i = 0; i < spp; ++i) {
-        const Sample& sample = samples_[(static_cast<size_t>(y) * static_cast<size_t>(s.width) + static_cast<size_t>(x)) * spp + i];
-        if (std::isfinite(sample.distance)) tileOrigins_[tileIndex(x, y)].extend(sample.origin);
-      }
+  for (int y = 0; y < s.height; ++y) {
+    const RowRecords& row = rows[static_cast<size_t>(y)];
+    const size_t rowStart = static_cast<size_t>(y) * static_cast<size_t>(s.width) * spp;
+    for (size_t n = 0; n < row.origins.size(); ++n) {
+      const size_t k = rowStart + row.sample[n];
+      record_[k] = static_cast<uint32_t>(origins_.size());
+      origins_.push_back(row.origins[n]);
+      // Each tile's reachable set points, for reach().
+      tileOrigins_[tileIndex(static_cast<int>(row.sample[n] / spp), y)].extend(row.origins[n]);
+    }
+    rays_.insert(rays_.end(), row.rays.begin(), row.rays.end());
+    rows[static_cast<size_t>(y)] = RowRecords{};
+  }
 }
 
 size_t SetLayer::tileIndex(int x, int y) const {

@@ -5,9 +5,12 @@
 // the same in every frame. It is traced once per clip; then each frame traces only against
 // the figures: a primary ray that meets a figure before the set is shaded in full, and a set
 // sample only asks which of its unblocked rays a figure now blocks (its shadow, its ambient
-// occlusion). The result is the image the integrator computes without the layer, up to float
-// rounding (tested), at a fraction of the rays: most of a two-shot is the set.
+// occlusion). Only the samples with a ray that some figure may reach during the frames to be
+// rendered keep their rays; the others keep their light alone. The result is the image the
+// integrator computes without the layer, up to float rounding (tested), at a fraction of the
+// rays: most of a two-shot is the set.
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -25,17 +28,11 @@ struct FrameSettings;
 
 class SetLayer {
  public:
-  // An occlusion ray of a set sample and the radiance it adds when nothing blocks it; a ray
-  // the set itself blocks carries none and is never traced again.
+  // An occlusion ray of a set sample that some figure may block, and the radiance it takes
+  // off when one does. Its length follows from its kind (rayLength).
   struct Ray {
     glm::vec3 dir{0.0f};
-    float tfar = 0.0f;
-    glm::vec3 radiance{0.0f};
-  };
-  struct Sample {
-    glm::vec3 dir{0.0f};     // the film ray
-    float distance = 0.0f;   // along it to the set; infinite: the background
-    glm::vec3 origin{0.0f};  // where its occlusion rays start
+    glm::vec3 radiance{0.0f};  // zero: the set blocks it, or no figure comes near it
   };
 
   // What of one tile the figures can reach this frame. A film ray of the tile can meet a
@@ -68,20 +65,36 @@ class SetLayer {
   FigureReach figures(const std::vector<Box>& figureBoxes) const;
   TileReach reach(const FigureReach& figures, int x0, int y0, int x1, int y1) const;
 
-  // Bytes the layer of these settings takes; renderAnimation skips the layer above a budget.
-  static size_t bytesFor(const FrameSettings& s, const LightRig& lights);
+  // Bytes of what the layer keeps for every sample (its distance, light and record index);
+  // renderAnimation skips the layer when these alone exceed its budget.
+  static size_t fixedBytesFor(const FrameSettings& s);
 
-  // Traces the set alone, with the still frame's samples (kStillFrame).
-  SetLayer(const RenderScene& scene, const CameraRig& camera, const LightRig& lights, const FrameSettings& s);
+  // Traces the set alone, with the still frame's samples (kStillFrame). `figureSpace` holds
+  // every box a figure occupies in the frames to be rendered (RenderScene::figureBoxesAt): only
+  // a sample with a ray that meets one keeps a record. If the records would pass
+  // `recordBudget` bytes, the layer stops and is not complete().
+  SetLayer(const RenderScene& scene, const CameraRig& camera, const LightRig& lights, const FrameSettings& s,
+           const std::vector<Box>& figureSpace, size_t recordBudget = SIZE_MAX);
 
-  const Sample& sample(size_t k) const { return samples_[k]; }
+  bool complete() const { return complete_; }
+  size_t bytes() const;
+  size_t recordCount() const { return origins_.size(); }
+
+  // Along film sample k's ray to the set; infinite: the background.
+  float distance(size_t k) const { return distance_[k]; }
   // The light sample k gets while no figure is in the way: from the lights that cast no
   // shadow, plus what each ray the set leaves open carries (the background, for a miss). A
-  // frame takes off what the figures block. Kept apart from the samples, so a tile no figure
-  // comes near reads this alone.
+  // frame takes off what the figures block.
   const glm::vec3& light(size_t k) const { return light_[k]; }
-  const Ray* rays(size_t k) const { return &rays_[k * raysPerSample_]; }
+  // Whether some figure may block one of sample k's rays in the frames to be rendered; then
+  // its rays start at origin(k).
+  bool reachable(size_t k) const { return record_[k] != kNoRecord; }
+  glm::vec3 origin(size_t k) const { return origins_[record_[k]]; }
+  const Ray* rays(size_t k) const { return &rays_[static_cast<size_t>(record_[k]) * raysPerSample_]; }
   size_t raysPerSample() const { return raysPerSample_; }
+  // How far ray j of a sample reaches: to its light (t up to 0.999 of the unnormalized
+  // direction), or the ambient-occlusion distance.
+  float rayLength(size_t j) const { return j < lights_.size() ? 0.999f : aoDistance_; }
 
  private:
   size_t tileIndex(int x, int y) const;
@@ -97,10 +110,16 @@ class SetLayer {
   int width_ = 0, height_ = 0, tilesX_ = 0;
   float aoDistance_ = 0.0f;
   std::vector<LightReach> lights_;
-  std::vector<Box> tileOrigins_;  // per tile: the points its set samples' rays start from
-  std::vector<Sample> samples_;  // (y * width + x) * spp + i
+  static constexpr uint32_t kNoRecord = 0xFFFFFFFFu;
+  std::vector<Box> tileOrigins_;  // per tile: the points its reachable samples' rays start from
+  // Per sample, (y * width + x) * spp + i:
+  std::vector<float> distance_;
   std::vector<glm::vec3> light_;
+  std::vector<uint32_t> record_;
+  // Per record: where its rays start, and raysPerSample_ rays.
+  std::vector<glm::vec3> origins_;
   std::vector<Ray> rays_;
+  bool complete_ = true;
 };
 
 }  // namespace animconv::render

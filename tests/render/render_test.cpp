@@ -104,12 +104,11 @@ TEST_CASE("the set layer gives the frame that tracing the whole scene gives", "[
   const auto cmp = OIIO::ImageBufAlgo::compare(a, b, 2e-3f, 2e-3f);
   CHECK(cmp.nfail == 0);
   CHECK(cmp.maxerror < 2e-3);
-  // At 1920x1080 and 4 spp the layer would outgrow its budget, and frames trace everything.
+  // What the layer keeps for every sample fits its budget at 1920x1080 and 4 spp, so frames
+  // that large use it too, unless their records outgrow the rest.
   FrameSettings big;
   big.width = 1920, big.height = 1080, big.spp = 4;
-  CHECK(SetLayer::bytesFor(big, lightsFor(scene)) > kSetLayerBudget);
-  big.width = 1280, big.height = 720;
-  CHECK(SetLayer::bytesFor(big, lightsFor(scene)) <= kSetLayerBudget);
+  CHECK(SetLayer::fixedBytesFor(big) < kSetLayerBudget / 2);
 }
 
 TEST_CASE("frames show the motion: consecutive frames of a moving clip differ", "[render]") {

@@ -1,14 +1,17 @@
 // The set layer's tile test (render/set_layer.h): it may only skip what no figure can reach.
 // For every tile of every frame of the synthetic clip, each film ray and set ray that meets a
 // figure box must belong to a part of the tile the test calls reachable; and the test must
-// skip something, or it would be no test.
+// skip something, or it would be no test. Only the samples some figure may shadow during the
+// clip keep their rays, within the layer's budget.
 #include <catch2/catch.hpp>
 
 #include "render/animation_clip.h"
 #include "render/box.h"
+#include "render/cmj_table.h"
 #include "render/integrator.h"
 #include "render/lights.h"
 #include "render/render_scene.h"
+#include "render/sampler.h"
 #include "render/set_layer.h"
 #include "scene/scene.h"
 #include "synthetic_clip.h"
@@ -27,8 +30,10 @@ TEST_CASE("the set layer's tile test skips only rays that no figure box can meet
   world.figureBounds(clip.pose(0), lo, hi);
   const CameraRig camera = cameraFor(scene, hi.y, static_cast<float>(s.width) / static_cast<float>(s.height));
   const LightRig lights = lightsFor(scene);
-  const SetLayer layer(world, camera, lights, s);
-  size_t met = 0, skipped = 0, wrong = 0;
+  const SetLayer layer(world, camera, lights, s, world.figureSpace(clip, 0, clip.frameCount - 1));
+  REQUIRE(layer.complete());
+  const auto film = CmjTable::of(static_cast<uint32_t>(s.spp));
+  size_t met = 0, skipped = 0, wrong = 0, reachable = 0;
   for (int64_t f = 0; f < clip.frameCount; ++f) {
     world.update(clip.pose(f));
     const auto& boxes = world.figureBoxes();
@@ -44,15 +49,17 @@ TEST_CASE("the set layer's tile test skips only rays that no figure box can meet
             for (int i = 0; i < s.spp; ++i) {
               const size_t k = (static_cast<size_t>(y) * static_cast<size_t>(s.width) + static_cast<size_t>(x)) *
                                    static_cast<size_t>(s.spp) + static_cast<size_t>(i);
-              const SetLayer::Sample& sample = layer.sample(k);
-              if (segmentMeetsAny(boxes, camera.eye, sample.dir, sample.distance)) {
+              const uint32_t pattern = pixelPattern(pixelKey(s.seed, kStillFrame, x, y), kFilmDimension);
+              const glm::vec3 dir = camera.direction(x, y, film->square(static_cast<uint32_t>(i), pattern), s.width, s.height);
+              if (segmentMeetsAny(boxes, camera.eye, dir, layer.distance(k))) {
                 ++met;
                 wrong += reach.film ? 0 : 1;
               }
-              if (!std::isfinite(sample.distance)) continue;
+              if (!layer.reachable(k)) continue;
+              ++reachable;
               const SetLayer::Ray* rays = layer.rays(k);
               for (size_t j = 0; j < layer.raysPerSample(); ++j)
-                if (segmentMeetsAny(boxes, sample.origin, rays[j].dir, rays[j].tfar)) {
+                if (segmentMeetsAny(boxes, layer.origin(k), rays[j].dir, layer.rayLength(j))) {
                   ++met;
                   wrong += reach.ray(j) ? 0 : 1;
                 }
@@ -62,4 +69,29 @@ TEST_CASE("the set layer's tile test skips only rays that no figure box can meet
   CHECK(wrong == 0);
   CHECK(met > 1000);     // the figures are in view and cast onto the set
   CHECK(skipped > 100);  // and most tiles are far from them
+  // Only the samples a figure may shadow keep their rays: some, not all.
+  const size_t samples = static_cast<size_t>(s.width) * static_cast<size_t>(s.height) * static_cast<size_t>(s.spp);
+  CHECK(layer.recordCount() > 0);
+  CHECK(layer.recordCount() < samples / 2);
+  CHECK(reachable == layer.recordCount() * static_cast<size_t>(clip.frameCount));
+  CHECK(layer.bytes() == SetLayer::fixedBytesFor(s) + layer.recordCount() * (sizeof(glm::vec3) + layer.raysPerSample() * sizeof(SetLayer::Ray)));
+}
+
+TEST_CASE("a set layer whose records outgrow their budget is not complete", "[render]") {
+  test::SyntheticWorld synthetic("render-layer-budget");
+  RenderScene& world = synthetic.world;
+  FrameSettings s;
+  s.width = 64, s.height = 36, s.spp = 1, s.seed = synthetic.scene.seed;
+  world.update(synthetic.clip.pose(0));
+  const CameraRig camera = cameraFor(synthetic.scene, 1.8f, static_cast<float>(s.width) / static_cast<float>(s.height));
+  const LightRig lights = lightsFor(synthetic.scene);
+  const std::vector<Box> space = world.figureSpace(synthetic.clip, 0, synthetic.clip.frameCount - 1);
+  const SetLayer whole(world, camera, lights, s, space);
+  REQUIRE(whole.complete());
+  REQUIRE(whole.recordCount() > 0);
+  const size_t recordBytes = whole.bytes() - SetLayer::fixedBytesFor(s);
+  CHECK(SetLayer(world, camera, lights, s, space, recordBytes).complete());
+  CHECK_FALSE(SetLayer(world, camera, lights, s, space, recordBytes - 1).complete());
+  // With the figures nowhere, no sample keeps rays.
+  CHECK(SetLayer(world, camera, lights, s, {}).recordCount() == 0);
 }
