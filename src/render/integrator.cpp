@@ -11,12 +11,12 @@
 #include <glm/geometric.hpp>
 
 #include "render/hit_batch.h"
-#include "render/tile_lanes.h"
 #include "render/light_sampling.h"
 #include "render/ray_packets.h"
 #include "render/sampler.h"
 #include "render/set_layer.h"
 #include "render/shading.h"
+#include "render/tile_lanes.h"
 
 namespace animconv::render {
 
@@ -60,6 +60,8 @@ class TileRenderer {
         packetWidth_(nativePacketWidth(scene.device())),
         figureReach_(layer ? layer->figures(scene.figureBoxes()) : SetLayer::FigureReach{}) {}
 
+  // One tile, as a wavefront: its film rays, what they hit, the hits' occlusion rays (and the
+  // set samples' rays past the figures), the shading, then its pixels.
   void render(int x0, int y0, int x1, int y1, float* out, RayCounts* counts, RayLog* log) const {
     // A context per call: Embree keeps the instance stack of a traversal in it.
     RTCIntersectContext coherent, incoherent;
@@ -67,20 +69,43 @@ class TileRenderer {
     coherent.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     rtcInitIntersectContext(&incoherent);
     incoherent.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
-    const auto spp = static_cast<uint32_t>(s_.spp);
-    const size_t n = static_cast<size_t>((x1 - x0) * (y1 - y0)) * spp;
     thread_local TileScratch scratch;
+    const Tile tile{x0, y0, x1, y1, static_cast<size_t>((x1 - x0) * (y1 - y0)) * static_cast<size_t>(s_.spp)};
+    const SetLayer::TileReach reach = layer_ ? layer_->reach(figureReach_, x0, y0, x1, y1) : SetLayer::TileReach{};
+    scratch.hits.reset(std::max(tile.samples, scratch.hits.capacity()), shadowLights_.size(),
+                       static_cast<size_t>(s_.aoSamples));
 
-    // Film rays.
+    const size_t traced = traceFilm(tile, reach, coherent, scratch, log);
+    gatherHits(tile, reach, scratch);
+    finishHits(scratch.hits);
+    traceOcclusion(incoherent, scratch, log);
+    if (counts) {
+      counts->primary += traced;
+      counts->occlusion += scratch.hits.size() * (shadowLights_.size() + static_cast<size_t>(s_.aoSamples)) +
+                           scratch.setOcclusion.size();
+    }
+    shadeHits(scratch.hits, lights_, s_.aoSamples);
+    writePixels(tile, scratch, out);
+  }
+
+ private:
+  struct Tile {
+    int x0, y0, x1, y1;
+    size_t samples;  // of all its pixels, pixel after pixel, row after row
+  };
+
+  // Every sample's point on the film, then their directions in SIMD lanes, then the rays to
+  // trace; returns how many. With the set layer only the figures are traced, up to the set,
+  // and only the rays that pass through a figure's box go to Embree at all; the others see the
+  // set. The layer's tile test (SetLayer::reach) spares all of it where no figure is near.
+  size_t traceFilm(const Tile& t, const SetLayer::TileReach& reach, RTCIntersectContext& coherent, TileScratch& scratch,
+                   RayLog* log) const {
     auto& primary = scratch.primary;
     auto& filmRay = scratch.filmRay;
-    if (primary.size() < n) primary.resize(n);
-    filmRay.resize(n);
-    size_t traced = 0, k = 0;
     HitBatch& hits = scratch.hits;
-    const size_t shadowLights = shadowLights_.size(), aoSamples = static_cast<size_t>(s_.aoSamples);
-    hits.reset(std::max(n, hits.capacity()), shadowLights, aoSamples);
-    const SetLayer::TileReach reach = layer_ ? layer_->reach(figureReach_, x0, y0, x1, y1) : SetLayer::TileReach{};
+    if (primary.size() < t.samples) primary.resize(t.samples);
+    filmRay.assign(t.samples, kNotTraced);
+    size_t traced = 0;
     auto addFilmRay = [&](size_t sample, glm::vec3 dir, float tfar) {
       filmRay[sample] = static_cast<uint32_t>(traced);
       RTCRayHit& rh = primary[traced++];
@@ -88,72 +113,72 @@ class TileRenderer {
       rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
       rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     };
-    // Every sample's point on the film, then their directions in SIMD lanes. With the set
-    // layer only the figures are traced, up to the set, and only the rays that pass through a
-    // figure's box go to Embree at all; the others see the set. The layer's tile test
-    // (SetLayer::reach) spares all of it where no figure is near.
-    const bool film = !layer_ || reach.film;
-    if (film) {
-      for (int y = y0; y < y1; ++y)
-        for (int x = x0; x < x1; ++x) {
-          const uint32_t pattern = pixelPattern(pixelKey(s_.seed, kStillFrame, x, y), kFilmDimension);
-          for (uint32_t i = 0; i < spp; ++i, ++k) {
-            const glm::vec2 u = filmSamples_->square(i, pattern);
-            hits.film.set(k, {static_cast<float>(x) + u.x, static_cast<float>(y) + u.y});
-          }
+    if (layer_ && !reach.film) return 0;
+    const auto spp = static_cast<uint32_t>(s_.spp);
+    size_t k = 0;
+    for (int y = t.y0; y < t.y1; ++y)
+      for (int x = t.x0; x < t.x1; ++x) {
+        const uint32_t pattern = pixelPattern(pixelKey(s_.seed, kStillFrame, x, y), kFilmDimension);
+        for (uint32_t i = 0; i < spp; ++i, ++k) {
+          const glm::vec2 u = filmSamples_->square(i, pattern);
+          hits.film.set(k, {static_cast<float>(x) + u.x, static_cast<float>(y) + u.y});
         }
-      aimFilmRays(camera_, s_.width, s_.height, hits.film, hits.rayDir, n);
-    }
+      }
+    aimFilmRays(camera_, s_.width, s_.height, hits.film, hits.rayDir, t.samples);
     if (!layer_) {
-      for (k = 0; k < n; ++k) addFilmRay(k, hits.rayDir[k], kInfinity);
+      for (k = 0; k < t.samples; ++k) addFilmRay(k, hits.rayDir[k], kInfinity);
     } else {
       const auto& boxes = scene_.figureBoxes();
       k = 0;
-      for (int y = y0; y < y1; ++y)
-        for (int x = x0; x < x1; ++x)
+      for (int y = t.y0; y < t.y1; ++y)
+        for (int x = t.x0; x < t.x1; ++x)
           for (uint32_t i = 0; i < spp; ++i, ++k) {
-            filmRay[k] = kNotTraced;
-            if (!film) continue;
             const float distance = layer_->distance(sampleIndex(x, y, i));
             if (segmentMeetsAny(boxes, camera_.eye, hits.rayDir[k], distance)) addFilmRay(k, hits.rayDir[k], distance);
           }
     }
     if (log) record(log->primary, primary.data(), traced, log->mutex);
     trace(layer_ ? scene_.figureScene() : scene_.scene(), coherent, primary.data(), traced);
+    return traced;
+  }
 
-    // The hits, gathered into arrays of lanes. A set sample behind no figure instead sends
-    // the rays the set left unblocked, to learn which ones a figure blocks now.
-    auto& hitOf = scratch.hitOf;
-    hitOf.assign(n, kNoHit);
+  // The hits, gathered into the batch's lanes. A set sample behind no figure instead sends
+  // the rays the set left unblocked, to learn which ones a figure blocks now.
+  void gatherHits(const Tile& t, const SetLayer::TileReach& reach, TileScratch& scratch) const {
+    const auto spp = static_cast<uint32_t>(s_.spp);
+    HitBatch& hits = scratch.hits;
+    scratch.hitOf.assign(t.samples, kNoHit);
     scratch.setOcclusion.clear();
     scratch.setRays.clear();
-    if (scratch.setLight.size() < n) scratch.setLight.resize(n);
-    k = 0;
-    for (int y = y0; y < y1; ++y)
-      for (int x = x0; x < x1; ++x) {
+    if (scratch.setLight.size() < t.samples) scratch.setLight.resize(t.samples);
+    size_t k = 0;
+    for (int y = t.y0; y < t.y1; ++y)
+      for (int x = t.x0; x < t.x1; ++x) {
         // Drawn only when a sample of the pixel needs them: most pixels see the set or a figure.
         LightPatterns moving, still;
         bool haveMoving = false, haveStill = false;
         auto patternsFor = [&](bool figure) -> const LightPatterns& {
-          if (figure && !haveMoving) moving = lightPatterns(pixelKey(s_.seed, frame_, x, y), shadowLights), haveMoving = true;
-          if (!figure && !haveStill) still = lightPatterns(pixelKey(s_.seed, kStillFrame, x, y), shadowLights), haveStill = true;
+          const size_t lights = shadowLights_.size();
+          if (figure && !haveMoving) moving = lightPatterns(pixelKey(s_.seed, frame_, x, y), lights), haveMoving = true;
+          if (!figure && !haveStill) still = lightPatterns(pixelKey(s_.seed, kStillFrame, x, y), lights), haveStill = true;
           return figure ? moving : still;
         };
         for (uint32_t i = 0; i < spp; ++i, ++k) {
-          const RTCRayHit* rh = filmRay[k] == kNotTraced ? nullptr : &primary[filmRay[k]];
-          if (rh && hitSomething(*rh)) {
-            hitOf[k] = static_cast<uint32_t>(hits.size());
-            gather(*rh, i, patternsFor, hits.add(static_cast<uint32_t>(k)), hits);
+          const uint32_t ray = scratch.filmRay[k];
+          if (ray != kNotTraced && hitSomething(scratch.primary[ray])) {
+            scratch.hitOf[k] = static_cast<uint32_t>(hits.size());
+            gather(scratch.primary[ray], i, patternsFor, hits.add(static_cast<uint32_t>(k)), hits);
           } else if (layer_) {
             addSetRays(k, sampleIndex(x, y, i), reach, scratch);
           }
         }
       }
+  }
 
-    finishHits(hits);
-
-    // The hits' occlusion rays, one kind at a time: toward each shadowing light, then each
-    // ambient direction.
+  // The hits' occlusion rays, one kind at a time: toward each shadowing light, then each
+  // ambient direction; then the set samples' rays, against the figures alone.
+  void traceOcclusion(RTCIntersectContext& incoherent, TileScratch& scratch, RayLog* log) const {
+    HitBatch& hits = scratch.hits;
     if (!scratch.packets) scratch.packets.emplace(packetWidth_);
     OcclusionPackets& packets = *scratch.packets;
     auto traceKind = [&](float tfar, float* open) {
@@ -165,34 +190,39 @@ class TileRenderer {
       packets.occlude(scene_.scene(), incoherent, s_.occlusionRays);
       packets.countOpen(open);
     };
-    for (size_t l = 0; l < shadowLights; ++l) {
+    for (size_t l = 0; l < shadowLights_.size(); ++l) {
       aimShadowRays(hits, lights_.lights[shadowLights_[l]], l);
       std::fill_n(hits.lightOpen[l], hits.size(), 0.0f);
       traceKind(0.999f, hits.lightOpen[l]);
     }
     std::fill_n(hits.ambientOpen, hits.size(), 0.0f);
-    for (size_t a = 0; a < aoSamples; ++a) {
+    for (size_t a = 0; a < static_cast<size_t>(s_.aoSamples); ++a) {
       aimAmbientRays(hits, a);
       traceKind(s_.aoDistance, hits.ambientOpen);
     }
     occlude(scene_.figureScene(), incoherent, scratch.setOcclusion.data(), scratch.setOcclusion.size());
     for (size_t r = 0; r < scratch.setRays.size(); ++r)
       if (occluded(scratch.setOcclusion[r])) scratch.setLight[scratch.setRays[r].sample] -= scratch.setRays[r].radiance;
-    if (counts) {
-      counts->primary += traced;
-      counts->occlusion += hits.size() * (shadowLights + aoSamples) + scratch.setOcclusion.size();
-    }
-    shadeHits(hits, lights_, s_.aoSamples);
+  }
 
-    k = 0;
-    const Vec3Lanes radiance = hits.radiance;
-    for (int y = y0; y < y1; ++y)
-      for (int x = x0; x < x1; ++x) {
+  // Each pixel: the mean of its samples, a hit's shading, the set layer's light or the
+  // background.
+  void writePixels(const Tile& t, const TileScratch& scratch, float* out) const {
+    const auto spp = static_cast<uint32_t>(s_.spp);
+    const Vec3Lanes radiance = scratch.hits.radiance;
+    size_t k = 0;
+    for (int y = t.y0; y < t.y1; ++y)
+      for (int x = t.x0; x < t.x1; ++x) {
         glm::vec3 sum(0.0f);
         for (uint32_t i = 0; i < spp; ++i, ++k) {
-          if (hitOf[k] != kNoHit) sum += radiance[hitOf[k]];
-          else if (layer_) sum += scratch.setLight[k];
-          else sum += background(glm::vec3(primary[filmRay[k]].ray.dir_x, primary[filmRay[k]].ray.dir_y, primary[filmRay[k]].ray.dir_z));
+          if (scratch.hitOf[k] != kNoHit) {
+            sum += radiance[scratch.hitOf[k]];
+          } else if (layer_) {
+            sum += scratch.setLight[k];
+          } else {
+            const RTCRay& ray = scratch.primary[scratch.filmRay[k]].ray;
+            sum += background(glm::vec3(ray.dir_x, ray.dir_y, ray.dir_z));
+          }
         }
         const glm::vec3 c = sum / static_cast<float>(spp);
         float* px = out + 3 * (static_cast<size_t>(y) * static_cast<size_t>(s_.width) + static_cast<size_t>(x));
@@ -200,7 +230,6 @@ class TileRenderer {
       }
   }
 
- private:
   size_t sampleIndex(int x, int y, uint32_t i) const {
     return (static_cast<size_t>(y) * static_cast<size_t>(s_.width) + static_cast<size_t>(x)) * static_cast<size_t>(s_.spp) + i;
   }
