@@ -58,7 +58,7 @@ class TileRenderer {
         shadowLights_(shadowLightsOf(lights)), filmSamples_(CmjTable::of(static_cast<uint32_t>(s.spp))),
         lightSamplers_(static_cast<uint32_t>(s.spp), static_cast<uint32_t>(s.aoSamples)),
         packetWidth_(nativePacketWidth(scene.device())),
-        figureReach_(layer ? layer->figures(scene.figureBoxes()) : SetLayer::FigureReach{}) {}
+        figureReach_(layer ? layer->figures(scene.figureBoxes(), scene.figurePartBoxes()) : SetLayer::FigureReach{}) {}
 
   // One tile, as a wavefront: its film rays, what they hit, the hits' occlusion rays (and the
   // set samples' rays past the figures), the shading, then its pixels.
@@ -133,6 +133,7 @@ class TileRenderer {
       for (int y = t.y0; y < t.y1; ++y)
         for (int x = t.x0; x < t.x1; ++x)
           for (uint32_t i = 0; i < spp; ++i, ++k) {
+            if (!figureReach_.covers(x, y)) continue;  // no figure part's outline covers the pixel
             const float distance = layer_->distance(sampleIndex(x, y, i));
             if (segmentMeetsAny(boxes, camera_.eye, hits.rayDir[k], distance)) addFilmRay(k, hits.rayDir[k], distance);
           }

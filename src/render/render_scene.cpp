@@ -234,12 +234,18 @@ void RenderScene::update(const Pose& pose) {
     if (o.morphing) morph(o, pose.weights[static_cast<size_t>(inst.node)]);
   });
   for (auto& b : figureBoxes_) b = Box{};
+  partBoxes_.clear();
   for (auto& inst : instances_) {
     if (inst.node >= 0) inst.toWorld = pose.world[static_cast<size_t>(inst.node)];
     inst.normalToWorld = glm::transpose(glm::inverse(glm::mat3(inst.toWorld)));
     rtcSetGeometryTransform(inst.geometry, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, &inst.toWorld[0][0]);
     rtcCommitGeometry(inst.geometry);
-    if (inst.figure >= 0) extendWorldBox(figureBoxes_[static_cast<size_t>(inst.figure)], inst, inst.toWorld);
+    if (inst.figure < 0) continue;
+    Box part;
+    extendWorldBox(part, inst, inst.toWorld);
+    partBoxes_.push_back(part);
+    Box& figure = figureBoxes_[static_cast<size_t>(inst.figure)];
+    figure.extend(part.lo), figure.extend(part.hi);
   }
   rtcCommitScene(top_);
   rtcCommitScene(figures_);

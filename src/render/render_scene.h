@@ -56,6 +56,9 @@ class RenderScene {
   RTCDevice device() const { return device_; }
   // World bounds of each figure (the meshes under one root node) at the last update.
   const std::vector<Box>& figureBoxes() const { return figureBoxes_; }
+  // World bounds of each figure instance (a limb segment, the head...) at the last update:
+  // much tighter than its figure's box, for the set layer's film mask.
+  const std::vector<Box>& figurePartBoxes() const { return partBoxes_; }
   // What a film ray hit, its normals unit.
   SurfaceHit surface(const RTCRayHit& hit) const;
   // The same with its normals as they leave the instance's transform, not yet unit: the
@@ -104,6 +107,7 @@ class RenderScene {
   std::vector<Object> objects_;
   std::vector<Instance> instances_;               // index = geomID in the top-level scene
   std::vector<Box> figureBoxes_;
+  std::vector<Box> partBoxes_;
 };
 
 }  // namespace animconv::render

@@ -159,12 +159,26 @@ SetLayer::Outline outlineOf(const CameraRig& c, const Box& b, int width, int hei
 
 }  // namespace
 
-SetLayer::FigureReach SetLayer::figures(const std::vector<Box>& figureBoxes) const {
+SetLayer::FigureReach SetLayer::figures(const std::vector<Box>& figureBoxes, const std::vector<Box>& partBoxes) const {
   FigureReach f;
   for (const Box& b : figureBoxes) {
     if (b.empty()) continue;
     f.boxes.push_back(b);
     f.outlines.push_back(outlineOf(camera_, b, width_, height_));
+  }
+  f.width = width_;
+  f.cover.assign(static_cast<size_t>(width_) * static_cast<size_t>(height_), 0);
+  for (const Box& b : partBoxes) {
+    if (b.empty()) continue;
+    const Outline o = outlineOf(camera_, b, width_, height_);  // a pixel wider than the box
+    const int x0 = std::max(0, static_cast<int>(std::floor(std::max(o.lx, -1.0f))));
+    const int y0 = std::max(0, static_cast<int>(std::floor(std::max(o.ly, -1.0f))));
+    const int x1 = std::min(width_ - 1, static_cast<int>(std::floor(std::min(o.hx, static_cast<float>(width_)))));
+    const int y1 = std::min(height_ - 1, static_cast<int>(std::floor(std::min(o.hy, static_cast<float>(height_)))));
+    for (int y = y0; y <= y1; ++y)
+      std::fill(f.cover.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(y) * static_cast<size_t>(width_) + static_cast<size_t>(x0)),
+                f.cover.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(y) * static_cast<size_t>(width_) + static_cast<size_t>(x1) + 1),
+                uint8_t{1});
   }
   return f;
 }

@@ -58,11 +58,16 @@ class SetLayer {
     float lx, ly, hx, hy;
   };
   // The figures as the tile test sees them in one frame: made once per frame, asked per tile.
+  // `cover` marks the pixels inside the outline of some figure part's box: a film ray through
+  // any other pixel cannot meet a figure, though it may pass through a figure's box.
   struct FigureReach {
     std::vector<Box> boxes;
     std::vector<Outline> outlines;
+    std::vector<uint8_t> cover;  // per pixel, row after row; 1: some part may be seen there
+    int width = 0;
+    bool covers(int x, int y) const { return cover[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)] != 0; }
   };
-  FigureReach figures(const std::vector<Box>& figureBoxes) const;
+  FigureReach figures(const std::vector<Box>& figureBoxes, const std::vector<Box>& partBoxes) const;
   TileReach reach(const FigureReach& figures, int x0, int y0, int x1, int y1) const;
 
   // Bytes of what the layer keeps for every sample (its distance, light and record index);

@@ -2,13 +2,15 @@
 // For every tile of every frame of the synthetic clip, each film ray and set ray that meets a
 // figure box must belong to a part of the tile the test calls reachable; and the test must
 // skip something, or it would be no test. Only the samples some figure may shadow during the
-// clip keep their rays, within the layer's budget.
+// clip keep their rays, within the layer's budget. A film ray that meets a figure passes
+// through a pixel of the frame's film mask.
 #include <catch2/catch.hpp>
 
 #include "render/animation_clip.h"
 #include "render/box.h"
 #include "render/cmj_table.h"
 #include "render/integrator.h"
+#include "render/light_sampling.h"
 #include "render/lights.h"
 #include "render/render_scene.h"
 #include "render/sampler.h"
@@ -33,11 +35,13 @@ TEST_CASE("the set layer's tile test skips only rays that no figure box can meet
   const SetLayer layer(world, camera, lights, s, world.figureSpace(clip, 0, clip.frameCount - 1));
   REQUIRE(layer.complete());
   const auto film = CmjTable::of(static_cast<uint32_t>(s.spp));
-  size_t met = 0, skipped = 0, wrong = 0, reachable = 0;
+  size_t met = 0, skipped = 0, wrong = 0, reachable = 0, seen = 0, covered = 0, inBox = 0;
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
   for (int64_t f = 0; f < clip.frameCount; ++f) {
     world.update(clip.pose(f));
     const auto& boxes = world.figureBoxes();
-    const SetLayer::FigureReach figures = layer.figures(boxes);
+    const SetLayer::FigureReach figures = layer.figures(boxes, world.figurePartBoxes());
     for (int y0 = 0; y0 < s.height; y0 += kTileSize)
       for (int x0 = 0; x0 < s.width; x0 += kTileSize) {
         const int x1 = std::min(x0 + kTileSize, s.width), y1 = std::min(y0 + kTileSize, s.height);
@@ -52,9 +56,19 @@ TEST_CASE("the set layer's tile test skips only rays that no figure box can meet
               const uint32_t pattern = pixelPattern(pixelKey(s.seed, kStillFrame, x, y), kFilmDimension);
               const glm::vec3 dir = camera.direction(x, y, film->square(static_cast<uint32_t>(i), pattern), s.width, s.height);
               if (segmentMeetsAny(boxes, camera.eye, dir, layer.distance(k))) {
-                ++met;
+                ++met, ++inBox;
                 wrong += reach.film ? 0 : 1;
+                // A film ray that meets a figure passes through a pixel the film mask covers.
+                RTCRayHit rh;
+                rh.ray = makeRay(camera.eye, dir, layer.distance(k));
+                rh.hit.geomID = rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+                rtcIntersect1(world.figureScene(), &ctx, &rh);
+                if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
+                  ++seen;
+                  wrong += figures.covers(x, y) ? 0 : 1;
+                }
               }
+              covered += figures.covers(x, y) ? 1 : 0;
               if (!layer.reachable(k)) continue;
               ++reachable;
               const SetLayer::Ray* rays = layer.rays(k);
@@ -68,6 +82,9 @@ TEST_CASE("the set layer's tile test skips only rays that no figure box can meet
   }
   CHECK(wrong == 0);
   CHECK(met > 1000);     // the figures are in view and cast onto the set
+  CHECK(seen > 1000);
+  INFO("film samples: " << seen << " meet a figure, " << inBox << " its box, " << covered << " lie in the mask");
+  CHECK(covered < inBox);  // the mask is tighter than the figures' boxes
   CHECK(skipped > 100);  // and most tiles are far from them
   // Only the samples a figure may shadow keep their rays: some, not all.
   const size_t samples = static_cast<size_t>(s.width) * static_cast<size_t>(s.height) * static_cast<size_t>(s.spp);
