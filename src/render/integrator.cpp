@@ -194,7 +194,7 @@ class TileRenderer {
     for (size_t l = 0; l < shadowLights_.size(); ++l) {
       aimShadowRays(hits, lights_.lights[shadowLights_[l]], l);
       std::fill_n(hits.lightOpen[l], hits.size(), 0.0f);
-      traceKind(0.999f, hits.lightOpen[l]);
+      traceKind(kShadowRayReach, hits.lightOpen[l]);
     }
     std::fill_n(hits.ambientOpen, hits.size(), 0.0f);
     for (size_t a = 0; a < static_cast<size_t>(s_.aoSamples); ++a) {

@@ -28,9 +28,9 @@ size_t writeOcclusionRays(const SurfaceHit& hit, glm::vec3 origin, const LightRi
   for (size_t l = 0; l < shadowLights.size(); ++l) {
     const glm::vec3 target = pointOnLight(rig.lights[shadowLights[l]], hit.position, samplers.light->disc(i, patterns.light[l]));
     lightPoints[l] = target;
-    // Embree takes the direction as it is: the segment to the light is t in [0, 0.999] along
-    // target - origin, with no square root or division to make it unit.
-    rays[n++] = makeRay(origin, target - origin, 0.999f);
+    // Embree takes the direction as it is: the segment to the light is t in
+    // [0, kShadowRayReach] along target - origin, with no square root or division to make it unit.
+    rays[n++] = makeRay(origin, target - origin, kShadowRayReach);
   }
   const uint32_t ao = samplers.aoSamples;
   for (uint32_t a = 0; a < ao; ++a)

@@ -25,6 +25,10 @@ namespace animconv::render {
 
 inline constexpr size_t kMaxShadowLights = 8;
 
+// A shadow ray runs along target - origin, not made unit, up to t = kShadowRayReach: just short
+// of the light's point, so the light's own surface never blocks it.
+inline constexpr float kShadowRayReach = 0.999f;
+
 // Sampling dimensions of a pixel's patterns (render/sampler.h).
 inline constexpr uint32_t kFilmDimension = 0, kAmbientDimension = 1, kLightDimension = 2;
 

@@ -75,7 +75,7 @@ class SetLayer {
   static size_t fixedBytesFor(const FrameSettings& s);
 
   // Traces the set alone, with the still frame's samples (kStillFrame). `figureSpace` holds
-  // every box a figure occupies in the frames to be rendered (RenderScene::figureBoxesAt): only
+  // every box a figure occupies in the frames to be rendered (RenderScene::figureSpace): only
   // a sample with a ray that meets one keeps a record. If the records would pass
   // `recordBudget` bytes, the layer stops and is not complete().
   SetLayer(const RenderScene& scene, const CameraRig& camera, const LightRig& lights, const FrameSettings& s,
@@ -97,9 +97,9 @@ class SetLayer {
   glm::vec3 origin(size_t k) const { return origins_[record_[k]]; }
   const Ray* rays(size_t k) const { return &rays_[static_cast<size_t>(record_[k]) * raysPerSample_]; }
   size_t raysPerSample() const { return raysPerSample_; }
-  // How far ray j of a sample reaches: to its light (t up to 0.999 of the unnormalized
+  // How far ray j of a sample reaches: to its light (kShadowRayReach of the unnormalized
   // direction), or the ambient-occlusion distance.
-  float rayLength(size_t j) const { return j < lights_.size() ? 0.999f : aoDistance_; }
+  float rayLength(size_t j) const { return j < lights_.size() ? kShadowRayReach : aoDistance_; }
 
  private:
   size_t tileIndex(int x, int y) const;
