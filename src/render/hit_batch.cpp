@@ -15,7 +15,6 @@ void HitBatch::reset(size_t capacity, size_t shadowLights, size_t aoSamples) {
   // compete for the same few cache sets; a line of padding each spreads them out.
   const size_t stride = capacity + 16;
   storage_.assign(lanes * stride, 0.0f);
-  sample.assign(capacity, 0);
   float* next = storage_.data();
   auto one = [&] {
     float* a = next;

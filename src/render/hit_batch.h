@@ -19,10 +19,7 @@ class HitBatch {
   size_t size() const { return size_; }
   size_t capacity() const { return capacity_; }
   // A new hit's index; its lanes are the caller's to fill.
-  size_t add(uint32_t tileSample) {
-    sample[size_] = tileSample;
-    return size_++;
-  }
+  size_t add() { return size_++; }
 
   // Where the hit is, its normals (both facing the viewer) and what it looks like.
   Vec3Lanes position, normal, geometric, toViewer, albedo;
@@ -30,7 +27,6 @@ class HitBatch {
   float* specular = nullptr;   // Reflectance::specular (render/shading.h)
   float* shininess = nullptr;
   float* figure = nullptr;     // 1 on a figure, 0 on the set (the rim lights figures only)
-  std::vector<uint32_t> sample;  // the tile sample each hit shades
 
   // Per shadowing light: the sample on its disc, the point its shadow ray aims at, and 1 if
   // that ray reached the light, 0 if something blocked it.

@@ -42,6 +42,7 @@ struct TileScratch {
   std::vector<SetRay> setRays;
   std::vector<glm::vec3> setLight;      // per sample: what the set layer says reaches it
   std::vector<uint32_t> filmRay;        // per sample: its ray in `primary`, or kNotTraced
+  std::vector<uint64_t> stillKey;       // per pixel: its key in the still frame (film, set lights)
 };
 
 constexpr uint32_t kNotTraced = 0xFFFFFFFFu;  // a film ray that passes no figure
@@ -113,12 +114,14 @@ class TileRenderer {
       rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
       rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     };
+    scratch.stillKey.clear();
     if (layer_ && !reach.film) return 0;
     const auto spp = static_cast<uint32_t>(s_.spp);
     size_t k = 0;
     for (int y = t.y0; y < t.y1; ++y)
       for (int x = t.x0; x < t.x1; ++x) {
-        const uint32_t pattern = pixelPattern(pixelKey(s_.seed, kStillFrame, x, y), kFilmDimension);
+        scratch.stillKey.push_back(pixelKey(s_.seed, kStillFrame, x, y));
+        const uint32_t pattern = pixelPattern(scratch.stillKey.back(), kFilmDimension);
         for (uint32_t i = 0; i < spp; ++i, ++k) {
           const glm::vec2 u = filmSamples_->square(i, pattern);
           hits.film.set(k, {static_cast<float>(x) + u.x, static_cast<float>(y) + u.y});
@@ -152,23 +155,24 @@ class TileRenderer {
     scratch.setOcclusion.clear();
     scratch.setRays.clear();
     if (scratch.setLight.size() < t.samples) scratch.setLight.resize(t.samples);
-    size_t k = 0;
+    size_t k = 0, pixel = 0;
     for (int y = t.y0; y < t.y1; ++y)
-      for (int x = t.x0; x < t.x1; ++x) {
+      for (int x = t.x0; x < t.x1; ++x, ++pixel) {
         // Drawn only when a sample of the pixel needs them: most pixels see the set or a figure.
+        // A hit means traceFilm ran over the tile and left the pixel's still key.
         LightPatterns moving, still;
         bool haveMoving = false, haveStill = false;
         auto patternsFor = [&](bool figure) -> const LightPatterns& {
           const size_t lights = shadowLights_.size();
           if (figure && !haveMoving) moving = lightPatterns(pixelKey(s_.seed, frame_, x, y), lights), haveMoving = true;
-          if (!figure && !haveStill) still = lightPatterns(pixelKey(s_.seed, kStillFrame, x, y), lights), haveStill = true;
+          if (!figure && !haveStill) still = lightPatterns(scratch.stillKey[pixel], lights), haveStill = true;
           return figure ? moving : still;
         };
         for (uint32_t i = 0; i < spp; ++i, ++k) {
           const uint32_t ray = scratch.filmRay[k];
           if (ray != kNotTraced && hitSomething(scratch.primary[ray])) {
             scratch.hitOf[k] = static_cast<uint32_t>(hits.size());
-            gather(scratch.primary[ray], i, patternsFor, hits.add(static_cast<uint32_t>(k)), hits);
+            gather(scratch.primary[ray], i, patternsFor, hits.add(), hits);
           } else if (layer_) {
             addSetRays(k, sampleIndex(x, y, i), reach, scratch);
           }

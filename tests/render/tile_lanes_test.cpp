@@ -81,7 +81,7 @@ TEST_CASE("hits finished and lit in SIMD lanes match the one-by-one path bit for
     h.material = j % 3 ? &skin : &iris;
     h.figure = j % 2 == 0;
     before.push_back(h);
-    batch.add(static_cast<uint32_t>(j));
+    batch.add();
     batch.position.set(j, h.position), batch.normal.set(j, h.normal), batch.geometric.set(j, h.geometric);
     batch.toViewer.set(j, glm::normalize(glm::vec3(0.2f, 0.4f, 3.0f) - h.position));
     batch.albedo.set(j, h.material->albedo);
