@@ -233,31 +233,35 @@ void RenderScene::update(const Pose& pose) {
     Object& o = objects_[static_cast<size_t>(inst.object)];
     if (o.morphing) morph(o, pose.weights[static_cast<size_t>(inst.node)]);
   });
-  for (auto& b : figureBoxes_) b = Box{};
-  partBoxes_.clear();
   for (auto& inst : instances_) {
     if (inst.node >= 0) inst.toWorld = pose.world[static_cast<size_t>(inst.node)];
     inst.normalToWorld = glm::transpose(glm::inverse(glm::mat3(inst.toWorld)));
     rtcSetGeometryTransform(inst.geometry, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, &inst.toWorld[0][0]);
     rtcCommitGeometry(inst.geometry);
-    if (inst.figure < 0) continue;
-    Box part;
-    extendWorldBox(part, inst, inst.toWorld);
-    partBoxes_.push_back(part);
-    Box& figure = figureBoxes_[static_cast<size_t>(inst.figure)];
-    figure.extend(part.lo), figure.extend(part.hi);
   }
+  boxesAt(pose, partBoxes_, figureBoxes_);
   rtcCommitScene(top_);
   rtcCommitScene(figures_);
   checkDevice();
 }
 
+void RenderScene::boxesAt(const Pose& pose, std::vector<Box>& parts, std::vector<Box>& figures) const {
+  parts.clear();
+  figures.assign(figureBoxes_.size(), Box{});
+  for (const Instance& inst : instances_) {
+    if (inst.figure < 0) continue;
+    Box part;
+    extendWorldBox(part, inst, pose.world[static_cast<size_t>(inst.node)]);
+    parts.push_back(part);
+    Box& figure = figures[static_cast<size_t>(inst.figure)];
+    figure.extend(part.lo), figure.extend(part.hi);
+  }
+}
+
 std::vector<Box> RenderScene::figureBoxesAt(const Pose& pose) const {
-  std::vector<Box> boxes(figureBoxes_.size());
-  for (const Instance& inst : instances_)
-    if (inst.figure >= 0)
-      extendWorldBox(boxes[static_cast<size_t>(inst.figure)], inst, pose.world[static_cast<size_t>(inst.node)]);
-  return boxes;
+  std::vector<Box> parts, figures;
+  boxesAt(pose, parts, figures);
+  return figures;
 }
 
 std::vector<Box> RenderScene::figureSpace(const AnimationClip& clip, int64_t first, int64_t last) const {

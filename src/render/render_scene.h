@@ -101,6 +101,8 @@ class RenderScene {
   void addInstance(int object, int node);
   void morph(Object& object, const std::vector<float>& weights);
   void extendWorldBox(Box& box, const Instance& inst, const glm::mat4& toWorld) const;
+  // Each figure instance's world box at `pose`, and each figure's box around its parts.
+  void boxesAt(const Pose& pose, std::vector<Box>& parts, std::vector<Box>& figures) const;
 
   RTCDevice device_ = nullptr;
   RTCScene top_ = nullptr, figures_ = nullptr, set_ = nullptr;
