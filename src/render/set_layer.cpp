@@ -25,14 +25,77 @@ size_t SetLayer::bytes() const {
          origins_.size() * sizeof(glm::vec3) + rays_.size() * sizeof(Ray);
 }
 
-namespace {
-
 // One row of film samples as the layer's build leaves it, before the rows are joined.
-struct RowRecords {
+struct SetLayer::RowRecords {
   std::vector<uint32_t> sample;  // the sample each record belongs to, in the row
   std::vector<glm::vec3> origins;
-  std::vector<SetLayer::Ray> rays;
+  std::vector<Ray> rays;
 };
+
+namespace {
+
+// What every sample of the layer's build shares.
+struct SetTrace {
+  const RenderScene& scene;
+  const CameraRig& camera;
+  const LightRig& rig;
+  const FrameSettings& s;
+  const std::vector<size_t>& shadowLights;
+  const CmjTable& film;
+  const LightSamplers& samplers;
+  const std::vector<Box>& figureSpace;
+};
+
+// What one film sample sees of the set alone.
+struct SetSample {
+  float distance = std::numeric_limits<float>::infinity();
+  glm::vec3 light{0.0f};   // with every ray the set leaves open
+  glm::vec3 origin{0.0f};  // where its rays start
+  bool reachable = false;  // some figure of these frames may block one of its rays
+};
+
+// Film sample i of pixel (x, y), of film pattern `film`, traced against the set alone; its
+// rays go to `rays`, each with the light it carries, none where no figure can come near.
+SetSample traceSetSample(const SetTrace& t, int x, int y, uint32_t i, uint32_t film, const LightPatterns& patterns,
+                         RTCIntersectContext& ctx, std::vector<RTCRay>& occlusion, std::vector<glm::vec3>& lightPoints,
+                         SetLayer::Ray* rays) {
+  SetSample out;
+  const glm::vec3 dir = t.camera.direction(x, y, t.film.square(i, film), t.s.width, t.s.height);
+  RTCRayHit rh;
+  rh.ray = makeRay(t.camera.eye, dir, std::numeric_limits<float>::infinity());
+  rh.hit.geomID = rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(t.scene.setScene(), &ctx, &rh);
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
+    out.light = background(dir);
+    return out;  // no rays: the background has no shadows
+  }
+  SurfaceHit hit = t.scene.surface(rh);
+  const glm::vec3 toViewer = -dir;
+  out.distance = rh.ray.tfar;
+  out.origin = prepareHit(hit, toViewer);
+  writeOcclusionRays(hit, out.origin, t.rig, t.shadowLights, patterns, t.samplers, i, t.s.aoDistance, occlusion.data(),
+                     lightPoints.data());
+  const glm::vec3 albedo = albedoAt(hit);
+  for (const RenderLight& light : t.rig.lights)
+    if (!light.castsShadow && lights(light, hit)) out.light += lightTerm(light, hit, albedo, toViewer, light.position);
+  for (size_t j = 0; j < occlusion.size(); ++j) {
+    rays[j] = {{occlusion[j].dir_x, occlusion[j].dir_y, occlusion[j].dir_z}, glm::vec3(0.0f)};
+    const float tfar = occlusion[j].tfar;
+    rtcOccluded1(t.scene.setScene(), &ctx, &occlusion[j]);
+    if (occlusion[j].tfar < 0.0f) continue;  // the set blocks it: it carries nothing
+    if (j < t.shadowLights.size()) {
+      const RenderLight& light = t.rig.lights[t.shadowLights[j]];
+      if (lights(light, hit)) rays[j].radiance = lightTerm(light, hit, albedo, toViewer, lightPoints[j]);
+    } else {
+      rays[j].radiance = t.rig.ambient * albedo / static_cast<float>(t.s.aoSamples);
+    }
+    out.light += rays[j].radiance;  // in ray order, as the frames before the layer's records did
+    // A ray no figure can come near in these frames is never asked again.
+    if (segmentMeetsAny(t.figureSpace, out.origin, rays[j].dir, tfar)) out.reachable = out.reachable || rays[j].radiance != glm::vec3(0.0f);
+    else rays[j].radiance = glm::vec3(0.0f);
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -46,6 +109,7 @@ SetLayer::SetLayer(const RenderScene& scene, const CameraRig& camera, const Ligh
   const auto spp = static_cast<uint32_t>(s.spp);
   const std::shared_ptr<const CmjTable> filmSamples = CmjTable::of(spp);
   const LightSamplers lightSamplers(spp, static_cast<uint32_t>(s.aoSamples));
+  const SetTrace trace{scene, camera, rig, s, shadowLights, *filmSamples, lightSamplers, figureSpace};
   const size_t samples = static_cast<size_t>(s.width) * static_cast<size_t>(s.height) * spp;
   distance_.assign(samples, std::numeric_limits<float>::infinity());
   light_.assign(samples, glm::vec3(0.0f));
@@ -67,46 +131,13 @@ SetLayer::SetLayer(const RenderScene& scene, const CameraRig& camera, const Ligh
         const uint32_t film = pixelPattern(key, kFilmDimension);
         const LightPatterns patterns = lightPatterns(key, shadowLights.size());
         for (uint32_t i = 0; i < spp; ++i) {
-          const size_t k = (static_cast<size_t>(y) * static_cast<size_t>(s.width) + static_cast<size_t>(x)) * spp + i;
-          const glm::vec3 dir = camera.direction(x, y, filmSamples->square(i, film), s.width, s.height);
-          RTCRayHit rh;
-          rh.ray = makeRay(camera.eye, dir, std::numeric_limits<float>::infinity());
-          rh.hit.geomID = rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-          rtcIntersect1(scene.setScene(), &ctx, &rh);
-          if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
-            light_[k] = background(dir);
-            continue;  // no rays: the background has no shadows
-          }
-          SurfaceHit hit = scene.surface(rh);
-          const glm::vec3 toViewer = -dir;
-          distance_[k] = rh.ray.tfar;
-          const glm::vec3 origin = prepareHit(hit, toViewer);
-          writeOcclusionRays(hit, origin, rig, shadowLights, patterns, lightSamplers, i, s.aoDistance,
-                             occlusion.data(), lightPoints.data());
-          const glm::vec3 albedo = albedoAt(hit);
-          for (const RenderLight& light : rig.lights)
-            if (!light.castsShadow && lights(light, hit))
-              light_[k] += lightTerm(light, hit, albedo, toViewer, light.position);
-          bool reachable = false;
-          for (size_t j = 0; j < raysPerSample_; ++j) {
-            r[j] = {{occlusion[j].dir_x, occlusion[j].dir_y, occlusion[j].dir_z}, glm::vec3(0.0f)};
-            const float tfar = occlusion[j].tfar;
-            rtcOccluded1(scene.setScene(), &ctx, &occlusion[j]);
-            if (occlusion[j].tfar < 0.0f) continue;  // the set blocks it: it carries nothing
-            if (j < shadowLights.size()) {
-              const RenderLight& light = rig.lights[shadowLights[j]];
-              if (lights(light, hit)) r[j].radiance = lightTerm(light, hit, albedo, toViewer, lightPoints[j]);
-            } else {
-              r[j].radiance = rig.ambient * albedo / static_cast<float>(s.aoSamples);
-            }
-            light_[k] += r[j].radiance;  // in ray order, as the frames before the layer's records did
-            // A ray no figure can come near in these frames is never asked again.
-            if (segmentMeetsAny(figureSpace, origin, r[j].dir, tfar)) reachable = reachable || r[j].radiance != glm::vec3(0.0f);
-            else r[j].radiance = glm::vec3(0.0f);
-          }
-          if (!reachable) continue;
-          row.sample.push_back(static_cast<uint32_t>(k - static_cast<size_t>(y) * static_cast<size_t>(s.width) * spp));
-          row.origins.push_back(origin);
+          const size_t inRow = static_cast<size_t>(x) * spp + i;
+          const size_t k = static_cast<size_t>(y) * static_cast<size_t>(s.width) * spp + inRow;
+          const SetSample sample = traceSetSample(trace, x, y, i, film, patterns, ctx, occlusion, lightPoints, r.data());
+          distance_[k] = sample.distance, light_[k] = sample.light;
+          if (!sample.reachable) continue;
+          row.sample.push_back(static_cast<uint32_t>(inRow));
+          row.origins.push_back(sample.origin);
           row.rays.insert(row.rays.end(), r.begin(), r.end());
         }
       }
@@ -117,21 +148,26 @@ SetLayer::SetLayer(const RenderScene& scene, const CameraRig& camera, const Ligh
     complete_ = false;
     return;
   }
-  // The rows joined in order, so the records do not depend on which thread traced which row.
-  origins_.reserve(recorded), rays_.reserve(recorded * raysPerSample_);
-  tileOrigins_.resize(static_cast<size_t>(tilesX_) * static_cast<size_t>((s.height + kTileSize - 1) / kTileSize));
-  for (int y = 0; y < s.height; ++y) {
-    const RowRecords& row = rows[static_cast<size_t>(y)];
-    const size_t rowStart = static_cast<size_t>(y) * static_cast<size_t>(s.width) * spp;
+  joinRows(rows, spp);
+}
+
+// The rows joined in order, so the records do not depend on which thread traced which row.
+void SetLayer::joinRows(std::vector<RowRecords>& rows, uint32_t spp) {
+  size_t records = 0;
+  for (const auto& row : rows) records += row.origins.size();
+  origins_.reserve(records), rays_.reserve(records * raysPerSample_);
+  tileOrigins_.resize(static_cast<size_t>(tilesX_) * static_cast<size_t>((height_ + kTileSize - 1) / kTileSize));
+  for (int y = 0; y < height_; ++y) {
+    auto& row = rows[static_cast<size_t>(y)];
+    const size_t rowStart = static_cast<size_t>(y) * static_cast<size_t>(width_) * spp;
     for (size_t n = 0; n < row.origins.size(); ++n) {
-      const size_t k = rowStart + row.sample[n];
-      record_[k] = static_cast<uint32_t>(origins_.size());
+      record_[rowStart + row.sample[n]] = static_cast<uint32_t>(origins_.size());
       origins_.push_back(row.origins[n]);
       // Each tile's reachable set points, for reach().
       tileOrigins_[tileIndex(static_cast<int>(row.sample[n] / spp), y)].extend(row.origins[n]);
     }
     rays_.insert(rays_.end(), row.rays.begin(), row.rays.end());
-    rows[static_cast<size_t>(y)] = RowRecords{};
+    row = {};
   }
 }
 

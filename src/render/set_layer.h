@@ -103,6 +103,8 @@ class SetLayer {
 
  private:
   size_t tileIndex(int x, int y) const;
+  struct RowRecords;  // one row's records as the build leaves them
+  void joinRows(std::vector<RowRecords>& rows, uint32_t spp);
 
   // A shadowing light as the tile test sees it.
   struct LightReach {
