@@ -26,6 +26,7 @@ function(animconv_test name)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     TEST_PREFIX "${name}."
     PROPERTIES LABELS "${name};${ARG_LABELS}"
+               SKIP_RETURN_CODE 77  # test::skip(), tests/test_support.h
                ENVIRONMENT "ANIMCONV_BIN=$<TARGET_FILE:animconv>")  # one entry: PROPERTIES splits on ';'
 
 endfunction()

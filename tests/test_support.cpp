@@ -44,4 +44,10 @@ CommandResult runCommand(const std::string& commandLine) {
   return r;
 }
 
+void skip(const std::string& why) {
+  std::printf("skipped: %s\n", why.c_str());
+  std::fflush(stdout);
+  std::_Exit(kSkipReturnCode);
+}
+
 }  // namespace animconv::test

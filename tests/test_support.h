@@ -19,4 +19,10 @@ struct CommandResult {
 };
 CommandResult runCommand(const std::string& commandLine);
 
+// The exit code CTest reads as "skipped" (SKIP_RETURN_CODE, cmake/AnimconvHelpers.cmake).
+constexpr int kSkipReturnCode = 77;
+// Reports the test case skipped and ends its process: for a case that needs an outside tool
+// this machine lacks. CTest runs every case in a process of its own.
+[[noreturn]] void skip(const std::string& why);
+
 }  // namespace animconv::test

@@ -1,6 +1,8 @@
 # Imports glTF files with Blender's own glTF importer, headless, one empty scene per file,
 # and prints what Blender made of each as one JSON line:
-#   blender -b --factory-startup --python scripts/blender/import-gltf.py -- FILE.glb ...
+#   /usr/bin/blender -b --factory-startup --python-exit-code 1 --python scripts/blender/import-gltf.py -- FILE.glb ...
+# Run it with a clean environment (env -i PATH=/usr/bin:/bin ...): the importer needs numpy,
+# which Blender looks for through the first python3 on PATH.
 # Exits 1 when an import fails or makes no objects.
 import json
 import struct
