@@ -1,0 +1,16 @@
+#pragma once
+// Values the command line gives in the program's own notations, read once for every
+// subcommand that takes them: WIDTHxHEIGHT (--resolution) and FIRST:LAST (--frames).
+#include <cstdint>
+#include <string>
+#include <utility>
+
+namespace animconv {
+
+// "1280x720"; throws InputError naming the option and what was expected.
+std::pair<int, int> parseResolution(const std::string& text);
+
+// "40:59", inclusive; throws InputError naming the option and what was expected.
+std::pair<int64_t, int64_t> parseFrameRange(const std::string& text);
+
+}  // namespace animconv
