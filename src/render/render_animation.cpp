@@ -2,6 +2,7 @@
 
 #include <tbb/task_arena.h>
 
+#include <charconv>
 #include <chrono>
 #include <future>
 #include <memory>
@@ -14,6 +15,7 @@
 #include "core/rng.h"
 #include "render/animation_clip.h"
 #include "render/camera.h"
+#include "render/frame_key.h"
 #include "render/image_io.h"
 #include "render/integrator.h"
 #include "render/lights.h"
@@ -25,14 +27,26 @@ namespace animconv::render {
 
 namespace {
 
-// Part of every frame's settings key: a frame drawn by another version is drawn again.
-constexpr const char* kRendererVersion = "animconv-render 2";
-
 double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void appendVec(std::string& s, const scene::Vec3& v) { s += fmt::format("{},{},{};", v[0], v[1], v[2]); }
+
+// What a render killed while writing left of frames first..last: ".00042.png.tmp-<pid>"
+// (core/atomic_file.h). Only this range's: a render of other frames may be writing its own
+// into the same folder (the farm's chunks).
+void removeStaleTemporaries(const std::filesystem::path& dir, int64_t first, int64_t last, const std::string& ext) {
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    const size_t tmp = name.find(ext + ".tmp-");
+    if (name.size() < 7 || name[0] != '.' || tmp != 6) continue;
+    int64_t f = -1;
+    if (std::from_chars(name.data() + 1, name.data() + 6, f).ec != std::errc() || f < first || f > last) continue;
+    std::filesystem::remove(entry.path(), ec);
+  }
+}
 
 }  // namespace
 
@@ -66,6 +80,8 @@ RenderReport renderAnimation(const RenderJob& job) {
   const auto start = std::chrono::steady_clock::now();
   const scene::Scene& scene = *job.scene;
   const AnimationClip clip = AnimationClip::load(job.animation);
+  RenderReport report;
+  report.clipLoadSeconds = secondsSince(start);
   if (!clip.sceneName.empty() && clip.sceneName != scene.name)
     std::fprintf(stderr, "animconv: warning: %s was animated for scene '%s', rendering it in '%s'\n",
                  job.animation.string().c_str(), clip.sceneName.c_str(), scene.name.c_str());
@@ -83,20 +99,17 @@ RenderReport renderAnimation(const RenderJob& job) {
   settings.height = job.height;
   settings.spp = job.spp;
   settings.seed = scene.seed;
-  const std::string settingsKey = renderSettingsKey(scene, job.width, job.height, job.spp);
-  const ImageMetadata metadata = {{"animconv:hash", clip.hash}, {"animconv:settings", settingsKey},
-                                  {"Software", kRendererVersion}};
-  auto upToDate = [&](int64_t f) {
-    const ImageMetadata m = readImageMetadata(framePath(job.framesDir, f, job.extension));
-    auto hash = m.find("animconv:hash"), key = m.find("animconv:settings");
-    return hash != m.end() && key != m.end() && hash->second == clip.hash && key->second == settingsKey;
-  };
+  const FrameKey key = frameKeyFor(clip.hash, scene, job.width, job.height, job.spp);
+  const ImageMetadata metadata = key.metadata();
+  auto upToDate = [&](int64_t f) { return readFrameKey(framePath(job.framesDir, f, job.extension)) == key; };
+  removeStaleTemporaries(job.framesDir, first, last, job.extension);
 
-  RenderReport report;
   RayCounts rays;
   tbb::task_arena arena(job.threads > 0 ? job.threads : tbb::task_arena::automatic);
   arena.execute([&] {
+    const auto buildStart = std::chrono::steady_clock::now();
     RenderScene world(clip, buildSet(scene.stage));
+    report.sceneBuildSeconds = secondsSince(buildStart);
     glm::vec3 lo, hi;
     world.figureBounds(clip.pose(0), lo, hi);
     const float figureTop = hi.y > lo.y ? hi.y : 1.8f;
@@ -121,9 +134,11 @@ RenderReport renderAnimation(const RenderJob& job) {
       }
       if (useLayer && !layer) {
         // Only set samples that a figure may shadow in these frames keep their rays.
+        const auto layerStart = std::chrono::steady_clock::now();
         layer = std::make_unique<SetLayer>(world, camera, lights, settings, world.figureSpace(clip, first, last),
                                            kSetLayerBudget - SetLayer::fixedBytesFor(settings));
         if (!layer->complete()) layer.reset(), useLayer = false;  // over budget: trace the whole scene
+        report.setLayerSeconds = secondsSince(layerStart);
       }
       const auto t0 = std::chrono::steady_clock::now();
       world.update(clip.pose(f));

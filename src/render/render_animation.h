@@ -37,6 +37,9 @@ inline constexpr size_t kSetLayerBudget = size_t{384} << 20;
 struct RenderReport {
   int64_t rendered = 0, skipped = 0;
   double seconds = 0, updateSeconds = 0;              // whole run; scene updates alone
+  // What a render pays before its first frame: reading animation.glb, building the Embree
+  // scenes, building the set layer (when a frame is drawn at all).
+  double clipLoadSeconds = 0, sceneBuildSeconds = 0, setLayerSeconds = 0;
   uint64_t rays = 0;
 };
 

@@ -1,0 +1,53 @@
+#include "render/frame_key.h"
+
+#include <fmt/core.h>
+
+#include "core/error.h"
+#include "render/render_animation.h"
+
+namespace animconv::render {
+
+namespace {
+
+constexpr const char* kAnimationKey = "animconv:hash";
+constexpr const char* kSettingsKey = "animconv:settings";
+
+}  // namespace
+
+ImageMetadata FrameKey::metadata() const {
+  return {{kAnimationKey, animation}, {kSettingsKey, settings}, {"Software", kRendererVersion}};
+}
+
+FrameKey frameKeyFor(const std::string& animationHash, const scene::Scene& scene, int width, int height, int spp) {
+  return {animationHash, renderSettingsKey(scene, width, height, spp)};
+}
+
+FrameKey readFrameKey(const std::filesystem::path& frame) {
+  const ImageMetadata m = readImageMetadata(frame);
+  FrameKey key;
+  if (auto a = m.find(kAnimationKey); a != m.end()) key.animation = a->second;
+  if (auto s = m.find(kSettingsKey); s != m.end()) key.settings = s->second;
+  return key;
+}
+
+std::string frameMismatch(const std::filesystem::path& path, const FrameKey& expected) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return "missing";
+  const FrameKey key = readFrameKey(path);
+  if (key == expected) return {};
+  if (key.animation.empty() && key.settings.empty()) return "carries no frame key (not a frame animconv rendered, or unreadable)";
+  if (key.animation != expected.animation)
+    return fmt::format("shows another animation (hash {}, animation.glb has {})", key.animation, expected.animation);
+  return fmt::format("was rendered with other settings ({}, expected {})", key.settings, expected.settings);
+}
+
+void requireFrames(const std::filesystem::path& framesDir, int64_t first, int64_t last, const FrameKey& expected) {
+  for (int64_t f = first; f <= last; ++f) {
+    const std::filesystem::path path = framePath(framesDir, f);
+    if (const std::string why = frameMismatch(path, expected); !why.empty())
+      throw InputError(fmt::format("{}: {} (frames {}:{} must all be this animation's, rendered at {})", path.string(),
+                                   why, first, last, expected.settings));
+  }
+}
+
+}  // namespace animconv::render

@@ -1,0 +1,44 @@
+#pragma once
+// What a rendered frame shows, as the frame itself records it: the animation (animation.glb's
+// hash) and the render settings (renderSettingsKey: size, samples, set, camera, lights, seed),
+// two text chunks of every PNG. The render skips a frame whose key is the one it would write;
+// the farm's mux refuses a frame set in which any frame is missing or has another key.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "render/image_io.h"
+#include "scene/scene.h"
+
+namespace animconv::render {
+
+// Part of every frame's settings key: a frame drawn by another version is drawn again.
+inline constexpr const char* kRendererVersion = "animconv-render 2";
+
+struct FrameKey {
+  std::string animation;  // "animconv:hash"
+  std::string settings;   // "animconv:settings"
+
+  bool operator==(const FrameKey&) const = default;
+  // The frame's text chunks: the key, and the renderer that wrote it.
+  ImageMetadata metadata() const;
+};
+
+// The key of every frame that `animconv render` writes of animation `animationHash` in `scene`
+// at this size and samples.
+FrameKey frameKeyFor(const std::string& animationHash, const scene::Scene& scene, int width, int height, int spp);
+
+// The key a frame on disk carries; both fields empty when it is missing, unreadable or
+// carries none.
+FrameKey readFrameKey(const std::filesystem::path& frame);
+
+// Why the frame at `path` is not one of `expected`: "missing", "carries no frame key",
+// "shows another animation (...)" or "was rendered with other settings (...)"; empty when it is.
+std::string frameMismatch(const std::filesystem::path& path, const FrameKey& expected);
+
+// Throws InputError naming the first frame of first..last in `framesDir` that is missing or
+// not of `expected`, with what it holds and what was expected: a frame set that passes is
+// complete and shows this animation at these settings.
+void requireFrames(const std::filesystem::path& framesDir, int64_t first, int64_t last, const FrameKey& expected);
+
+}  // namespace animconv::render
