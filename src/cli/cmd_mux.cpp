@@ -6,6 +6,8 @@
 #include "cli/stage_context.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "render/animation_clip.h"
+#include "render/frame_key.h"
 #include "speech/timeline.h"
 #include "video/clip.h"
 #include "video/mux.h"
@@ -19,6 +21,15 @@ namespace fs = std::filesystem;
 void stageMux(const StageContext& ctx) {
   const speech::Timeline timeline = speech::readTimeline(ctx.outDir / "speech.json");
   const video::ClipRange clip = video::clipRange(timeline.duration, ctx.scene.render.fps, ctx.frames);
+
+  if (ctx.verifyFrames && !ctx.framesFromStdin) {
+    // Every frame must be there and be this animation's at these settings: a chunked render
+    // leaves no gap, and a frame of an earlier animation or size is never encoded.
+    const render::RenderSize size = renderSizeOf(ctx);
+    const render::FrameKey key = render::frameKeyFor(render::AnimationClip::load(ctx.outDir / "animation.glb").hash,
+                                                     ctx.scene, size.width, size.height, size.spp);
+    render::requireFrames(ctx.outDir / "frames", clip.first, clip.last, key);
+  }
 
   video::MuxRequest request;
   request.framesDir = ctx.outDir / "frames";

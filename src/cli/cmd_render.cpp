@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include "cli/stage_context.h"
+#include "core/json_io.h"
 #include "render/render_animation.h"
 
 namespace animconv::cli {
@@ -17,6 +18,22 @@ void keepFreedMemory() {
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
 }
 
+namespace {
+
+// render --report: what the render did and what it paid before its first frame, for the
+// farm's per-task figures (docs/farm.md).
+void writeRenderReport(const std::filesystem::path& path, const render::RenderReport& r) {
+  writeJsonAtomic(path, Json{{"rendered", r.rendered},
+                             {"skipped", r.skipped},
+                             {"seconds", r.seconds},
+                             {"clipLoadSeconds", r.clipLoadSeconds},
+                             {"sceneBuildSeconds", r.sceneBuildSeconds},
+                             {"setLayerSeconds", r.setLayerSeconds},
+                             {"updateSeconds", r.updateSeconds}});
+}
+
+}  // namespace
+
 // Reads animation.glb from the run folder and writes frames/NNNNN.png (docs/render.md).
 void stageRender(const StageContext& ctx) {
   keepFreedMemory();
@@ -24,11 +41,10 @@ void stageRender(const StageContext& ctx) {
   job.scene = &ctx.scene;
   job.animation = ctx.outDir / "animation.glb";
   job.framesDir = ctx.outDir / "frames";
-  job.width = ctx.preview ? 640 : ctx.scene.render.width;
-  job.height = ctx.preview ? 360 : ctx.scene.render.height;
-  job.spp = ctx.preview ? 1 : ctx.scene.render.spp;
-  if (ctx.resolution) std::tie(job.width, job.height) = *ctx.resolution;
-  if (ctx.spp) job.spp = *ctx.spp;
+  const render::RenderSize size = renderSizeOf(ctx);
+  job.width = size.width;
+  job.height = size.height;
+  job.spp = size.spp;
   job.frames = ctx.frames;
   job.threads = ctx.threads;
   job.quiet = ctx.quiet;
@@ -37,6 +53,7 @@ void stageRender(const StageContext& ctx) {
   if (!ctx.quiet)
     fmt::print(stderr, "render: {} frames rendered, {} already done, {:.1f} s ({}x{}, {} spp)\n", r.rendered,
                r.skipped, r.seconds, job.width, job.height, job.spp);
+  if (!ctx.renderReport.empty()) writeRenderReport(ctx.renderReport, r);
 }
 
 }  // namespace animconv::cli

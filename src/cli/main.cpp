@@ -2,7 +2,6 @@
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
-#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -12,8 +11,12 @@
 #include "cli/run_report.h"
 #include "video/frame_stream.h"
 #include "cli/stage_context.h"
+#include "core/command_line.h"
 #include "core/error.h"
 #include "core/progress.h"
+#ifdef ANIMCONV_FARM
+#include "farm/farm_command.h"
+#endif
 #include "video/mp4_info.h"
 
 namespace animconv::cli {
@@ -31,29 +34,10 @@ struct Options {
   bool discardFrames = false;
   bool trace = false;
   bool framesFromStdin = false;
+  bool verifyFrames = false;
+  std::string renderReport;
+  std::string stopBefore;
 };
-
-std::pair<int, int> parseResolution(const std::string& s) {
-  int w = 0, h = 0;
-  auto x = s.find('x');
-  if (x == std::string::npos ||
-      std::from_chars(s.data(), s.data() + x, w).ec != std::errc() ||
-      std::from_chars(s.data() + x + 1, s.data() + s.size(), h).ec != std::errc() || w < 16 ||
-      h < 16 || w > 7680 || h > 4320)
-    throw InputError("--resolution: expected WIDTHxHEIGHT such as 1280x720, found '" + s + "'");
-  return {w, h};
-}
-
-std::pair<int64_t, int64_t> parseFrames(const std::string& s) {
-  int64_t a = 0, b = 0;
-  auto colon = s.find(':');
-  bool ok = colon != std::string::npos &&
-            std::from_chars(s.data(), s.data() + colon, a).ec == std::errc() &&
-            std::from_chars(s.data() + colon + 1, s.data() + s.size(), b).ec == std::errc();
-  if (!ok || a < 0 || b < a)
-    throw InputError("--frames: expected FIRST:LAST frame numbers such as 0:29, found '" + s + "'");
-  return {a, b};
-}
 
 StageContext makeContext(const Options& o) {
   StageContext ctx;
@@ -65,10 +49,12 @@ StageContext makeContext(const Options& o) {
   ctx.preview = o.preview;
   if (!o.resolution.empty()) ctx.resolution = parseResolution(o.resolution);
   if (o.spp > 0) ctx.spp = o.spp;
-  if (!o.frames.empty()) ctx.frames = parseFrames(o.frames);
+  if (!o.frames.empty()) ctx.frames = parseFrameRange(o.frames);
   ctx.discardFrames = o.discardFrames;
   ctx.trace = o.trace;
   ctx.framesFromStdin = o.framesFromStdin;
+  ctx.verifyFrames = o.verifyFrames;
+  ctx.renderReport = o.renderReport;
   ProgressReporter::setQuietByDefault(o.quiet);
   return ctx;
 }
@@ -143,6 +129,10 @@ int runPipeline(const Options& o) {
   std::vector<StageTiming> timings;
   std::unique_ptr<ChildStage> mux;
   for (size_t i = 0; i < stages.size(); ++i) {
+    if (stages[i].name == o.stopBefore) {
+      if (!ctx.quiet) fmt::print(stderr, "animconv: the stages before {} done in {:.1f} s\n", o.stopBefore, secondsSince(wallStart));
+      return kExitOk;
+    }
     try {
       if (!ctx.quiet) fmt::print(stderr, "animconv: {}\n", stages[i].name);
       const auto stageStart = std::chrono::steady_clock::now();
@@ -203,19 +193,32 @@ int main(int argc, char** argv) {
   addCommonOptions(run, o);
   addRenderOptions(run, o);
   run->add_flag("--discard-frames", o.discardFrames, "Delete frames/ after a successful mux");
+  std::vector<std::string> stageNames;
+  for (const StageInfo& stage : pipelineStages()) stageNames.emplace_back(stage.name);
+  run->add_option("--stop-before", o.stopBefore, "Run only the stages before this one (e.g. render)")
+      ->check(CLI::IsMember(stageNames));
   run->callback([&] { exitCode = runPipeline(o); });
 
   for (const StageInfo& stage : pipelineStages()) {
     auto* cmd = app.add_subcommand(stage.name, std::string(stage.summary) + "; writes " + stage.output);
     addCommonOptions(cmd, o);
     std::string name = stage.name;
-    if (name == "render") addRenderOptions(cmd, o);
+    if (name == "render") {
+      addRenderOptions(cmd, o);
+      cmd->add_option("--report", o.renderReport, "Write the render's counts and timings to this JSON file");
+    }
     if (name == "mux") {
       cmd->add_flag("--discard-frames", o.discardFrames, "Delete frames/ after a successful mux");
       cmd->add_option("--frames", o.frames, "Only frames FIRST:LAST (inclusive), with their stretch of the speech");
       cmd->add_flag("--preview", o.preview, "Encode fast (libx264's veryfast preset) for a preview");
       cmd->add_flag("--frames-from-stdin", o.framesFromStdin,
                     "Take the frames from animconv run through stdin as they are rendered");
+      cmd->add_flag("--verify-frames", o.verifyFrames,
+                    "Refuse, before writing anything, a frame that is missing or not of this animation at "
+                    "the render size (--resolution, --spp, --preview as for render)");
+      cmd->add_option("--resolution", o.resolution, "With --verify-frames: the size the frames were rendered at");
+      cmd->add_option("--spp", o.spp, "With --verify-frames: the samples per pixel the frames were rendered with")
+          ->check(CLI::Range(1, 1024));
     }
     const StageInfo* info = &stage;
     cmd->callback([&o, &exitCode, info] { exitCode = runStage(*info, o); });
@@ -225,6 +228,10 @@ int main(int argc, char** argv) {
   auto* check = app.add_subcommand("check", "Validate a scene file and exit (2 when it is malformed)");
   check->add_option("scene", checkPath, "Scene file")->required();
   check->callback([&] { exitCode = checkScene(checkPath); });
+
+#ifdef ANIMCONV_FARM
+  farm::addFarmCommand(app, exitCode);
+#endif
 
   try {
     app.parse(argc, argv);

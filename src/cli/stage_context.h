@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "render/render_size.h"
 #include "scene/scene.h"
 
 namespace animconv::cli {
@@ -26,6 +27,8 @@ struct StageContext {
   bool discardFrames = false;                              // --discard-frames
   bool trace = false;                                      // --trace: write the nets' transitions
   bool framesFromStdin = false;                            // mux: run hands the frames over
+  bool verifyFrames = false;                               // mux: refuse a missing or stale frame
+  std::filesystem::path renderReport;                      // render --report: its timings as JSON
   // render: called in frame order with each frame's 8-bit sRGB pixels, or null for a frame
   // already on disk (run hands them to its mux child, video/frame_stream.h).
   std::function<void(int64_t frame, const std::vector<uint8_t>* rgb, int width, int height)> frameSink;
@@ -35,6 +38,12 @@ struct StageContext {
 struct StageNotBuilt : std::runtime_error {
   explicit StageNotBuilt(const std::string& stage) : std::runtime_error(stage) {}
 };
+
+// The size and samples a render with these options draws (and the mux's --verify-frames
+// expects), render/render_size.h.
+inline render::RenderSize renderSizeOf(const StageContext& ctx) {
+  return render::renderSizeFor(ctx.scene, ctx.preview, ctx.resolution, ctx.spp);
+}
 
 using StageFn = void (*)(const StageContext&);
 
