@@ -24,6 +24,10 @@ foreach(stage IN LISTS ANIMCONV_STAGES)
     add_subdirectory(src/${stage})
   endif()
 endforeach()
+# The render farm sits beside the CLI, after every stage (it submits the render and the mux).
+if(TARGET animconv_render)
+  add_subdirectory(src/farm)
+endif()
 add_subdirectory(src/cli)
 
 include(CTest)

@@ -14,19 +14,25 @@ function(animconv_warnings target)
     $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 endfunction()
 
-# animconv_test(NAME SOURCES ... DEPS ... [LABELS ...]): a Catch2 executable whose test
-# cases are registered one by one with CTest. Tests run from the source tree's root so
-# that scenes/, models/ and golden/ resolve as they do for a user.
+# animconv_test(NAME SOURCES ... DEPS ... [LABEL label] [PROPERTIES ...]): a Catch2
+# executable whose test cases are registered one by one with CTest, labelled NAME (or
+# LABEL), each with the extra test PROPERTIES given (e.g. FIXTURES_REQUIRED). Tests run from
+# the source tree's root so that scenes/, models/ and golden/ resolve as they do for a user.
 function(animconv_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;DEPS;PROPERTIES" ${ARGN})
+  if(NOT ARG_LABEL)
+    set(ARG_LABEL ${name})
+  endif()
   add_executable(test_${name} ${ARG_SOURCES})
   target_link_libraries(test_${name} PRIVATE animconv_test_main ${ARG_DEPS})
   animconv_warnings(test_${name})
   catch_discover_tests(test_${name}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     TEST_PREFIX "${name}."
-    PROPERTIES LABELS "${name};${ARG_LABELS}"
+    # One value per property: PROPERTIES splits on ';'.
+    PROPERTIES LABELS ${ARG_LABEL}
                SKIP_RETURN_CODE 77  # test::skip(), tests/test_support.h
-               ENVIRONMENT "ANIMCONV_BIN=$<TARGET_FILE:animconv>")  # one entry: PROPERTIES splits on ';'
+               ENVIRONMENT "ANIMCONV_BIN=$<TARGET_FILE:animconv>"
+               ${ARG_PROPERTIES})
 
 endfunction()

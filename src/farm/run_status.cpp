@@ -1,0 +1,212 @@
+#include "farm/run_status.h"
+
+#include <set>
+
+#include <fmt/core.h>
+
+#include "core/error.h"
+#include "render/animation_clip.h"
+#include "render/render_animation.h"
+#include "scene/scene.h"
+
+namespace animconv::farm {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::optional<QueuedJob> queued(const FarmRun& run, const std::optional<QueueView>& queue, const std::string& id) {
+  if (!queue) return std::nullopt;
+  const auto it = queue->find(id);
+  if (it == queue->end() || !isOurs(run, it->second)) return std::nullopt;
+  return it->second;
+}
+
+std::string attemptText(const FarmRun& run, const TaskState& s) {
+  return fmt::format("attempt {} of {} on {}", s.attempt, run.retries + 1, s.host);
+}
+
+std::string relativeToCwd(const fs::path& p) {
+  std::error_code ec;
+  const fs::path rel = fs::relative(p, fs::current_path(), ec);
+  return ec || rel.empty() || rel.string().rfind("..", 0) == 0 ? p.string() : rel.string();
+}
+
+TaskStatus taskStatus(const FarmRun& run, const ChunkJob& chunk, const std::optional<QueueView>& queue) {
+  TaskStatus t{chunk, Phase::Pending, {}, readTaskState(run.taskState(chunk.chunk.task))};
+  const std::optional<TaskState>& s = t.state;
+  const std::optional<QueuedJob> q = queued(run, queue, run.taskJobId(chunk.chunk.task));
+  if (s && s->state == "done") {
+    t.phase = Phase::Done;
+    t.detail = fmt::format("{}, {:.1f} s", attemptText(run, *s), s->ended - s->started);
+  } else if (q && !hasEnded(q->state)) {
+    if (q->state == "PENDING") {
+      t.phase = Phase::Pending;
+      t.detail = s && s->state == "retrying"
+                     ? fmt::format("attempt {} of {} waits ({}) after exit {}", s->attempt + 1, run.retries + 1,
+                                   q->reason, s->exitCode)
+                     : fmt::format("waits ({})", q->reason);
+    } else {
+      t.phase = Phase::Running;
+      t.detail = s ? attemptText(run, *s) : q->state;
+    }
+  } else if (q && q->state == "COMPLETED") {
+    t.phase = Phase::Done;
+  } else if (q) {
+    t.phase = Phase::Failed;
+    t.detail = s ? fmt::format("exit {} on {} (Slurm: {})", s->exitCode, attemptText(run, *s), q->state)
+                 : "Slurm: " + q->state;
+  } else if (s && s->state == "failed") {
+    t.phase = Phase::Failed;
+    t.detail = fmt::format("exit {} on {}", s->exitCode, attemptText(run, *s));
+  } else if (!queue) {
+    t.phase = s ? Phase::Running : Phase::Pending;
+    t.detail = s ? attemptText(run, *s) + " (Slurm does not answer: from its state file)" : "Slurm does not answer";
+  } else {
+    t.phase = Phase::Failed;
+    t.detail = s ? fmt::format("no longer in Slurm's queue and {} did not finish (cancelled, or its node failed)",
+                               attemptText(run, *s))
+                 : "no longer in Slurm's queue and never started (cancelled?)";
+  }
+  return t;
+}
+
+MuxStatus muxStatus(const FarmRun& run, const std::optional<QueueView>& queue) {
+  MuxStatus m{Phase::Pending, {}, readTaskState(run.muxState())};
+  const std::optional<TaskState>& s = m.state;
+  const std::optional<QueuedJob> q = queued(run, queue, run.muxJob);
+  if (s && s->state == "done") {
+    m.phase = Phase::Done;
+    m.detail = fmt::format("done on {}, {:.1f} s", s->host, s->ended - s->started);
+  } else if (q && !hasEnded(q->state)) {
+    m.phase = q->state == "PENDING" ? Phase::Pending : Phase::Running;
+    m.detail = q->state != "PENDING"      ? "running" + (s ? " on " + s->host : std::string())
+               : q->reason == "Dependency" ? "waits for the render tasks"
+                                           : "waits (" + q->reason + ")";
+  } else if (q && q->state == "COMPLETED") {
+    m.phase = Phase::Done;
+    m.detail = "done";
+  } else if (q && q->reason == "DependencyNeverSatisfied") {
+    m.phase = Phase::Failed;
+    m.detail = "cancelled by Slurm: a render task failed";
+  } else if (q) {
+    m.phase = Phase::Failed;
+    m.detail = q->state + (s ? fmt::format(" (exit {})", s->exitCode) : std::string());
+  } else if (s && s->state == "failed") {
+    m.phase = Phase::Failed;
+    m.detail = fmt::format("failed with exit {} on {}", s->exitCode, s->host);
+  } else if (!queue) {
+    m.phase = s ? Phase::Running : Phase::Pending;
+    m.detail = "Slurm does not answer";
+  } else {
+    m.phase = Phase::Failed;
+    m.detail = s ? "no longer in Slurm's queue and did not finish" : "no longer in Slurm's queue (cancelled?)";
+  }
+  return m;
+}
+
+}  // namespace
+
+const char* phaseName(Phase p) {
+  switch (p) {
+    case Phase::Pending: return "pending";
+    case Phase::Running: return "running";
+    case Phase::Done: return "done";
+    case Phase::Failed: return "failed";
+  }
+  return "?";
+}
+
+int64_t RunStatus::count(Phase p) const {
+  int64_t n = 0;
+  for (const auto& t : tasks) n += t.phase == p;
+  return n;
+}
+
+FrameCounter::FrameCounter(const FarmRun& run) : run_(run) {}
+
+int64_t FrameCounter::count() {
+  if (!key_) {
+    // Until the scene and animation.glb can be read, no frame can be told to be this run's;
+    // the tasks report what is wrong with them.
+    try {
+      const scene::Scene scene = scene::loadScene(run_.scene);
+      const render::AnimationClip clip = render::AnimationClip::load(run_.runDir / "animation.glb");
+      key_ = render::frameKeyFor(clip.hash, scene, run_.width, run_.height, run_.spp);
+    } catch (const Error&) {
+      return 0;
+    }
+  }
+  int64_t current = 0;
+  for (int64_t f = run_.first; f <= run_.last; ++f) {
+    const fs::path path = render::framePath(run_.runDir / "frames", f);
+    std::error_code ec;
+    const auto time = fs::last_write_time(path, ec);
+    if (ec) {
+      seen_.erase(f);
+      continue;
+    }
+    const uintmax_t size = fs::file_size(path, ec);
+    auto it = seen_.find(f);
+    if (it == seen_.end() || it->second.time != time || it->second.size != size)
+      it = seen_.insert_or_assign(f, Seen{time, size, render::readFrameKey(path) == *key_}).first;
+    current += it->second.current;
+  }
+  return current;
+}
+
+bool hasEnded(const std::string& state) {
+  static const std::set<std::string> active = {"PENDING",  "RUNNING",       "COMPLETING",    "CONFIGURING",
+                                               "SUSPENDED", "REQUEUED",     "REQUEUE_HOLD",  "REQUEUE_FED",
+                                               "RESIZING",  "SIGNALING",    "STAGE_OUT",     "STOPPED",
+                                               "RESV_DEL_HOLD", "POWER_UP_NODE", "UPDATE_DB"};
+  return !active.count(state);
+}
+
+bool isOurs(const FarmRun& run, const QueuedJob& job) {
+  return job.command == run.renderScript().string() || job.command == run.muxScript().string();
+}
+
+RunStatus runStatus(const FarmRun& run, const std::optional<QueueView>& queue, FrameCounter& frames) {
+  RunStatus s;
+  s.run = &run;
+  s.slurmAnswered = queue.has_value();
+  s.framesOnDisk = frames.count();
+  for (const ChunkJob& c : run.chunks) s.tasks.push_back(taskStatus(run, c, queue));
+  s.mux = muxStatus(run, queue);
+  std::error_code ec;
+  s.mp4 = s.mux.phase == Phase::Done && fs::is_regular_file(run.mp4(), ec);
+  for (const TaskStatus& t : s.tasks)
+    if (t.phase == Phase::Failed && s.failure.empty())
+      s.failure = fmt::format("{}: task {} (frames {}:{}) failed: {}; log: {}", run.sceneName, t.chunk.chunk.task,
+                              t.chunk.chunk.first, t.chunk.chunk.last, t.detail,
+                              relativeToCwd(run.taskLog(t.chunk.chunk.task)));
+  if (s.failure.empty() && s.mux.phase == Phase::Failed)
+    s.failure = fmt::format("{}: the mux failed: {}; log: {}", run.sceneName, s.mux.detail, relativeToCwd(run.muxLog()));
+  if (!s.failure.empty()) s.outcome = Phase::Failed;
+  else if (s.mp4) s.outcome = Phase::Done;
+  else if (s.mux.phase == Phase::Done) {
+    s.outcome = Phase::Failed;
+    s.failure = fmt::format("{}: the mux ended but {} is not there", run.sceneName, relativeToCwd(run.mp4()));
+  } else if (s.count(Phase::Running) || s.mux.phase == Phase::Running) s.outcome = Phase::Running;
+  return s;
+}
+
+std::string describe(const RunStatus& s, bool everyTask) {
+  const FarmRun& run = *s.run;
+  std::string text = fmt::format(
+      "{} ({}): {}; frames {}/{} on disk; tasks: {} pending, {} running, {} done, {} failed; mux: {}{}\n",
+      relativeToCwd(run.runDir), run.sceneName, phaseName(s.outcome), s.framesOnDisk, run.frames(),
+      s.count(Phase::Pending), s.count(Phase::Running), s.count(Phase::Done), s.count(Phase::Failed),
+      phaseName(s.mux.phase), s.mux.detail.empty() ? "" : " (" + s.mux.detail + ")");
+  for (const TaskStatus& t : s.tasks)
+    if (everyTask || t.phase != Phase::Done)
+      text += fmt::format("  task {} (frames {}:{}): {}{}\n", t.chunk.chunk.task, t.chunk.chunk.first,
+                          t.chunk.chunk.last, phaseName(t.phase), t.detail.empty() ? "" : ", " + t.detail);
+  if (!s.slurmAnswered) text += "  (Slurm does not answer: what the run folder says)\n";
+  if (s.mp4) text += "  MP4: " + relativeToCwd(run.mp4()) + "\n";
+  if (!s.failure.empty()) text += "  " + s.failure + "\n";
+  return text;
+}
+
+}  // namespace animconv::farm

@@ -1,0 +1,78 @@
+#pragma once
+// Where a farm run stands, from what is on disk first (the frames, the jobs' state files,
+// the MP4) and from Slurm's queue for what is still waiting or running: a run can be followed
+// after Slurm has forgotten its jobs, and even when the controller does not answer.
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "farm/farm_run.h"
+#include "farm/slurm.h"
+#include "farm/task_state.h"
+#include "render/frame_key.h"
+
+namespace animconv::farm {
+
+enum class Phase { Pending, Running, Done, Failed };
+const char* phaseName(Phase p);
+
+struct TaskStatus {
+  ChunkJob chunk;
+  Phase phase = Phase::Pending;
+  std::string detail;   // "attempt 2 of 3 on node07", "exit 1 on attempt 3", ...
+  std::optional<TaskState> state;
+};
+
+struct MuxStatus {
+  Phase phase = Phase::Pending;
+  std::string detail;
+  std::optional<TaskState> state;
+};
+
+struct RunStatus {
+  const FarmRun* run = nullptr;
+  int64_t framesOnDisk = 0;   // frames of the clip on disk that are this run's (their frame key)
+  std::vector<TaskStatus> tasks;
+  MuxStatus mux;
+  bool slurmAnswered = true;
+  bool mp4 = false;           // the MP4 of this run is there
+  Phase outcome = Phase::Pending;  // Done: the MP4 is made; Failed: it will not be
+  std::string failure;        // the first failed job, with its log
+
+  int64_t count(Phase p) const;
+};
+
+// Counts a run's frames on disk that carry its frame key, reading each frame's key only when
+// the file changed since it was last read.
+class FrameCounter {
+ public:
+  explicit FrameCounter(const FarmRun& run);
+  int64_t count();
+
+ private:
+  const FarmRun& run_;
+  std::optional<render::FrameKey> key_;  // once animation.glb is readable
+  struct Seen {
+    std::filesystem::file_time_type time;
+    uintmax_t size = 0;
+    bool current = false;
+  };
+  std::map<int64_t, Seen> seen_;
+};
+
+// Whether a Slurm job state is final (COMPLETED, FAILED, CANCELLED, TIMEOUT, ...).
+bool hasEnded(const std::string& state);
+// Whether a queued job is this run's: its batch script is the run's (a restarted cluster
+// gives old job ids to new jobs).
+bool isOurs(const FarmRun& run, const QueuedJob& job);
+
+// The run's status; `queue` is nullopt when Slurm did not answer.
+RunStatus runStatus(const FarmRun& run, const std::optional<QueueView>& queue, FrameCounter& frames);
+
+// Several lines for a person: the counts, then every task that is not done, and the MP4.
+std::string describe(const RunStatus& status, bool everyTask = false);
+
+}  // namespace animconv::farm

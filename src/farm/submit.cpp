@@ -1,0 +1,227 @@
+#include "farm/submit.h"
+
+#include <sys/stat.h>
+
+#include <chrono>
+#include <ctime>
+#include <future>
+#include <set>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "farm/job_scripts.h"
+#include "farm/process.h"
+#include "farm/run_status.h"
+#include "farm/slurm.h"
+#include "render/animation_clip.h"
+#include "render/render_size.h"
+#include "scene/scene.h"
+
+namespace animconv::farm {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The stages before the render of one scene may take a while for a long conversation.
+constexpr std::chrono::hours kPrepareLimit{1};
+
+struct Planned {
+  scene::Scene scene;
+  FarmRun run;
+};
+
+fs::path runFolderFor(const SubmitRequest& r, const scene::Scene& s) {
+  fs::path dir = r.outDir.empty() ? fs::path("render") / s.name : r.scenes.size() == 1 ? r.outDir : r.outDir / s.name;
+  return fs::absolute(dir).lexically_normal();
+}
+
+void stampNow(FarmRun& run) {
+  const auto now = std::chrono::system_clock::now();
+  run.submittedEpoch = std::chrono::duration<double>(now.time_since_epoch()).count();
+  const std::time_t t = std::chrono::system_clock::to_time_t(now);
+  std::tm utc{};
+  gmtime_r(&t, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  run.submitted = text;
+}
+
+// Every scene loads (the check `animconv check` makes), names a run folder of its own.
+std::vector<Planned> planScenes(const SubmitRequest& r) {
+  std::vector<Planned> planned;
+  std::set<fs::path> folders;
+  for (const fs::path& path : r.scenes) {
+    Planned p{scene::loadScene(path), {}};
+    p.run.scene = fs::absolute(path).lexically_normal();
+    p.run.sceneName = p.scene.name;
+    p.run.runDir = runFolderFor(r, p.scene);
+    if (!folders.insert(p.run.runDir).second)
+      throw InputError(fmt::format("{}: two scenes of the batch would render into {} (scenes named '{}')",
+                                   path.string(), p.run.runDir.string(), p.scene.name));
+    const render::RenderSize size = render::renderSizeFor(p.scene, r.preview, r.resolution, r.spp);
+    p.run.width = size.width, p.run.height = size.height, p.run.spp = size.spp;
+    p.run.preview = r.preview;
+    p.run.retries = r.retries;
+    planned.push_back(std::move(p));
+  }
+  return planned;
+}
+
+// A folder whose earlier farm run still has jobs in the queue is not submitted to again:
+// two sets of tasks would draw the same frames.
+void refuseActiveRun(const fs::path& runDir, const Slurm& slurm) {
+  if (!fs::exists(farmRecordPath(runDir))) return;
+  FarmRun old;
+  try {
+    old = readFarmRun(runDir);
+  } catch (const Error&) {
+    return;  // not a record we can follow: nothing of ours to protect
+  }
+  const std::optional<QueueView> queue = slurm.queue({old.renderJob, old.muxJob});
+  if (!queue) throw Error(fmt::format("{}: cannot tell whether its farm run is still going: squeue does not answer",
+                                      runDir.string()));
+  for (const auto& [id, job] : *queue)
+    if (isOurs(old, job) && !hasEnded(job.state))
+      throw InputError(fmt::format("{}: the farm run submitted {} is still going (jobs {} and {}): wait for it with "
+                                   "'animconv farm wait {}' or cancel it with 'scancel {} {}'",
+                                   runDir.string(), old.submitted, old.renderJob, old.muxJob, runDir.string(),
+                                   old.renderJob, old.muxJob));
+}
+
+// `animconv run SCENE --stop-before render` for every scene, at most as many at once as
+// there are cores; the first failure is thrown with the stage's own message.
+void prepareScenes(std::vector<Planned>& planned, const SubmitRequest& r) {
+  for (Planned& p : planned)
+    p.run.prepare = {r.animconv.string(), "run", p.run.scene.string(), "--out", p.run.runDir.string(),
+                     "--stop-before", r.firstFarmStage, "--quiet"};
+  const size_t parallel = std::max(1u, std::thread::hardware_concurrency());
+  std::vector<ProcessResult> results(planned.size());
+  for (size_t start = 0; start < planned.size(); start += parallel) {
+    std::vector<std::future<ProcessResult>> running;
+    for (size_t i = start; i < std::min(planned.size(), start + parallel); ++i)
+      running.push_back(std::async(std::launch::async, runProcess, planned[i].run.prepare, kPrepareLimit));
+    for (size_t i = 0; i < running.size(); ++i) results[start + i] = running[i].get();
+  }
+  for (size_t i = 0; i < planned.size(); ++i) {
+    const ProcessResult& res = results[i];
+    if (res.ok()) continue;
+    const std::string what = fmt::format("{}: the stages before {} failed{}: {}", planned[i].run.scene.string(),
+                                         r.firstFarmStage, res.timedOut ? " (time limit)" : "", res.message());
+    if (res.exitCode == 2) throw InputError(what);
+    throw Error(what);
+  }
+}
+
+// The clip's frames (the animation's, cut to --frames as the render cuts them) in chunks,
+// with each chunk's render command and the mux's.
+void planJobs(Planned& p, const SubmitRequest& r) {
+  FarmRun& run = p.run;
+  const render::AnimationClip clip = render::AnimationClip::load(run.runDir / "animation.glb");
+  run.first = 0, run.last = clip.frameCount - 1;
+  if (r.frames) {
+    if (r.frames->first > run.last)
+      throw InputError(fmt::format("--frames {}:{}: the animation of {} has frames 0 to {} only", r.frames->first,
+                                   r.frames->second, run.scene.string(), run.last));
+    run.first = r.frames->first;
+    run.last = std::min(run.last, r.frames->second);
+  }
+  const std::string size = fmt::format("{}x{}", run.width, run.height), spp = std::to_string(run.spp);
+  for (const Chunk& c : cutIntoChunks(run.first, run.last, r.chunking))
+    run.chunks.push_back({c,
+                          {r.animconv.string(), "render", run.scene.string(), "--out", run.runDir.string(), "--frames",
+                           fmt::format("{}:{}", c.first, c.last), "--resolution", size, "--spp", spp}});
+  run.muxCommand = {r.animconv.string(), "mux", run.scene.string(), "--out", run.runDir.string(),
+                    "--verify-frames", "--resolution", size, "--spp", spp};
+  if (run.preview) run.muxCommand.push_back("--preview");
+  if (r.frames) run.muxCommand.insert(run.muxCommand.end(), {"--frames", fmt::format("{}:{}", run.first, run.last)});
+}
+
+void writeScript(const fs::path& path, const std::string& text) {
+  writeFileAtomic(path, text);
+  ::chmod(path.c_str(), 0755);
+}
+
+// What an earlier submission left that would mislead `farm status` about this one.
+void clearEarlierRecord(const FarmRun& run) {
+  std::error_code ec;
+  fs::remove(farmRecordPath(run.runDir), ec);
+  fs::remove_all(run.tasksDir(), ec);
+  fs::remove(run.muxState(), ec);
+}
+
+std::vector<std::string> siteOptions(const SubmitRequest& r) {
+  std::vector<std::string> options;
+  if (!r.partition.empty()) options.push_back("--partition=" + r.partition);
+  options.insert(options.end(), r.sbatchArgs.begin(), r.sbatchArgs.end());
+  return options;
+}
+
+void submitScene(FarmRun& run, const SubmitRequest& r, const Slurm& slurm, std::vector<std::string>& submitted) {
+  clearEarlierRecord(run);
+  fs::create_directories(run.logsDir());
+  fs::create_directories(run.tasksDir());
+  writeScript(run.renderScript(), renderScript(run));
+  const std::vector<std::string> site = siteOptions(r);
+  const std::string chdir = "--chdir=" + fs::current_path().string();
+
+  run.renderSbatch = {"--job-name=animconv-render-" + run.sceneName,
+                      fmt::format("--array=0-{}", run.chunks.size() - 1),
+                      "--output=" + (run.logsDir() / "render-%A_%a.log").string(),
+                      "--open-mode=append",
+                      "--requeue",
+                      chdir};
+  run.renderSbatch.insert(run.renderSbatch.end(), site.begin(), site.end());
+  run.renderSbatch.push_back(run.renderScript().string());
+  stampNow(run);
+  run.renderJob = slurm.submit(run.renderSbatch);
+  submitted.push_back(run.renderJob);
+
+  std::string dependency = "--dependency=afterok";
+  for (const ChunkJob& c : run.chunks) dependency += ":" + run.taskJobId(c.chunk.task);
+  writeScript(run.muxScript(), muxScript(run));
+  run.muxSbatch = {"--job-name=animconv-mux-" + run.sceneName, dependency, "--kill-on-invalid-dep=yes",
+                   "--output=" + (run.logsDir() / "mux-%j.log").string(), chdir};
+  run.muxSbatch.insert(run.muxSbatch.end(), site.begin(), site.end());
+  run.muxSbatch.push_back(run.muxScript().string());
+  run.muxJob = slurm.submit(run.muxSbatch);
+  submitted.push_back(run.muxJob);
+}
+
+}  // namespace
+
+std::vector<FarmRun> submitBatch(const SubmitRequest& r) {
+  if (r.scenes.empty()) throw InputError("farm submit: no scene given");
+  std::vector<Planned> planned = planScenes(r);
+  const Slurm slurm;
+  slurm.probe(siteOptions(r));
+  for (const Planned& p : planned) refuseActiveRun(p.run.runDir, slurm);
+  const std::string retryBy = slurm.requeuesExit(kRequeueExit) ? "requeue" : "in-place";
+  prepareScenes(planned, r);
+  for (Planned& p : planned) {
+    p.run.retryBy = retryBy;
+    planJobs(p, r);
+  }
+
+  std::vector<std::string> submitted;
+  try {
+    for (Planned& p : planned) submitScene(p.run, r, slurm, submitted);
+    for (const Planned& p : planned) writeFarmRun(p.run);
+  } catch (...) {
+    try {
+      slurm.cancel(submitted);
+    } catch (const Error& e) {
+      fmt::print(stderr, "animconv: could not cancel jobs {}: {}\n", fmt::join(submitted, " "), e.what());
+    }
+    for (const Planned& p : planned) clearEarlierRecord(p.run);
+    throw;
+  }
+  std::vector<FarmRun> runs;
+  for (Planned& p : planned) runs.push_back(std::move(p.run));
+  return runs;
+}
+
+}  // namespace animconv::farm

@@ -1,0 +1,270 @@
+// `animconv farm` on a real one-node Slurm cluster (the fixture's, scripts/slurm-local): the
+// jobs are really scheduled, requeued and cancelled by Slurm. Clips are tiny (64x36 or
+// 128x72, one sample, a few dozen frames) so that the cases stay within seconds.
+#include <catch2/catch.hpp>
+
+#include <signal.h>
+#include <sys/socket.h>
+#include <netinet/in.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <regex>
+#include <thread>
+
+#include <OpenImageIO/imageio.h>
+
+#include "core/atomic_file.h"
+#include "farm_test_support.h"
+#include "render/frame_key.h"
+
+namespace fs = std::filesystem;
+using namespace animconv;
+using namespace animconv::test;
+
+namespace {
+
+constexpr const char* kBank = "scenes/bank.json";
+constexpr const char* kTiny = " --resolution 64x36 --spp 1";
+
+CommandResult submit(const std::string& args) { return animconvCommand("farm submit -q " + args); }
+
+// The chunks in farm.json tile first..last in order, and the mux depends on each of them.
+void requireJobLayout(const fs::path& run, int chunks, int64_t first, int64_t last) {
+  const auto record = farmRecord(run);
+  const auto& c = record.at("chunks");
+  REQUIRE(c.size() == static_cast<size_t>(chunks));
+  int64_t next = first;
+  std::string dependency = "--dependency=afterok";
+  const std::string job = record.at("renderJob").at("id").get<std::string>();
+  for (size_t i = 0; i < c.size(); ++i) {
+    CHECK(c[i].at("task").get<int>() == static_cast<int>(i));
+    CHECK(c[i].at("first").get<int64_t>() == next);
+    next = c[i].at("last").get<int64_t>() + 1;
+    dependency += ":" + job + "_" + std::to_string(i);
+    CHECK(fs::exists(run / c[i].at("log").get<std::string>()));  // a log per task, named by task
+  }
+  CHECK(next == last + 1);
+  const auto sbatch = record.at("muxJob").at("sbatch").get<std::vector<std::string>>();
+  CHECK(std::find(sbatch.begin(), sbatch.end(), dependency) != sbatch.end());
+}
+
+}  // namespace
+
+TEST_CASE("a clip rendered in 1, 3 and 7 chunks has the frames and MP4 bytes of one machine's run") {
+  useTestCluster();
+  const fs::path base = scratchDir("farm-chunkings");
+  const std::string clip = std::string(" --frames 40:60") + kTiny;
+  const auto one = animconvCommand(std::string("run ") + kBank + " -q" + clip + " --out " + shellPath(base / "one-machine"));
+  INFO(one.output);
+  REQUIRE(one.exitCode == 0);
+  const auto expectedFrames = frameBytes(base / "one-machine");
+  REQUIRE(expectedFrames.size() == 21);
+  const std::string expectedMp4 = readFile(base / "one-machine" / "bank.mp4");
+
+  std::string runs;
+  for (int chunks : {1, 3, 7}) {
+    const fs::path run = base / ("chunks-" + std::to_string(chunks));
+    const auto r = submit(std::string(kBank) + clip + " --chunks " + std::to_string(chunks) + " --out " + shellPath(run));
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    CHECK(std::regex_search(r.output, std::regex("bank: render job [0-9]+ \\(" + std::to_string(chunks) +
+                                                 " tasks, frames 40:60 at 64x36, 1 spp\\), mux job [0-9]+")));
+    runs += " " + shellPath(run);
+  }
+  const auto waited = animconvCommand("farm wait -q" + runs);
+  INFO(waited.output);
+  REQUIRE(waited.exitCode == 0);
+
+  for (int chunks : {1, 3, 7}) {
+    const fs::path run = base / ("chunks-" + std::to_string(chunks));
+    INFO(chunks << " chunks");
+    requireJobLayout(run, chunks, 40, 60);
+    CHECK(frameBytes(run) == expectedFrames);
+    CHECK(readFile(run / "bank.mp4") == expectedMp4);
+    const auto status = animconvCommand("farm status " + shellPath(run));
+    INFO(status.output);
+    CHECK(status.exitCode == 0);
+    CHECK(status.output.find("done; frames 21/21 on disk; tasks: 0 pending, 0 running, " + std::to_string(chunks) +
+                             " done, 0 failed; mux: done") != std::string::npos);
+  }
+}
+
+TEST_CASE("a batch of two scenes: each mux waits only for its own scene's chunks") {
+  useTestCluster();
+  const fs::path base = scratchDir("farm-batch");
+  // Held, so that the queue can be read before anything runs.
+  const auto r = submit(std::string(kBank) + " scenes/train.json --frames 0:9 --chunks 2 --sbatch-arg=--hold" + kTiny +
+                        " --out " + shellPath(base));
+  INFO(r.output);
+  REQUIRE(r.exitCode == 0);
+  const auto bank = farmRecord(base / "bank"), train = farmRecord(base / "train");
+  std::vector<std::string> jobs;
+  for (const auto* record : {&bank, &train}) {
+    const auto* other = record == &bank ? &train : &bank;
+    const std::string own = record->at("renderJob").at("id"), foreign = other->at("renderJob").at("id");
+    const std::string mux = record->at("muxJob").at("id");
+    const std::string shown = slurmOutput("scontrol show job " + mux);
+    INFO(shown);
+    CHECK(shown.find("Dependency=afterok:" + own + "_0(unfulfilled),afterok:" + own + "_1(unfulfilled)") !=
+          std::string::npos);
+    CHECK(shown.find(foreign + "_") == std::string::npos);
+    jobs.insert(jobs.end(), {own, mux});
+  }
+  const auto pending = animconvCommand("farm status " + shellPath(base / "bank") + " " + shellPath(base / "train"));
+  INFO(pending.output);
+  CHECK(pending.exitCode == 3);  // still running
+  CHECK(pending.output.find("tasks: 2 pending, 0 running, 0 done, 0 failed; mux: pending") != std::string::npos);
+
+  std::string release = "scontrol release";
+  for (const auto& j : jobs) release += " " + j;
+  slurmOutput(release);
+  const auto waited = animconvCommand("farm wait -q " + shellPath(base / "bank") + " " + shellPath(base / "train"));
+  INFO(waited.output);
+  REQUIRE(waited.exitCode == 0);
+  for (const char* scene : {"bank", "train"}) {
+    CHECK(frameBytes(base / scene).size() == 10);
+    CHECK(fs::file_size(base / scene / (std::string(scene) + ".mp4")) > 0);
+  }
+}
+
+TEST_CASE("a task killed mid-render is retried and resumes from its frames on disk") {
+  useTestCluster();
+  const fs::path base = scratchDir("farm-killed"), run = base / "farm";
+  const std::string clip = " --frames 0:89 --resolution 128x72 --spp 1";
+  const auto one = animconvCommand(std::string("run ") + kBank + " -q" + clip + " --out " + shellPath(base / "one-machine"));
+  INFO(one.output);
+  REQUIRE(one.exitCode == 0);
+  const auto r = submit(std::string(kBank) + clip + " --chunks 1 --out " + shellPath(run));
+  INFO(r.output);
+  REQUIRE(r.exitCode == 0);
+
+  // SIGKILL, which nothing can catch, to the render once five frames are on disk.
+  std::vector<int> pids;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(3);
+  for (;;) {
+    REQUIRE(std::chrono::steady_clock::now() < deadline);
+    pids = renderProcesses(run);
+    size_t frames = 0;
+    if (fs::is_directory(run / "frames"))
+      for (const auto& e : fs::directory_iterator(run / "frames")) frames += e.path().filename().string()[0] != '.';
+    if (!pids.empty() && frames >= 5) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  for (int pid : pids) ::kill(pid, SIGKILL);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+
+  // What it left: whole frames only, each carrying its key; the retry waits in the queue.
+  std::map<std::string, fs::file_time_type> before;
+  for (const auto& e : fs::directory_iterator(run / "frames")) {
+    const std::string name = e.path().filename().string();
+    if (name[0] == '.') continue;  // a temporary of the frame it was writing
+    before[name] = e.last_write_time();
+    auto in = OIIO::ImageInput::open(e.path().string());
+    REQUIRE(in);
+    std::vector<unsigned char> pixels(128 * 72 * 3);
+    CHECK(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, pixels.data()));
+    CHECK_FALSE(render::readFrameKey(e.path()).settings.empty());
+  }
+  INFO(before.size() << " frames were on disk when the task was killed");
+  REQUIRE(before.size() >= 5);
+  REQUIRE(before.size() < 90);
+
+  const auto waited = animconvCommand("farm wait -q " + shellPath(run));
+  INFO(waited.output);
+  REQUIRE(waited.exitCode == 0);
+  CHECK(waited.output.find("(1 retried") != std::string::npos);
+  const std::string log = readFile(run / farmRecord(run).at("chunks")[0].at("log").get<std::string>());
+  INFO(log);
+  CHECK(log.find("task 0 failed with exit 137 on attempt 1; retrying") != std::string::npos);
+  CHECK(log.find("task 0, attempt 2 of 3") != std::string::npos);
+  CHECK(nlohmann::json::parse(readFile(run / "farm" / "tasks" / "0.json")).at("attempt") == 2);
+  // The second attempt kept the first one's frames and drew the rest.
+  const auto report = nlohmann::json::parse(readFile(run / "farm" / "tasks" / "0.render.json"));
+  CHECK(report.at("skipped").get<size_t>() >= before.size());
+  for (const auto& e : fs::directory_iterator(run / "frames")) {
+    CHECK(e.path().filename().string()[0] != '.');  // no temporary left
+    const auto it = before.find(e.path().filename().string());
+    if (it != before.end()) CHECK(e.last_write_time() == it->second);
+  }
+  CHECK(frameBytes(run) == frameBytes(base / "one-machine"));
+  CHECK(readFile(run / "bank.mp4") == readFile(base / "one-machine" / "bank.mp4"));
+}
+
+TEST_CASE("a task that fails for good fails its scene: status and wait name the task and its log") {
+  useTestCluster();
+  const fs::path base = scratchDir("farm-failed"), run = base / "bank";
+  const auto r = submit(std::string(kBank) + " --frames 0:9 --chunks 2 --sbatch-arg=--hold" + kTiny + " --out " + shellPath(run));
+  INFO(r.output);
+  REQUIRE(r.exitCode == 0);
+  const auto record = farmRecord(run);
+  // The animation is damaged before the tasks start: bad input, which no retry mends.
+  std::ofstream(run / "animation.glb") << "not a glTF";
+  slurmOutput("scontrol release " + record.at("renderJob").at("id").get<std::string>() + " " +
+              record.at("muxJob").at("id").get<std::string>());
+  const auto waited = animconvCommand("farm wait -q " + shellPath(run));
+  INFO(waited.output);
+  CHECK(waited.exitCode == 1);
+  const std::regex named("bank: task [01] \\(frames [0-9]:[0-9]\\) failed: exit 2 on attempt 1 of 3 on [^;]+; log: (\\S+)");
+  std::smatch m;
+  REQUIRE(std::regex_search(waited.output, m, named));
+  const std::string log = readFile(m[1].str());
+  CHECK(log.find("not a readable glTF binary") != std::string::npos);
+  CHECK(log.find("not retried") != std::string::npos);
+  const auto status = animconvCommand("farm status " + shellPath(run));
+  INFO(status.output);
+  CHECK(status.exitCode == 1);
+  CHECK(status.output.find("mux: failed") != std::string::npos);
+  CHECK_FALSE(fs::exists(run / "bank.mp4"));
+}
+
+TEST_CASE("a bad scene in a batch is refused at submit, and nothing is submitted") {
+  useTestCluster();
+  const fs::path base = scratchDir("farm-bad-scene");
+  const auto r = submit(std::string(kBank) + " tests/data/bad-scenes/missing-name.json" + kTiny + " --out " + shellPath(base));
+  INFO(r.output);
+  CHECK(r.exitCode == 2);
+  std::string expected = readFile("tests/data/bad-scenes/missing-name.expected");
+  expected.erase(expected.find_last_not_of(" \n") + 1);
+  CHECK(r.output.find(expected) != std::string::npos);
+  CHECK_FALSE(fs::exists(base / "bank" / "farm.json"));
+  CHECK(slurmOutput("squeue --noheader --states=all --format=%o").find(base.string()) == std::string::npos);
+}
+
+TEST_CASE("without sbatch, or with a controller that does not answer, submit fails at once and submits nothing") {
+  useTestCluster();
+  const fs::path base = scratchDir("farm-no-slurm");
+  {
+    const auto r = runCommand("PATH=/nonexistent " + animconvBinary() + " farm submit -q " + kBank + kTiny + " --out " +
+                              shellPath(base / "no-sbatch"));
+    INFO(r.output);
+    CHECK(r.exitCode == 1);
+    CHECK(r.output.find("sbatch not found") != std::string::npos);
+    CHECK_FALSE(fs::exists(base / "no-sbatch" / "farm.json"));
+  }
+  // A controller that takes the connection and never answers: the test cluster's slurm.conf
+  // pointed at a port that listens and says nothing, with Slurm's own timeout above ours.
+  const int silent = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  REQUIRE(::bind(silent, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0);
+  REQUIRE(::listen(silent, 64) == 0);
+  socklen_t len = sizeof addr;
+  ::getsockname(silent, reinterpret_cast<sockaddr*>(&addr), &len);
+  std::string conf = readFile(testClusterConf());
+  conf = std::regex_replace(conf, std::regex("SlurmctldPort=[0-9]+"), "SlurmctldPort=" + std::to_string(ntohs(addr.sin_port)));
+  conf += "MessageTimeout=60\n";
+  std::ofstream(base / "silent.conf") << conf;
+  const auto start = std::chrono::steady_clock::now();
+  const auto r = runCommand("SLURM_CONF=" + shellPath(base / "silent.conf") + " " + animconvBinary() + " farm submit -q " +
+                            kBank + kTiny + " --out " + shellPath(base / "silent"));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ::close(silent);
+  INFO(r.output);
+  CHECK(r.exitCode == 1);
+  CHECK(r.output.find("sbatch did not answer within 10 s") != std::string::npos);
+  CHECK(seconds < 30);
+  CHECK_FALSE(fs::exists(base / "silent" / "farm.json"));
+}
