@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "core/json_optional.h"
+#include "core/json_fields.h"
 
 namespace animconv::behavior {
 
@@ -111,18 +111,63 @@ struct Score {
   const AgentScore& agent(const std::string& name) const;
 };
 
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(HandPose, height, distance, lateral, fingers, palm, handshape)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(StrokeKey, at, left, right)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(GesturePhases, start, ready, strokeStart, stroke, strokeEnd, relax, end)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(WordRef, turn, phrase, word, text)
-void to_json(nlohmann::json& j, const Gesture& g);
-void from_json(const nlohmann::json& j, Gesture& g);
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(FacialAction, au, group, start, attackPeak, relax, end, amount, reason)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(LipKey, time, viseme, weights)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(GazeShift, start, duration, target, point, node)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(HeadMove, lexeme, start, end, cycles, angleDegrees, angularVelocity, node)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(AgentScore, agent, gestures, face, lips, gaze, head)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Score, scene, fps, duration, agents)
+constexpr auto jsonFields(const HandPose*) {
+  return std::tuple{jsonField("height", &HandPose::height), jsonField("distance", &HandPose::distance),
+                    jsonField("lateral", &HandPose::lateral), jsonField("fingers", &HandPose::fingers),
+                    jsonField("palm", &HandPose::palm), jsonField("handshape", &HandPose::handshape)};
+}
+constexpr auto jsonFields(const StrokeKey*) {
+  return std::tuple{jsonField("at", &StrokeKey::at), jsonField("left", &StrokeKey::left),
+                    jsonField("right", &StrokeKey::right)};
+}
+constexpr auto jsonFields(const GesturePhases*) {
+  using P = GesturePhases;
+  return std::tuple{jsonField("start", &P::start), jsonField("ready", &P::ready),
+                    jsonField("strokeStart", &P::strokeStart), jsonField("stroke", &P::stroke),
+                    jsonField("strokeEnd", &P::strokeEnd), jsonField("relax", &P::relax), jsonField("end", &P::end)};
+}
+constexpr auto jsonFields(const WordRef*) {
+  return std::tuple{jsonField("turn", &WordRef::turn), jsonField("phrase", &WordRef::phrase),
+                    jsonField("word", &WordRef::word), jsonField("text", &WordRef::text)};
+}
+constexpr auto jsonFields(const Gesture*) {
+  return std::tuple{jsonField("id", &Gesture::id), jsonField("type", &Gesture::type),
+                    jsonField("concept", &Gesture::conceptName), jsonField("hands", &Gesture::hands),
+                    jsonField("words", &Gesture::words), jsonField("trajectory", &Gesture::trajectory),
+                    jsonField("phases", &Gesture::phases), jsonField("coarticulated", &Gesture::coarticulated),
+                    jsonField("foreshortened", &Gesture::foreshortened), jsonField("aborted", &Gesture::aborted),
+                    jsonField("reason", &Gesture::reason), jsonField("superimposedOn", &Gesture::superimposedOn)};
+}
+constexpr auto jsonFields(const FacialAction*) {
+  using F = FacialAction;
+  return std::tuple{jsonField("au", &F::au), jsonField("group", &F::group), jsonField("start", &F::start),
+                    jsonField("attackPeak", &F::attackPeak), jsonField("relax", &F::relax),
+                    jsonField("end", &F::end), jsonField("amount", &F::amount), jsonField("reason", &F::reason)};
+}
+constexpr auto jsonFields(const LipKey*) {
+  return std::tuple{jsonField("time", &LipKey::time), jsonField("viseme", &LipKey::viseme),
+                    jsonField("weights", &LipKey::weights)};
+}
+constexpr auto jsonFields(const GazeShift*) {
+  return std::tuple{jsonField("start", &GazeShift::start), jsonField("duration", &GazeShift::duration),
+                    jsonField("target", &GazeShift::target), jsonField("point", &GazeShift::point),
+                    jsonField("node", &GazeShift::node)};
+}
+constexpr auto jsonFields(const HeadMove*) {
+  using H = HeadMove;
+  return std::tuple{jsonField("lexeme", &H::lexeme), jsonField("start", &H::start), jsonField("end", &H::end),
+                    jsonField("cycles", &H::cycles), jsonField("angleDegrees", &H::angleDegrees),
+                    jsonField("angularVelocity", &H::angularVelocity), jsonField("node", &H::node)};
+}
+constexpr auto jsonFields(const AgentScore*) {
+  using A = AgentScore;
+  return std::tuple{jsonField("agent", &A::agent), jsonField("gestures", &A::gestures), jsonField("face", &A::face),
+                    jsonField("lips", &A::lips), jsonField("gaze", &A::gaze), jsonField("head", &A::head)};
+}
+constexpr auto jsonFields(const Score*) {
+  return std::tuple{jsonField("scene", &Score::scene), jsonField("fps", &Score::fps),
+                    jsonField("duration", &Score::duration), jsonField("agents", &Score::agents)};
+}
 
 void writeScore(const std::filesystem::path& path, const Score& s);
 Score readScore(const std::filesystem::path& path);  // error names 'animconv behave'

@@ -7,13 +7,11 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "core/json_fields.h"
 #include "scene/world.h"
 
 namespace animconv::dialogue {
 
-using Json = nlohmann::json;
 using scene::Atom;
 
 // Logical content, a small tree. Kinds:
@@ -69,14 +67,36 @@ struct Dialogue {
   std::string outcome;         // "goals-achieved", "goal-abandoned"
 };
 
-void to_json(Json& j, const Content& c);
-void from_json(const Json& j, Content& c);
-void to_json(Json& j, const Event& e);
-void from_json(const Json& j, Event& e);
-void to_json(Json& j, const Turn& t);
-void from_json(const Json& j, Turn& t);
-void to_json(Json& j, const Dialogue& d);
-void from_json(const Json& j, Dialogue& d);
+// Empty members are left out of dialogue.json so it stays readable; an answer always says
+// its polarity and whether it is known.
+constexpr auto jsonFields(const Content*) {
+  constexpr auto kOmit = JsonRule::OmitEmpty;
+  using C = Content;
+  auto isAnswer = [](const C& c) { return c.kind == "answer"; };
+  return std::tuple{jsonField("kind", &C::kind, JsonRule::Required), jsonField("agent", &C::agent, kOmit),
+                    jsonField("atoms", &C::atoms, kOmit), jsonField("types", &C::types, kOmit),
+                    jsonField("binding", &C::binding, kOmit), jsonField("action", &C::action, kOmit),
+                    jsonField("arguments", &C::arguments, kOmit), jsonFieldIf("polarity", &C::polarity, isAnswer),
+                    jsonFieldIf("known", &C::known, isAnswer), jsonField("parts", &C::parts, kOmit)};
+}
+constexpr auto jsonFields(const Event*) {
+  constexpr auto kOmit = JsonRule::OmitEmpty;
+  using E = Event;
+  return std::tuple{jsonField("afterTurn", &E::afterTurn), jsonField("type", &E::type, JsonRule::Required),
+                    jsonField("agent", &E::agent), jsonField("atom", &E::atom, kOmit),
+                    jsonField("action", &E::action, kOmit), jsonField("arguments", &E::arguments, kOmit),
+                    jsonField("helping", &E::helping, kOmit)};
+}
+constexpr auto jsonFields(const Turn*) {
+  constexpr auto kRequired = JsonRule::Required;
+  return std::tuple{jsonField("index", &Turn::index, kRequired), jsonField("speaker", &Turn::speaker, kRequired),
+                    jsonField("addressee", &Turn::addressee, kRequired), jsonField("act", &Turn::act, kRequired),
+                    jsonField("content", &Turn::content, kRequired)};
+}
+constexpr auto jsonFields(const Dialogue*) {
+  return std::tuple{jsonField("scene", &Dialogue::scene), jsonField("turns", &Dialogue::turns),
+                    jsonField("events", &Dialogue::events), jsonField("outcome", &Dialogue::outcome)};
+}
 
 void writeDialogue(const std::filesystem::path& path, const Dialogue& d);
 Dialogue readDialogue(const std::filesystem::path& path);  // error names 'animconv plan'

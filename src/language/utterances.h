@@ -6,11 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/json_optional.h"
-
-namespace animconv {
-using Json = nlohmann::json;
-}
+#include "core/json_fields.h"
 
 namespace animconv::language {
 
@@ -49,11 +45,27 @@ struct Utterances {
   std::vector<Utterance> turns;
 };
 
-void to_json(Json& j, const Word& w);
-void from_json(const Json& j, Word& w);
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(IntonationalPhrase, words, boundary, nucleus, pauseAfter)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Utterance, index, speaker, addressee, act, mood, text, phrases)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Utterances, scene, turns)
+constexpr auto jsonFields(const Word*) {
+  return std::tuple{jsonField("text", &Word::text), jsonField("lemma", &Word::lemma),
+                    jsonField("concept", &Word::conceptName), jsonField("referent", &Word::referent),
+                    jsonField("accent", &Word::accent), jsonField("info", &Word::info),
+                    jsonField("focus", &Word::focus), jsonField("status", &Word::status),
+                    jsonField("semanticClass", &Word::semanticClass), jsonField("punctuation", &Word::punctuation)};
+}
+constexpr auto jsonFields(const IntonationalPhrase*) {
+  return std::tuple{jsonField("words", &IntonationalPhrase::words), jsonField("boundary", &IntonationalPhrase::boundary),
+                    jsonField("nucleus", &IntonationalPhrase::nucleus),
+                    jsonField("pauseAfter", &IntonationalPhrase::pauseAfter)};
+}
+constexpr auto jsonFields(const Utterance*) {
+  return std::tuple{jsonField("index", &Utterance::index), jsonField("speaker", &Utterance::speaker),
+                    jsonField("addressee", &Utterance::addressee), jsonField("act", &Utterance::act),
+                    jsonField("mood", &Utterance::mood), jsonField("text", &Utterance::text),
+                    jsonField("phrases", &Utterance::phrases)};
+}
+constexpr auto jsonFields(const Utterances*) {
+  return std::tuple{jsonField("scene", &Utterances::scene), jsonField("turns", &Utterances::turns)};
+}
 
 void writeUtterances(const std::filesystem::path& path, const Utterances& u);
 Utterances readUtterances(const std::filesystem::path& path);  // error names 'animconv say'

@@ -5,36 +5,6 @@
 
 namespace animconv::speech {
 
-// The field list once for both directions; "concept" is the JSON key of conceptName.
-template <typename J, typename W, typename F>
-static void wordFields(J& j, W& w, F&& field) {
-  field(j, "text", w.text);
-  field(j, "lemma", w.lemma);
-  field(j, "concept", w.conceptName);
-  field(j, "referent", w.referent);
-  field(j, "accent", w.accent);
-  field(j, "info", w.info);
-  field(j, "focus", w.focus);
-  field(j, "status", w.status);
-  field(j, "semanticClass", w.semanticClass);
-  field(j, "start", w.start);
-  field(j, "end", w.end);
-  field(j, "stressedSyllable", w.stressedSyllable);
-  field(j, "accentPeak", w.accentPeak);
-  field(j, "syllables", w.syllables);
-}
-
-void to_json(Json& j, const Word& w) {
-  j = Json::object();
-  wordFields(j, w, [](Json& o, const char* key, const auto& v) { o[key] = v; });
-}
-
-void from_json(const Json& j, Word& w) {
-  wordFields(j, w, [](const Json& o, const char* key, auto& v) {
-    if (o.contains(key)) o.at(key).get_to(v);
-  });
-}
-
 void writeTimeline(const std::filesystem::path& path, const Timeline& t) {
   writeJsonAtomic(path, Json(t));
 }

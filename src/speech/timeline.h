@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/json_optional.h"
+#include "core/json_fields.h"
 
 namespace animconv::speech {
 
@@ -71,15 +71,45 @@ struct Timeline {
   std::vector<Pause> pauses;
 };
 
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Phoneme, symbol, start, end)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Syllable, start, end, stressed, vowelStart, vowelEnd, phonemes)
-void to_json(nlohmann::json& j, const Word& w);
-void from_json(const nlohmann::json& j, Word& w);
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Phrase, boundary, start, end, nucleus, nuclearStress, words)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Pause, start, end, turn, kind)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Turn, index, speaker, addressee, act, mood, text, start, end,
-                                                wav, phrases, phonemes)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(Timeline, scene, sampleRate, duration, wav, turns, pauses)
+constexpr auto jsonFields(const Phoneme*) {
+  return std::tuple{jsonField("symbol", &Phoneme::symbol), jsonField("start", &Phoneme::start),
+                    jsonField("end", &Phoneme::end)};
+}
+constexpr auto jsonFields(const Syllable*) {
+  return std::tuple{jsonField("start", &Syllable::start), jsonField("end", &Syllable::end),
+                    jsonField("stressed", &Syllable::stressed), jsonField("vowelStart", &Syllable::vowelStart),
+                    jsonField("vowelEnd", &Syllable::vowelEnd), jsonField("phonemes", &Syllable::phonemes)};
+}
+constexpr auto jsonFields(const Word*) {
+  return std::tuple{jsonField("text", &Word::text), jsonField("lemma", &Word::lemma),
+                    jsonField("concept", &Word::conceptName), jsonField("referent", &Word::referent),
+                    jsonField("accent", &Word::accent), jsonField("info", &Word::info),
+                    jsonField("focus", &Word::focus), jsonField("status", &Word::status),
+                    jsonField("semanticClass", &Word::semanticClass), jsonField("start", &Word::start),
+                    jsonField("end", &Word::end), jsonField("stressedSyllable", &Word::stressedSyllable),
+                    jsonField("accentPeak", &Word::accentPeak), jsonField("syllables", &Word::syllables)};
+}
+constexpr auto jsonFields(const Phrase*) {
+  return std::tuple{jsonField("boundary", &Phrase::boundary), jsonField("start", &Phrase::start),
+                    jsonField("end", &Phrase::end), jsonField("nucleus", &Phrase::nucleus),
+                    jsonField("nuclearStress", &Phrase::nuclearStress), jsonField("words", &Phrase::words)};
+}
+constexpr auto jsonFields(const Pause*) {
+  return std::tuple{jsonField("start", &Pause::start), jsonField("end", &Pause::end), jsonField("turn", &Pause::turn),
+                    jsonField("kind", &Pause::kind)};
+}
+constexpr auto jsonFields(const Turn*) {
+  return std::tuple{jsonField("index", &Turn::index), jsonField("speaker", &Turn::speaker),
+                    jsonField("addressee", &Turn::addressee), jsonField("act", &Turn::act),
+                    jsonField("mood", &Turn::mood), jsonField("text", &Turn::text), jsonField("start", &Turn::start),
+                    jsonField("end", &Turn::end), jsonField("wav", &Turn::wav), jsonField("phrases", &Turn::phrases),
+                    jsonField("phonemes", &Turn::phonemes)};
+}
+constexpr auto jsonFields(const Timeline*) {
+  return std::tuple{jsonField("scene", &Timeline::scene), jsonField("sampleRate", &Timeline::sampleRate),
+                    jsonField("duration", &Timeline::duration), jsonField("wav", &Timeline::wav),
+                    jsonField("turns", &Timeline::turns), jsonField("pauses", &Timeline::pauses)};
+}
 
 void writeTimeline(const std::filesystem::path& path, const Timeline& t);
 Timeline readTimeline(const std::filesystem::path& path);  // error names 'animconv speak'
