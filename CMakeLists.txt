@@ -15,7 +15,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(AnimconvDependencies)
 include(AnimconvHelpers)
 
-# One library per pipeline stage, in pipeline order (DESIGN.md). A stage links only
+# One library per pipeline stage, in pipeline order (README.md). A stage links only
 # core and the contracts of the stages before it.
 set(ANIMCONV_STAGES core scene dialogue language speech patnet behavior figure motion render video
     CACHE STRING "The stage libraries to build, in pipeline order (a developer may build a prefix)")

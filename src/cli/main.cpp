@@ -1,4 +1,4 @@
-// animconv: a scene file in, a movie clip of an animated conversation out (DESIGN.md).
+// animconv: a scene file in, a movie clip of an animated conversation out (README.md).
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
@@ -76,13 +76,7 @@ void addRenderOptions(CLI::App* cmd, Options& o) {
 }
 
 int runStage(const StageInfo& stage, const Options& o) {
-  StageContext ctx = makeContext(o);
-  try {
-    stage.run(ctx);
-  } catch (const StageNotBuilt& e) {
-    fmt::print(stderr, "animconv: the '{}' stage is not built yet\n", e.what());
-    return kExitNotBuilt;
-  }
+  stage.run(makeContext(o));
   return kExitOk;
 }
 
@@ -118,50 +112,42 @@ std::vector<std::string> muxArguments(const Options& o, const StageContext& ctx)
   return args;
 }
 
-// Every stage in order, each timed; stops at the first stage not built and names the rest.
-// Every stage writes its outputs under temporary names, so an interrupted run leaves only
-// complete files, and the render stage skips the frames already rendered: running again
-// resumes.
+// Every stage in order (up to --stop-before), each timed. Every stage writes its outputs
+// under temporary names, so an interrupted run leaves only complete files, and the render
+// stage skips the frames already rendered: running again resumes.
 int runPipeline(const Options& o) {
   const auto wallStart = std::chrono::steady_clock::now();
   StageContext ctx = makeContext(o);
   const auto& stages = pipelineStages();
   std::vector<StageTiming> timings;
   std::unique_ptr<ChildStage> mux;
-  for (size_t i = 0; i < stages.size(); ++i) {
-    if (stages[i].name == o.stopBefore) {
+  for (const StageInfo& stage : stages) {
+    if (stage.name == o.stopBefore) {
       if (!ctx.quiet) fmt::print(stderr, "animconv: the stages before {} done in {:.1f} s\n", o.stopBefore, secondsSince(wallStart));
       return kExitOk;
     }
-    try {
-      if (!ctx.quiet) fmt::print(stderr, "animconv: {}\n", stages[i].name);
-      const auto stageStart = std::chrono::steady_clock::now();
-      const std::string name = stages[i].name;
-      if (name == "render") {
-        // The mux runs beside the render in a fresh process (cli/child_stage.h), and encodes
-        // each frame as the render hands it over.
-        std::vector<std::string> args = muxArguments(o, ctx);
-        args.push_back("--frames-from-stdin");
-        // Its progress would only repeat the render's, on the same terminal; errors still show.
-        if (!o.quiet) args.push_back("--quiet");
-        mux = std::make_unique<ChildStage>(args);
-        ctx.frameSink = [&mux](int64_t f, const std::vector<uint8_t>* rgb, int width, int height) {
-          video::writeStreamedFrame(mux->input(), f, rgb ? rgb->data() : nullptr, width, height);
-        };
-        stages[i].run(ctx);
-        ctx.frameSink = nullptr;
-      } else if (name == "mux") {
-        if (const int code = mux->finish(); code != kExitOk) return code;
-      } else {
-        stages[i].run(ctx);
-      }
-      timings.push_back({stages[i].name, secondsSince(stageStart)});
-    } catch (const StageNotBuilt&) {
-      std::string rest;
-      for (size_t j = i; j < stages.size(); ++j) rest += (rest.empty() ? "" : ", ") + std::string(stages[j].name);
-      fmt::print(stderr, "animconv: {} is valid; stages not built yet: {}\n", ctx.scene.file.string(), rest);
-      return kExitNotBuilt;
+    if (!ctx.quiet) fmt::print(stderr, "animconv: {}\n", stage.name);
+    const auto stageStart = std::chrono::steady_clock::now();
+    const std::string name = stage.name;
+    if (name == "render") {
+      // The mux runs beside the render in a fresh process (cli/child_stage.h), and encodes
+      // each frame as the render hands it over.
+      std::vector<std::string> args = muxArguments(o, ctx);
+      args.push_back("--frames-from-stdin");
+      // Its progress would only repeat the render's, on the same terminal; errors still show.
+      if (!o.quiet) args.push_back("--quiet");
+      mux = std::make_unique<ChildStage>(args);
+      ctx.frameSink = [&mux](int64_t f, const std::vector<uint8_t>* rgb, int width, int height) {
+        video::writeStreamedFrame(mux->input(), f, rgb ? rgb->data() : nullptr, width, height);
+      };
+      stage.run(ctx);
+      ctx.frameSink = nullptr;
+    } else if (name == "mux") {
+      if (const int code = mux->finish(); code != kExitOk) return code;
+    } else {
+      stage.run(ctx);
     }
+    timings.push_back({stage.name, secondsSince(stageStart)});
   }
   const RunReport report = reportRun(ctx, std::move(timings), secondsSince(wallStart));
   fmt::print(stderr, "{}\n", summaryLine(report));
@@ -210,7 +196,7 @@ int main(int argc, char** argv) {
     if (name == "mux") {
       cmd->add_flag("--discard-frames", o.discardFrames, "Delete frames/ after a successful mux");
       cmd->add_option("--frames", o.frames, "Only frames FIRST:LAST (inclusive), with their stretch of the speech");
-      cmd->add_flag("--preview", o.preview, "Encode fast (libx264's veryfast preset) for a preview");
+      cmd->add_flag("--preview", o.preview, "Encode fast (libx264's superfast preset) for a preview");
       cmd->add_flag("--frames-from-stdin", o.framesFromStdin,
                     "Take the frames from animconv run through stdin as they are rendered");
       cmd->add_flag("--verify-frames", o.verifyFrames,

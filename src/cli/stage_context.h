@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -34,11 +33,6 @@ struct StageContext {
   std::function<void(int64_t frame, const std::vector<uint8_t>* rgb, int width, int height)> frameSink;
 };
 
-// Thrown by a stage whose code is not written yet; the CLI reports it and exits 3.
-struct StageNotBuilt : std::runtime_error {
-  explicit StageNotBuilt(const std::string& stage) : std::runtime_error(stage) {}
-};
-
 // The size and samples a render with these options draws (and the mux's --verify-frames
 // expects), render/render_size.h.
 inline render::RenderSize renderSizeOf(const StageContext& ctx) {
@@ -54,7 +48,7 @@ struct StageInfo {
   StageFn run;
 };
 
-// The pipeline in order (DESIGN.md); each stage's function lives in cmd_<stage>.cpp.
+// The pipeline in order (README.md's table); each stage's function lives in cmd_<stage>.cpp.
 const std::vector<StageInfo>& pipelineStages();
 
 void stagePlan(const StageContext&);

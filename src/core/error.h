@@ -47,7 +47,6 @@ enum ExitCode : int {
   kExitOk = 0,
   kExitFailure = 1,    // a stage failed while running
   kExitBadInput = 2,   // the scene or an input file is malformed
-  kExitNotBuilt = 3,   // the stage is not built yet
 };
 
 }  // namespace animconv

@@ -1,5 +1,5 @@
 #pragma once
-// animation.glb (docs/ANIMATION_GLB.md in the team notes; docs/motion.md): both figures
+// animation.glb (its layout: docs/motion.md): both figures
 // placed on the stage and coloured from the scene, one animation "conversation" with a key
 // at every frame i / fps: a rotation channel for every joint, the root's translation, and a
 // weights channel for every mesh with morph targets. asset.extras carries fps, frameCount,

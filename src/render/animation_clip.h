@@ -1,5 +1,5 @@
 #pragma once
-// animation.glb as the renderer sees it (team contract ANIMATION_GLB.md): the node tree of
+// animation.glb as the renderer sees it (its layout: docs/motion.md): the node tree of
 // both figures, their meshes (rigid segments and the morphing faces), and the animation
 // "conversation" sampled per frame. Read with tinygltf, independent of the stages that wrote it.
 #include <cstdint>

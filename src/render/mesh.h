@@ -9,7 +9,7 @@
 
 namespace animconv::render {
 
-// How a surface reflects light; chosen from the material's part name (ANIMATION_GLB.md).
+// How a surface reflects light; chosen from the material's part name (docs/figure.md).
 struct Material {
   std::string name;              // "skin", "iris", "counter", ...
   glm::vec3 albedo{0.5f};        // linear diffuse colour

@@ -1,7 +1,7 @@
 #pragma once
-// A small animation.glb built in the test with tinygltf, in the layout of the team's
-// contract: two top nodes named by the agents, rigid segments (boxes) on joint nodes, a head
-// with morph targets, rotation, translation and weights channels keyed at every frame.
+// A small animation.glb built in the test with tinygltf, in the layout of docs/motion.md:
+// two top nodes named by the agents, rigid segments (boxes) on joint nodes, a head with
+// morph targets, rotation, translation and weights channels keyed at every frame.
 #include <filesystem>
 #include <string>
 
