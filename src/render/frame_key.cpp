@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include "core/error.h"
+#include "core/rng.h"
 #include "render/render_animation.h"
 
 namespace animconv::render {
@@ -12,14 +13,45 @@ namespace {
 constexpr const char* kAnimationKey = "animconv:hash";
 constexpr const char* kSettingsKey = "animconv:settings";
 
+// A section of the scene file as written (null when absent): its parsed JSON, whose dump
+// is canonical (sorted keys, one spelling per number).
+Json sceneSection(const scene::Scene& scene, const char* name) {
+  if (!scene.document || !scene.document->json().contains(name)) return nullptr;
+  return scene.document->json().at(name);
+}
+
 }  // namespace
+
+std::string renderSettingsKey(const scene::Scene& scene, const FrameSettings& settings) {
+  Json render = sceneSection(scene, "render");
+  if (render.is_object()) render.erase("crf");
+  Json places = Json::array();
+  for (const auto& a : scene.agents) places.push_back(a.position);
+  const Json key = {{"renderer", kRendererVersion}, {"stage", sceneSection(scene, "stage")},
+                    {"render", render},             {"agents", places},
+                    {"seed", scene.seed},           {"frame", settings}};
+  return fmt::format("{}x{} spp{} {:016x}", settings.width, settings.height, settings.spp, hashName(key.dump()));
+}
+
+FrameSettings frameSettingsFor(const scene::Scene& scene, int width, int height, int spp) {
+  FrameSettings s;
+  s.width = width;
+  s.height = height;
+  s.spp = spp;
+  s.seed = scene.seed;
+  return s;
+}
 
 ImageMetadata FrameKey::metadata() const {
   return {{kAnimationKey, animation}, {kSettingsKey, settings}, {"Software", kRendererVersion}};
 }
 
+FrameKey frameKeyFor(const std::string& animationHash, const scene::Scene& scene, const FrameSettings& settings) {
+  return {animationHash, renderSettingsKey(scene, settings)};
+}
+
 FrameKey frameKeyFor(const std::string& animationHash, const scene::Scene& scene, int width, int height, int spp) {
-  return {animationHash, renderSettingsKey(scene, width, height, spp)};
+  return frameKeyFor(animationHash, scene, frameSettingsFor(scene, width, height, spp));
 }
 
 FrameKey readFrameKey(const std::filesystem::path& frame) {

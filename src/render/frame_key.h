@@ -1,13 +1,14 @@
 #pragma once
 // What a rendered frame shows, as the frame itself records it: the animation (animation.glb's
-// hash) and the render settings (renderSettingsKey: size, samples, set, camera, lights, seed),
-// two text chunks of every PNG. The render skips a frame whose key is the one it would write;
+// hash) and the render settings (renderSettingsKey: the scene's whole stage and render
+// sections, the agents' places, every FrameSettings member), two text chunks of every PNG. The render skips a frame whose key is the one it would write;
 // the farm's mux refuses a frame set in which any frame is missing or has another key.
 #include <cstdint>
 #include <filesystem>
 #include <string>
 
 #include "render/image_io.h"
+#include "render/integrator.h"
 #include "scene/scene.h"
 
 namespace animconv::render {
@@ -24,8 +25,19 @@ struct FrameKey {
   ImageMetadata metadata() const;
 };
 
+// What a frame's pixels depend on besides the animation, hashed from one canonical JSON value:
+// the scene's `stage` and `render` sections as the file writes them (so a field added to
+// either changes the key without this code knowing of it; `crf` alone is left out, the
+// encoder's), the agents' places (the default camera and lights are set from them), and
+// every FrameSettings member (its field list, which no member can be missing from).
+std::string renderSettingsKey(const scene::Scene& scene, const FrameSettings& settings);
+
+// The settings `animconv render` draws a frame of `scene` with at this size and samples.
+FrameSettings frameSettingsFor(const scene::Scene& scene, int width, int height, int spp);
+
 // The key of every frame that `animconv render` writes of animation `animationHash` in `scene`
-// at this size and samples.
+// with these settings (or at this size and samples).
+FrameKey frameKeyFor(const std::string& animationHash, const scene::Scene& scene, const FrameSettings& settings);
 FrameKey frameKeyFor(const std::string& animationHash, const scene::Scene& scene, int width, int height, int spp);
 
 // The key a frame on disk carries; both fields empty when it is missing, unreadable or

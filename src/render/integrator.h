@@ -10,6 +10,7 @@
 #include <mutex>
 #include <vector>
 
+#include "core/json_fields.h"
 #include "render/camera.h"
 #include "render/lights.h"
 #include "render/ray_packets.h"
@@ -34,6 +35,15 @@ struct FrameSettings {
   OcclusionRays occlusionRays = OcclusionRays::Packets;
   uint64_t seed = 1;            // the scene's seed
 };
+// Every setting is part of the key of the frames on disk (render/frame_key.h): a member
+// missing from this list does not compile.
+constexpr auto jsonFields(const FrameSettings*) {
+  using S = FrameSettings;
+  return std::tuple{jsonField("width", &S::width), jsonField("height", &S::height), jsonField("spp", &S::spp),
+                    jsonField("aoSamples", &S::aoSamples), jsonField("aoDistance", &S::aoDistance),
+                    jsonField("primaryStreams", &S::primaryStreams), jsonField("occlusionRays", &S::occlusionRays),
+                    jsonField("seed", &S::seed)};
+}
 
 // Linear RGB, row after row from the top.
 struct Image {

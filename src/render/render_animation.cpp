@@ -12,7 +12,6 @@
 
 #include "core/error.h"
 #include "core/progress.h"
-#include "core/rng.h"
 #include "render/animation_clip.h"
 #include "render/camera.h"
 #include "render/frame_key.h"
@@ -31,8 +30,6 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void appendVec(std::string& s, const scene::Vec3& v) { s += fmt::format("{},{},{};", v[0], v[1], v[2]); }
-
 // What a render killed while writing left of frames first..last: ".00042.png.tmp-<pid>"
 // (core/atomic_file.h). Only this range's: a render of other frames may be writing its own
 // into the same folder (the farm's chunks).
@@ -49,32 +46,6 @@ void removeStaleTemporaries(const std::filesystem::path& dir, int64_t first, int
 }
 
 }  // namespace
-
-std::filesystem::path framePath(const std::filesystem::path& dir, int64_t frame, const std::string& ext) {
-  return dir / (fmt::format("{:05d}", frame) + ext);
-}
-
-std::string renderSettingsKey(const scene::Scene& scene, int width, int height, int spp) {
-  std::string s = fmt::format("{} {}x{} spp{} seed{};", kRendererVersion, width, height, spp, scene.seed);
-  const auto& st = scene.stage;
-  appendVec(s, st.floorColor);
-  appendVec(s, st.wallColor);
-  s += fmt::format("{};", st.wallDistance);
-  for (const auto& p : st.props) {
-    s += p.kind + ";";
-    appendVec(s, p.position), appendVec(s, p.size), appendVec(s, p.color);
-    s += fmt::format("{};", p.rotationDegrees);
-  }
-  appendVec(s, st.camera.position), appendVec(s, st.camera.target);
-  s += fmt::format("{};{};", st.camera.fovDegrees, st.camera.isDefault);
-  for (const auto& l : st.lights) {
-    s += l.kind + ";";
-    appendVec(s, l.position), appendVec(s, l.color);
-    s += fmt::format("{};{};", l.intensity, l.radius);
-  }
-  for (const auto& a : scene.agents) appendVec(s, a.position);
-  return fmt::format("{}x{} spp{} {:016x}", width, height, spp, hashName(s));
-}
 
 RenderReport renderAnimation(const RenderJob& job) {
   const auto start = std::chrono::steady_clock::now();
@@ -94,12 +65,8 @@ RenderReport renderAnimation(const RenderJob& job) {
     last = std::min(last, job.frames->second);
   }
 
-  FrameSettings settings;
-  settings.width = job.width;
-  settings.height = job.height;
-  settings.spp = job.spp;
-  settings.seed = scene.seed;
-  const FrameKey key = frameKeyFor(clip.hash, scene, job.width, job.height, job.spp);
+  const FrameSettings settings = frameSettingsFor(scene, job.width, job.height, job.spp);
+  const FrameKey key = frameKeyFor(clip.hash, scene, settings);
   const ImageMetadata metadata = key.metadata();
   auto upToDate = [&](int64_t f) { return readFrameKey(framePath(job.framesDir, f, job.extension)) == key; };
   removeStaleTemporaries(job.framesDir, first, last, job.extension);

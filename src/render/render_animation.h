@@ -11,6 +11,7 @@
 #include <string>
 #include <utility>
 
+#include "render/frame_files.h"
 #include "scene/scene.h"
 
 namespace animconv::render {
@@ -44,13 +45,5 @@ struct RenderReport {
 };
 
 RenderReport renderAnimation(const RenderJob& job);
-
-// frames/00042.png
-std::filesystem::path framePath(const std::filesystem::path& framesDir, int64_t frame,
-                                const std::string& extension = ".png");
-
-// What a frame's pixels depend on besides the animation: size, samples, set, camera, lights
-// and seed, hashed into the metadata that decides whether a frame can be skipped.
-std::string renderSettingsKey(const scene::Scene& scene, int width, int height, int spp);
 
 }  // namespace animconv::render

@@ -25,8 +25,4 @@ ClipRange clipRange(double duration, double fps,
   return clip;
 }
 
-std::filesystem::path framePath(const std::filesystem::path& framesDir, int64_t frame) {
-  return framesDir / fmt::format("{:05d}.png", frame);
-}
-
 }  // namespace animconv::video

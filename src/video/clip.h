@@ -25,7 +25,4 @@ struct ClipRange {
 ClipRange clipRange(double duration, double fps,
                     const std::optional<std::pair<int64_t, int64_t>>& frames);
 
-// frames/NNNNN.png: five digits from 00000, as the render stage names them.
-std::filesystem::path framePath(const std::filesystem::path& framesDir, int64_t frame);
-
 }  // namespace animconv::video

@@ -14,12 +14,14 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/progress.h"
+#include "render/frame_files.h"
 #include "video/frame_stream.h"
 #include "video/mp4_writer.h"
 #include "video/speech_audio.h"
 
 namespace animconv::video {
 namespace fs = std::filesystem;
+using render::framePath;
 namespace {
 
 struct RgbImage {

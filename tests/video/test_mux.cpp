@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "synthetic_media.h"
 #include "test_support.h"
+#include "render/frame_files.h"
 #include "video/mux.h"
 
 namespace fs = std::filesystem;
@@ -67,5 +68,5 @@ TEST_CASE("the clip covers the conversation, or the frames asked for") {
   CHECK(part.last == 74);  // clamped to the conversation
   CHECK(part.start() == Approx(10.0 / 30));
   CHECK_THROWS_AS(video::clipRange(2.5, 30, std::pair<int64_t, int64_t>{75, 80}), InputError);
-  CHECK(video::framePath("frames", 7) == fs::path("frames/00007.png"));
+  CHECK(render::framePath("frames", 7) == fs::path("frames/00007.png"));
 }
