@@ -11,6 +11,6 @@ set_source_files_properties(tile_lanes.cpp PROPERTIES COMPILE_OPTIONS "-fno-math
 
 # The raw-Embree limit and the renderer's own rays per second on one frame (scripts/bench.d/60-render).
 add_executable(animconv-render-bench render_bench.cpp)
-target_link_libraries(animconv-render-bench PRIVATE animconv::render)
+target_link_libraries(animconv-render-bench PRIVATE animconv::render CLI11::CLI11)
 animconv_warnings(animconv-render-bench)
 set_target_properties(animconv-render-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -5,6 +5,9 @@
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
+#include "render/animation_clip.h"
+#include "render/render_scene.h"
+
 namespace animconv::render {
 
 namespace {
@@ -53,6 +56,14 @@ CameraRig cameraFor(const scene::Scene& scene, float figureTop, float aspect) {
   const auto& c = scene.stage.camera;
   if (c.isDefault) return defaultTwoShot(scene, figureTop, aspect);
   return CameraRig::lookAt(vec(c.position), vec(c.target), static_cast<float>(c.fovDegrees), aspect);
+}
+
+CameraRig clipCamera(const scene::Scene& scene, const RenderScene& world, const AnimationClip& clip, int width,
+                     int height) {
+  glm::vec3 lo, hi;
+  world.figureBounds(clip.pose(0), lo, hi);
+  const float figureTop = hi.y > lo.y ? hi.y : 1.8f;
+  return cameraFor(scene, figureTop, static_cast<float>(width) / static_cast<float>(height));
 }
 
 }  // namespace animconv::render

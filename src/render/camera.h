@@ -38,4 +38,12 @@ CameraRig defaultTwoShot(const scene::Scene& scene, float figureTop, float aspec
 
 CameraRig cameraFor(const scene::Scene& scene, float figureTop, float aspect);
 
+class AnimationClip;
+class RenderScene;
+
+// The camera of a whole clip on a width x height film: the scene's, or the two-shot framed on
+// the figures as they stand at the clip's first frame (1.8 m tall when it has none).
+CameraRig clipCamera(const scene::Scene& scene, const RenderScene& world, const AnimationClip& clip, int width,
+                     int height);
+
 }  // namespace animconv::render

@@ -4,9 +4,9 @@
 
 #include <charconv>
 #include <chrono>
+#include <cstdio>
 #include <future>
 #include <memory>
-#include <cstdio>
 
 #include <fmt/core.h>
 
@@ -45,6 +45,74 @@ void removeStaleTemporaries(const std::filesystem::path& dir, int64_t first, int
   }
 }
 
+struct FrameRange {
+  int64_t first = 0, last = -1;  // inclusive
+};
+
+// The clip's frames, or those --frames asks for clamped to the clip.
+FrameRange framesToRender(const AnimationClip& clip, const std::optional<std::pair<int64_t, int64_t>>& asked) {
+  FrameRange r{0, clip.frameCount - 1};
+  if (!asked) return r;
+  if (asked->first > r.last)
+    throw InputError(
+        fmt::format("--frames {}:{}: the animation has frames 0 to {} only", asked->first, asked->second, r.last));
+  return {asked->first, std::min(r.last, asked->second)};
+}
+
+// Writes frames in order, each while the next one renders: encoding a PNG would otherwise
+// leave every core but one idle. One write at a time keeps the frames in order on disk, and
+// hands each to job.onFrame in order.
+class FrameWriter {
+ public:
+  FrameWriter(const RenderJob& job, ImageMetadata metadata) : job_(job), metadata_(std::move(metadata)) {}
+  ~FrameWriter() {  // after an error elsewhere: let the write end, its own error unsaid
+    if (writing_.valid()) writing_.wait();
+  }
+
+  // A frame already on disk, handed on after the frames before it.
+  void kept(int64_t f) {
+    if (!job_.onFrame) return;
+    finish();
+    job_.onFrame(f, nullptr, job_.width, job_.height);
+  }
+
+  void write(int64_t f, Image image) {
+    finish();
+    writing_ = std::async(std::launch::async, [this, f, image = std::move(image)] {
+      const auto path = framePath(job_.framesDir, f, job_.extension);
+      if (job_.extension != ".png" || !job_.onFrame) return writeImage(path, image, metadata_);
+      const std::vector<uint8_t> rgb = toSrgb8(image);
+      writePng(path, image.width, image.height, rgb, metadata_);
+      job_.onFrame(f, &rgb, image.width, image.height);
+    });
+  }
+
+  // Waits for the frame being written; rethrows its error.
+  void finish() {
+    if (writing_.valid()) writing_.get();
+  }
+
+ private:
+  const RenderJob& job_;
+  const ImageMetadata metadata_;
+  std::future<void> writing_;
+};
+
+// The set layer for the frames to render, made when the first frame is drawn (not on a
+// full resume); null when it would not fit the budget: every frame then traces the whole
+// scene, which gives the same image.
+std::unique_ptr<SetLayer> setLayerFor(const RenderJob& job, const RenderScene& world, const AnimationClip& clip,
+                                      const CameraRig& camera, const LightRig& lights,
+                                      const FrameSettings& settings, FrameRange frames) {
+  if (!job.setLayer || SetLayer::fixedBytesFor(settings) > kSetLayerBudget) return nullptr;
+  // Only set samples that a figure may shadow in these frames keep their rays.
+  auto layer = std::make_unique<SetLayer>(world, camera, lights, settings,
+                                          world.figureSpace(clip, frames.first, frames.last),
+                                          kSetLayerBudget - SetLayer::fixedBytesFor(settings));
+  if (!layer->complete()) layer.reset();
+  return layer;
+}
+
 }  // namespace
 
 RenderReport renderAnimation(const RenderJob& job) {
@@ -56,20 +124,10 @@ RenderReport renderAnimation(const RenderJob& job) {
   if (!clip.sceneName.empty() && clip.sceneName != scene.name)
     std::fprintf(stderr, "animconv: warning: %s was animated for scene '%s', rendering it in '%s'\n",
                  job.animation.string().c_str(), clip.sceneName.c_str(), scene.name.c_str());
-  int64_t first = 0, last = clip.frameCount - 1;
-  if (job.frames) {
-    if (job.frames->first > last)
-      throw InputError(fmt::format("--frames {}:{}: the animation has frames 0 to {} only", job.frames->first,
-                                   job.frames->second, last));
-    first = job.frames->first;
-    last = std::min(last, job.frames->second);
-  }
-
+  const FrameRange frames = framesToRender(clip, job.frames);
   const FrameSettings settings = frameSettingsFor(scene, job.width, job.height, job.spp);
   const FrameKey key = frameKeyFor(clip.hash, scene, settings);
-  const ImageMetadata metadata = key.metadata();
-  auto upToDate = [&](int64_t f) { return readFrameKey(framePath(job.framesDir, f, job.extension)) == key; };
-  removeStaleTemporaries(job.framesDir, first, last, job.extension);
+  removeStaleTemporaries(job.framesDir, frames.first, frames.last, job.extension);
 
   RayCounts rays;
   tbb::task_arena arena(job.threads > 0 ? job.threads : tbb::task_arena::automatic);
@@ -77,52 +135,33 @@ RenderReport renderAnimation(const RenderJob& job) {
     const auto buildStart = std::chrono::steady_clock::now();
     RenderScene world(clip, buildSet(scene.stage));
     report.sceneBuildSeconds = secondsSince(buildStart);
-    glm::vec3 lo, hi;
-    world.figureBounds(clip.pose(0), lo, hi);
-    const float figureTop = hi.y > lo.y ? hi.y : 1.8f;
-    const float aspect = static_cast<float>(job.width) / static_cast<float>(job.height);
-    const CameraRig camera = cameraFor(scene, figureTop, aspect);  // fixed for the whole clip
+    const CameraRig camera = clipCamera(scene, world, clip, job.width, job.height);
     const LightRig lights = lightsFor(scene);
-    std::unique_ptr<SetLayer> layer;  // made when the first frame is drawn, not on a full resume
-    bool useLayer = job.setLayer && SetLayer::fixedBytesFor(settings) <= kSetLayerBudget;
-    // A frame is written while the next one renders: encoding a PNG would otherwise leave
-    // every core but one idle. One write at a time keeps the frames in order on disk.
-    std::future<void> writing;
-    ProgressReporter progress("render", last - first + 1, job.quiet);
-    for (int64_t f = first; f <= last; ++f) {
-      if (upToDate(f)) {
+    std::unique_ptr<SetLayer> layer;
+    bool layerTried = false;
+    FrameWriter writer(job, key.metadata());
+    ProgressReporter progress("render", frames.last - frames.first + 1, job.quiet);
+    for (int64_t f = frames.first; f <= frames.last; ++f) {
+      if (readFrameKey(framePath(job.framesDir, f, job.extension)) == key) {
         ++report.skipped;
-        if (job.onFrame) {
-          if (writing.valid()) writing.get();  // the frames before it first: in order
-          job.onFrame(f, nullptr, job.width, job.height);
-        }
+        writer.kept(f);
         progress.update();
         continue;
       }
-      if (useLayer && !layer) {
-        // Only set samples that a figure may shadow in these frames keep their rays.
+      if (!layerTried) {
         const auto layerStart = std::chrono::steady_clock::now();
-        layer = std::make_unique<SetLayer>(world, camera, lights, settings, world.figureSpace(clip, first, last),
-                                           kSetLayerBudget - SetLayer::fixedBytesFor(settings));
-        if (!layer->complete()) layer.reset(), useLayer = false;  // over budget: trace the whole scene
+        layer = setLayerFor(job, world, clip, camera, lights, settings, frames);
         report.setLayerSeconds = secondsSince(layerStart);
+        layerTried = true;
       }
       const auto t0 = std::chrono::steady_clock::now();
       world.update(clip.pose(f));
       report.updateSeconds += secondsSince(t0);
-      auto image = std::make_shared<Image>(renderFrame(world, camera, lights, settings, f, &rays, nullptr, layer.get()));
-      if (writing.valid()) writing.get();
-      writing = std::async(std::launch::async, [path = framePath(job.framesDir, f, job.extension), image, &metadata,
-                                                &job, f] {
-        if (job.extension != ".png" || !job.onFrame) return writeImage(path, *image, metadata);
-        const std::vector<uint8_t> rgb = toSrgb8(*image);
-        writePng(path, image->width, image->height, rgb, metadata);
-        job.onFrame(f, &rgb, image->width, image->height);
-      });
+      writer.write(f, renderFrame(world, camera, lights, settings, f, &rays, nullptr, layer.get()));
       ++report.rendered;
       progress.update();
     }
-    if (writing.valid()) writing.get();
+    writer.finish();
     progress.done();
   });
   report.rays = rays.total();
