@@ -46,6 +46,7 @@ void stageRender(const StageContext& ctx) {
   job.height = size.height;
   job.spp = size.spp;
   job.frames = ctx.frames;
+  job.layerFrames = ctx.layerFrames;
   job.threads = ctx.threads;
   job.quiet = ctx.quiet;
   job.onFrame = ctx.frameSink;

@@ -36,6 +36,7 @@ struct Options {
   bool framesFromStdin = false;
   bool verifyFrames = false;
   std::string renderReport;
+  std::string layerFrames;
   std::string stopBefore;
 };
 
@@ -50,6 +51,7 @@ StageContext makeContext(const Options& o) {
   if (!o.resolution.empty()) ctx.resolution = parseResolution(o.resolution);
   if (o.spp > 0) ctx.spp = o.spp;
   if (!o.frames.empty()) ctx.frames = parseFrameRange(o.frames);
+  if (!o.layerFrames.empty()) ctx.layerFrames = parseFrameRange(o.layerFrames, "--set-layer-frames");
   ctx.discardFrames = o.discardFrames;
   ctx.trace = o.trace;
   ctx.framesFromStdin = o.framesFromStdin;
@@ -192,6 +194,9 @@ int main(int argc, char** argv) {
     if (name == "render") {
       addRenderOptions(cmd, o);
       cmd->add_option("--report", o.renderReport, "Write the render's counts and timings to this JSON file");
+      cmd->add_option("--set-layer-frames", o.layerFrames,
+                      "Build the set layer for the figures of frames FIRST:LAST (default: --frames); a chunk of a "
+                      "clip gives the clip's, to draw the bytes a render of the whole clip draws");
     }
     if (name == "mux") {
       cmd->add_flag("--discard-frames", o.discardFrames, "Delete frames/ after a successful mux");

@@ -23,6 +23,7 @@ struct StageContext {
   std::optional<std::pair<int, int>> resolution;           // --resolution WxH
   std::optional<int> spp;                                  // --spp N
   std::optional<std::pair<int64_t, int64_t>> frames;       // --frames A:B (inclusive)
+  std::optional<std::pair<int64_t, int64_t>> layerFrames;  // render --set-layer-frames A:B
   bool discardFrames = false;                              // --discard-frames
   bool trace = false;                                      // --trace: write the nets' transitions
   bool framesFromStdin = false;                            // mux: run hands the frames over

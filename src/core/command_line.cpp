@@ -17,14 +17,14 @@ std::pair<int, int> parseResolution(const std::string& s) {
   return {w, h};
 }
 
-std::pair<int64_t, int64_t> parseFrameRange(const std::string& s) {
+std::pair<int64_t, int64_t> parseFrameRange(const std::string& s, const std::string& option) {
   int64_t a = 0, b = 0;
   auto colon = s.find(':');
   bool ok = colon != std::string::npos &&
             std::from_chars(s.data(), s.data() + colon, a).ec == std::errc() &&
             std::from_chars(s.data() + colon + 1, s.data() + s.size(), b).ec == std::errc();
   if (!ok || a < 0 || b < a)
-    throw InputError("--frames: expected FIRST:LAST frame numbers such as 0:29, found '" + s + "'");
+    throw InputError(option + ": expected FIRST:LAST frame numbers such as 0:29, found '" + s + "'");
   return {a, b};
 }
 

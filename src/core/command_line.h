@@ -10,7 +10,7 @@ namespace animconv {
 // "1280x720"; throws InputError naming the option and what was expected.
 std::pair<int, int> parseResolution(const std::string& text);
 
-// "40:59", inclusive; throws InputError naming the option and what was expected.
-std::pair<int64_t, int64_t> parseFrameRange(const std::string& text);
+// "40:59", inclusive; throws InputError naming `option` and what was expected.
+std::pair<int64_t, int64_t> parseFrameRange(const std::string& text, const std::string& option = "--frames");
 
 }  // namespace animconv

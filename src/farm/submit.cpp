@@ -133,7 +133,8 @@ void planJobs(Planned& p, const SubmitRequest& r) {
   for (const Chunk& c : cutIntoChunks(run.first, run.last, r.chunking))
     run.chunks.push_back({c,
                           {r.animconv.string(), "render", run.scene.string(), "--out", run.runDir.string(), "--frames",
-                           fmt::format("{}:{}", c.first, c.last), "--resolution", size, "--spp", spp}});
+                           fmt::format("{}:{}", c.first, c.last), "--set-layer-frames",
+                           fmt::format("{}:{}", run.first, run.last), "--resolution", size, "--spp", spp}});
   run.muxCommand = {r.animconv.string(), "mux", run.scene.string(), "--out", run.runDir.string(),
                     "--verify-frames", "--resolution", size, "--spp", spp};
   if (run.preview) run.muxCommand.push_back("--preview");

@@ -2,6 +2,7 @@
 
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cstdio>
@@ -57,6 +58,14 @@ FrameRange framesToRender(const AnimationClip& clip, const std::optional<std::pa
     throw InputError(
         fmt::format("--frames {}:{}: the animation has frames 0 to {} only", asked->first, asked->second, r.last));
   return {asked->first, std::min(r.last, asked->second)};
+}
+
+// The frames whose figures the set layer makes room for: job.layerFrames, never less than
+// the frames drawn (a figure there must find its rays kept), clamped to the clip.
+FrameRange layerFrames(const RenderJob& job, const AnimationClip& clip, FrameRange drawn) {
+  if (!job.layerFrames) return drawn;
+  return {std::clamp<int64_t>(job.layerFrames->first, 0, drawn.first),
+          std::clamp(job.layerFrames->second, drawn.last, clip.frameCount - 1)};
 }
 
 // Writes frames in order, each while the next one renders: encoding a PNG would otherwise
@@ -150,7 +159,7 @@ RenderReport renderAnimation(const RenderJob& job) {
       }
       if (!layerTried) {
         const auto layerStart = std::chrono::steady_clock::now();
-        layer = setLayerFor(job, world, clip, camera, lights, settings, frames);
+        layer = setLayerFor(job, world, clip, camera, lights, settings, layerFrames(job, clip, frames));
         report.setLayerSeconds = secondsSince(layerStart);
         layerTried = true;
       }

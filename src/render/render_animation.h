@@ -22,6 +22,10 @@ struct RenderJob {
   std::filesystem::path framesDir;                    // <run>/frames
   int width = 1280, height = 720, spp = 4;
   std::optional<std::pair<int64_t, int64_t>> frames;  // inclusive; clamped to the clip
+  // The frames whose figures the set layer makes room for (default: `frames`). A chunk of a
+  // longer clip passes the clip's frames, so that its layer, and whether the layer fits its
+  // budget, are the whole clip's: its frames are then the whole render's bytes.
+  std::optional<std::pair<int64_t, int64_t>> layerFrames;
   int threads = 0;                                    // 0: all cores
   bool quiet = false;
   std::string extension = ".png";                     // or ".exr" (linear half float)
