@@ -1,6 +1,7 @@
 #include "farm/watch.h"
 
 #include <chrono>
+#include <memory>
 #include <thread>
 
 #include <fmt/core.h>
@@ -23,11 +24,10 @@ struct Followed {
   std::unique_ptr<FrameCounter> frames;
 };
 
+// The counters point into the records, so they are made once the vector holds them all.
 std::vector<Followed> readRuns(const std::vector<std::filesystem::path>& dirs) {
   std::vector<Followed> runs;
-  for (const auto& d : dirs) {
-    runs.push_back({readFarmRun(d), nullptr});
-  }
+  for (const auto& d : dirs) runs.push_back({readFarmRun(d), nullptr});
   for (auto& f : runs) f.frames = std::make_unique<FrameCounter>(f.run);
   return runs;
 }
