@@ -88,6 +88,12 @@ TEST_CASE("a clip rendered in 1, 3 and 7 chunks has the frames and MP4 bytes of 
     CHECK(status.exitCode == 0);
     CHECK(status.output.find("done; frames 21/21 on disk; tasks: 0 pending, 0 running, " + std::to_string(chunks) +
                              " done, 0 failed; mux: done") != std::string::npos);
+    // Without Slurm (its jobs forgotten, or the controller gone), the run folder still tells.
+    const auto offline = runCommand("PATH=/nonexistent " + animconvBinary() + " farm status " + shellPath(run));
+    INFO(offline.output);
+    CHECK(offline.exitCode == 0);
+    CHECK(offline.output.find(std::to_string(chunks) + " done, 0 failed; mux: done") != std::string::npos);
+    CHECK(offline.output.find("Slurm does not answer") != std::string::npos);
   }
 }
 
@@ -116,6 +122,12 @@ TEST_CASE("a batch of two scenes: each mux waits only for its own scene's chunks
   INFO(pending.output);
   CHECK(pending.exitCode == 3);  // still running
   CHECK(pending.output.find("tasks: 2 pending, 0 running, 0 done, 0 failed; mux: pending") != std::string::npos);
+
+  // A folder whose run still has jobs queued is not submitted to again.
+  const auto again = submit(std::string(kBank) + " --frames 0:9" + kTiny + " --out " + shellPath(base / "bank"));
+  INFO(again.output);
+  CHECK(again.exitCode == 2);
+  CHECK(again.output.find("is still going") != std::string::npos);
 
   std::string release = "scontrol release";
   for (const auto& j : jobs) release += " " + j;
