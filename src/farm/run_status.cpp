@@ -52,6 +52,12 @@ TaskStatus taskStatus(const FarmRun& run, const ChunkJob& chunk, const std::opti
     }
   } else if (q && q->state == "COMPLETED") {
     t.phase = Phase::Done;
+  } else if (q && s && s->state == "retrying") {
+    // It exited 75 for Slurm to requeue it (RequeueExit, checked at submit): the queue may
+    // show it ended for a moment before it is pending again.
+    t.phase = Phase::Pending;
+    t.detail = fmt::format("attempt {} of {} is being requeued after exit {}", s->attempt + 1, run.retries + 1,
+                           s->exitCode);
   } else if (q) {
     t.phase = Phase::Failed;
     t.detail = s ? fmt::format("exit {} on {} (Slurm: {})", s->exitCode, attemptText(run, *s), q->state)
