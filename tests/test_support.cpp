@@ -6,6 +6,8 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace animconv::test {
@@ -42,6 +44,37 @@ CommandResult runCommand(const std::string& commandLine) {
   int status = pclose(pipe);
   r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+std::map<std::string, std::string> folderContents(const std::filesystem::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
+    const std::string name = std::filesystem::relative(entry.path(), dir).string();
+    if (entry.is_directory()) {
+      files[name + "/"] = "";
+      continue;
+    }
+    std::ifstream in(entry.path(), std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    files[name] = bytes.str();
+  }
+  return files;
+}
+
+std::string folderChanges(const FolderContents& before, const FolderContents& after) {
+  std::string changes;
+  auto note = [&](const std::string& what, const std::string& name) {
+    changes += (changes.empty() ? "" : "; ") + what + " " + name;
+  };
+  for (const auto& [name, bytes] : after) {
+    auto it = before.find(name);
+    if (it == before.end()) note("added", name);
+    else if (it->second != bytes) note("changed", name);
+  }
+  for (const auto& [name, bytes] : before)
+    if (!after.count(name)) note("removed", name);
+  return changes;
 }
 
 void skip(const std::string& why) {

@@ -2,6 +2,7 @@
 // Shared by the tests: where the animconv binary is, a scratch folder per test, and a way
 // to run the binary and capture what it prints.
 #include <filesystem>
+#include <map>
 #include <string>
 
 namespace animconv::test {
@@ -18,6 +19,13 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 CommandResult runCommand(const std::string& commandLine);
+
+// Every file under `dir` (hidden ones too), by path relative to it, with its bytes: two
+// snapshots compare equal when a command left the folder as it was.
+std::map<std::string, std::string> folderContents(const std::filesystem::path& dir);
+using FolderContents = std::map<std::string, std::string>;
+// What differs between two snapshots ("added x; changed y; removed z"), empty when nothing.
+std::string folderChanges(const FolderContents& before, const FolderContents& after);
 
 // The exit code CTest reads as "skipped" (SKIP_RETURN_CODE, cmake/AnimconvHelpers.cmake).
 constexpr int kSkipReturnCode = 77;

@@ -100,7 +100,7 @@ void writeBml(const std::filesystem::path& dir, const Score& score, const speech
       if (name.rfind("turn-", 0) != 0 || entry.path().extension() != ".xml") continue;
       bool current = false;
       for (const auto& b : blocks) current = current || name == b.id + ".xml";
-      if (!current) fs::remove(entry.path());
+      if (!current) removeOutput(entry.path());
     }
 }
 

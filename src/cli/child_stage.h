@@ -15,8 +15,10 @@ namespace animconv::cli {
 class ChildStage {
  public:
   // Starts this executable with `args` (after argv[0]); stdout and stderr are shared, stdin
-  // is the read end of a pipe whose write end is `input()`.
-  explicit ChildStage(const std::vector<std::string>& args);
+  // is the read end of a pipe whose write end is `input()`. `lockFd`, when given, is the
+  // run folder's lock (RunFolderLock::inheritableFd()): the child inherits it, named in its
+  // environment, and this process closes its copy once the child has started.
+  explicit ChildStage(const std::vector<std::string>& args, int lockFd = -1);
   ~ChildStage();  // stops a child that was never finished
   ChildStage(const ChildStage&) = delete;
   ChildStage& operator=(const ChildStage&) = delete;

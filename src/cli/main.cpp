@@ -2,6 +2,9 @@
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
+#include <signal.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -11,9 +14,11 @@
 #include "cli/run_report.h"
 #include "video/frame_stream.h"
 #include "cli/stage_context.h"
+#include "core/atomic_file.h"
 #include "core/command_line.h"
 #include "core/error.h"
 #include "core/progress.h"
+#include "core/run_folder_lock.h"
 #ifdef ANIMCONV_FARM
 #include "farm/farm_command.h"
 #endif
@@ -77,8 +82,24 @@ void addRenderOptions(CLI::App* cmd, Options& o) {
   cmd->add_option("--frames", o.frames, "Only frames FIRST:LAST (inclusive)");
 }
 
+// Render chunks share the run folder; every other stage has it alone (core/run_folder_lock.h).
+RunFolderLock::Mode lockModeOf(const StageInfo& stage) {
+  return std::string(stage.name) == "render" ? RunFolderLock::Mode::Shared : RunFolderLock::Mode::Exclusive;
+}
+
+// A stage's outputs appear together when it succeeds and not at all when it fails
+// (core/atomic_file.h); the render's frames are committed one by one, so that it resumes.
+void runInBatch(const StageInfo& stage, StageContext& ctx) {
+  if (std::string(stage.name) == "render") return stage.run(ctx);
+  OutputBatch outputs;
+  stage.run(ctx);
+  outputs.commit();
+}
+
 int runStage(const StageInfo& stage, const Options& o) {
-  stage.run(makeContext(o));
+  StageContext ctx = makeContext(o);
+  const RunFolderLock lock(ctx.outDir, lockModeOf(stage), std::string("animconv ") + stage.name);
+  runInBatch(stage, ctx);
   return kExitOk;
 }
 
@@ -120,6 +141,7 @@ std::vector<std::string> muxArguments(const Options& o, const StageContext& ctx)
 int runPipeline(const Options& o) {
   const auto wallStart = std::chrono::steady_clock::now();
   StageContext ctx = makeContext(o);
+  const RunFolderLock lock(ctx.outDir, RunFolderLock::Mode::Exclusive, "animconv run");
   const auto& stages = pipelineStages();
   std::vector<StageTiming> timings;
   std::unique_ptr<ChildStage> mux;
@@ -138,7 +160,8 @@ int runPipeline(const Options& o) {
       args.push_back("--frames-from-stdin");
       // Its progress would only repeat the render's, on the same terminal; errors still show.
       if (!o.quiet) args.push_back("--quiet");
-      mux = std::make_unique<ChildStage>(args);
+      // The mux holds the run's lock through an inherited descriptor.
+      mux = std::make_unique<ChildStage>(args, lock.inheritableFd());
       ctx.frameSink = [&mux](int64_t f, const std::vector<uint8_t>* rgb, int width, int height) {
         video::writeStreamedFrame(mux->input(), f, rgb ? rgb->data() : nullptr, width, height);
       };
@@ -147,7 +170,7 @@ int runPipeline(const Options& o) {
     } else if (name == "mux") {
       if (const int code = mux->finish(); code != kExitOk) return code;
     } else {
-      stage.run(ctx);
+      runInBatch(stage, ctx);
     }
     timings.push_back({stage.name, secondsSince(stageStart)});
   }
@@ -169,6 +192,9 @@ int checkScene(const std::string& path) {
 int main(int argc, char** argv) {
   using namespace animconv;
   using namespace animconv::cli;
+  // Past a file size limit (ulimit -f, a batch system's), a write fails with EFBIG and the
+  // stage reports it, instead of the process being killed with nothing said.
+  ::signal(SIGXFSZ, SIG_IGN);
 
   CLI::App app{"animconv: animated conversation between two agents, from a scene file to an MP4\n"
                "(after Cassell, Pelachaud, Badler, Steedman et al., SIGGRAPH '94)"};

@@ -2,6 +2,10 @@
 
 #include <EST_Wave.h>
 
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
 extern "C" {
 #include <libavutil/channel_layout.h>
 #include <libavutil/opt.h>
@@ -16,10 +20,18 @@ namespace animconv::speech {
 void writeWav(const std::filesystem::path& path, const std::vector<int16_t>& samples, int sampleRate) {
   EST_Wave wave(static_cast<int>(samples.size()), 1, sampleRate);
   for (size_t i = 0; i < samples.size(); ++i) wave.a_no_check(static_cast<int>(i), 0) = samples[i];
-  AtomicFile file(path);
-  if (wave.save(EST_String(file.tempPath().c_str()), "riff") != write_ok)
-    throw Error("cannot write " + path.string());
-  file.commit();
+  // The Speech Tools format the RIFF bytes in memory; writeFileAtomic writes them, so that a
+  // full disk is reported with its reason and leaves no file behind.
+  char* bytes = nullptr;
+  size_t size = 0;
+  FILE* memory = open_memstream(&bytes, &size);
+  if (!memory) throw Error("cannot write " + path.string() + ": out of memory");
+  const bool saved = wave.save(memory, "riff") == write_ok;
+  std::fclose(memory);
+  const std::string riff(bytes ? bytes : "", bytes ? size : 0);
+  std::free(bytes);
+  if (!saved) throw Error("cannot write " + path.string() + ": the Speech Tools could not format the WAV");
+  writeFileAtomic(path, riff);
 }
 
 std::vector<int16_t> resample(const std::vector<int16_t>& samples, int fromRate, int toRate) {

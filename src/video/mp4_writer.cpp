@@ -22,6 +22,7 @@ namespace animconv::video {
 
 struct Mp4Writer::Impl {
   std::filesystem::path path;
+  std::string shown;  // the file named in errors
   AVFormatContext* format = nullptr;
   AVCodecContext* videoCodec = nullptr;
   AVCodecContext* audioCodec = nullptr;
@@ -52,14 +53,14 @@ struct Mp4Writer::Impl {
 
   // Sends one frame (nullptr: flush) and writes every packet the encoder gives back.
   void encode(AVCodecContext* codec, AVStream* stream, const AVFrame* frame) {
-    checkAv(avcodec_send_frame(codec, frame), "encoding " + path.string());
+    checkAv(avcodec_send_frame(codec, frame), "encoding " + shown);
     while (true) {
       int ret = avcodec_receive_packet(codec, packet);
       if (ret == AVERROR(EAGAIN) || ret == AVERROR_EOF) return;
-      checkAv(ret, "encoding " + path.string());
+      checkAv(ret, "encoding " + shown);
       av_packet_rescale_ts(packet, codec->time_base, stream->time_base);
       packet->stream_index = stream->index;
-      checkAv(av_interleaved_write_frame(format, packet), "writing " + path.string());
+      checkAv(av_interleaved_write_frame(format, packet), "cannot write " + shown);
     }
   }
 
@@ -139,10 +140,11 @@ struct Mp4Writer::Impl {
 };
 
 Mp4Writer::Mp4Writer(const std::filesystem::path& path, const VideoSettings& video,
-                     const AudioSettings& audio)
+                     const AudioSettings& audio, const std::filesystem::path& shownAs)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.path = path;
+  m.shown = (shownAs.empty() ? path : shownAs).string();
   // The format is named, not guessed: the file is written under a temporary name.
   av_log_set_level(AV_LOG_ERROR);  // libx264 and the AAC encoder print statistics otherwise
   checkAv(avformat_alloc_output_context2(&m.format, nullptr, "mp4", path.c_str()), "MP4 muxer");
@@ -150,12 +152,12 @@ Mp4Writer::Mp4Writer(const std::filesystem::path& path, const VideoSettings& vid
   m.packet = av_packet_alloc();
   m.openVideo(video);
   m.openAudio(audio);
-  checkAv(avio_open(&m.format->pb, path.c_str(), AVIO_FLAG_WRITE), "cannot create " + path.string());
+  checkAv(avio_open(&m.format->pb, path.c_str(), AVIO_FLAG_WRITE), "cannot write " + m.shown);
   AVDictionary* options = nullptr;
   av_dict_set(&options, "movflags", "+faststart", 0);
   int ret = avformat_write_header(m.format, &options);
   av_dict_free(&options);
-  checkAv(ret, "writing the MP4 header of " + path.string());
+  checkAv(ret, "cannot write " + m.shown + " (its header)");
   m.headerWritten = true;
 }
 
@@ -188,8 +190,8 @@ void Mp4Writer::finish() {
   m.pending.clear();
   m.encode(m.videoCodec, m.videoStream, nullptr);
   m.encode(m.audioCodec, m.audioStream, nullptr);
-  checkAv(av_write_trailer(m.format), "writing the MP4 index of " + m.path.string());
-  checkAv(avio_closep(&m.format->pb), "closing " + m.path.string());
+  checkAv(av_write_trailer(m.format), "cannot write " + m.shown + " (its index)");
+  checkAv(avio_closep(&m.format->pb), "cannot write " + m.shown);
   m.finished = true;
 }
 

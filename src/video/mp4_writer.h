@@ -29,7 +29,9 @@ struct AudioSettings {
 
 class Mp4Writer {
  public:
-  Mp4Writer(const std::filesystem::path& path, const VideoSettings& video, const AudioSettings& audio);
+  // Writes `path`; errors name `shownAs` instead when given (the target of a temporary path).
+  Mp4Writer(const std::filesystem::path& path, const VideoSettings& video, const AudioSettings& audio,
+            const std::filesystem::path& shownAs = {});
   ~Mp4Writer();
   Mp4Writer(const Mp4Writer&) = delete;
   Mp4Writer& operator=(const Mp4Writer&) = delete;

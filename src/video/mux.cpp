@@ -153,7 +153,7 @@ MuxResult muxClip(const MuxRequest& r) {
   AudioSettings as;
   MuxResult result{r.clip.frames(), first.width, first.height, r.clip.duration()};
   {
-    Mp4Writer writer(file.tempPath(), vs, as);
+    Mp4Writer writer(file.tempPath(), vs, as, r.output);
     ProgressReporter progress("mux", r.clip.frames(), r.quiet);
     // The sound of frame k is the stretch [k, k + 1) / fps of the clip: adding it frame by
     // frame keeps the two streams interleaved and on one clock.

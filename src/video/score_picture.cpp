@@ -1,11 +1,14 @@
 #include "video/score_picture.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <fmt/core.h>
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
+#include <vector>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -144,10 +147,15 @@ void writeScorePicture(const std::filesystem::path& png, const ScoreLayout& layo
     if (pass == 0) drawAxis(c, layout.duration, kTitleHeight, height);
   }
 
-  AtomicFile file(png);
-  if (!c.img.write(file.tempPath().string(), OIIO::TypeDesc::UINT8, "png"))
-    throw Error("cannot write " + png.string() + ": " + c.img.geterror());
-  file.commit();
+  // Encoded in memory and written by writeFileAtomic, which reports a full disk (libpng's
+  // writes through a file would end short without a word).
+  std::vector<unsigned char> bytes;
+  OIIO::Filesystem::IOVecOutput proxy(bytes);
+  auto out = OIIO::ImageOutput::create("png");
+  if (!out || !out->set_ioproxy(&proxy) || !out->open(png.filename().string(), c.img.spec()) || !c.img.write(out.get()) ||
+      !out->close())
+    throw Error("cannot encode " + png.string() + ": " + (out ? out->geterror() : OIIO::geterror()));
+  writeFileAtomic(png, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace animconv::video
