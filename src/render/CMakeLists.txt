@@ -1,7 +1,7 @@
 # The Embree renderer (docs/render.md): animation.glb + the scene's stage -> frames/NNNNN.png.
 animconv_library(render
   SOURCES mesh.cpp animation_clip.cpp gltf_accessor.cpp set_builder.cpp render_scene.cpp camera.cpp
-          lights.cpp cmj_table.cpp light_sampling.cpp ray_packets.cpp hit_batch.cpp tile_lanes.cpp set_layer.cpp integrator.cpp shading.cpp png_file.cpp image_io.cpp frame_key.cpp render_animation.cpp
+          lights.cpp cmj_table.cpp light_sampling.cpp ray_packets.cpp hit_batch.cpp tile_lanes.cpp set_tracer.cpp set_layer.cpp integrator.cpp shading.cpp png_file.cpp image_io.cpp frame_key.cpp clip_frames.cpp render_animation.cpp
   DEPS animconv::core animconv::scene embree TBB::tbb OpenImageIO::OpenImageIO
        OpenEXR::OpenEXR PkgConfig::LIBDEFLATE TinyGLTF::TinyGLTF glm::glm fmt::fmt)
 
@@ -14,3 +14,4 @@ add_executable(animconv-render-bench render_bench.cpp)
 target_link_libraries(animconv-render-bench PRIVATE animconv::render CLI11::CLI11)
 animconv_warnings(animconv-render-bench)
 set_target_properties(animconv-render-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+

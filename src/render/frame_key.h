@@ -14,7 +14,7 @@
 namespace animconv::render {
 
 // Part of every frame's settings key: a frame drawn by another version is drawn again.
-inline constexpr const char* kRendererVersion = "animconv-render 2";
+inline constexpr const char* kRendererVersion = "animconv-render 3";
 
 struct FrameKey {
   std::string animation;  // "animconv:hash"

@@ -40,7 +40,7 @@ struct TileScratch {
   std::optional<OcclusionPackets> packets;  // one kind of the hits' occlusion rays at a time
   std::vector<RTCRay> setOcclusion;     // set samples' rays, against the figures alone
   std::vector<SetRay> setRays;
-  std::vector<glm::vec3> setLight;      // per sample: what the set layer says reaches it
+  std::vector<glm::vec3> setBlocked;    // per sample: what the figures block of its set light
   std::vector<uint32_t> filmRay;        // per sample: its ray in `primary`, or kNotTraced
   std::vector<uint64_t> stillKey;       // per pixel: its key in the still frame (film, set lights)
 };
@@ -154,7 +154,7 @@ class TileRenderer {
     scratch.hitOf.assign(t.samples, kNoHit);
     scratch.setOcclusion.clear();
     scratch.setRays.clear();
-    if (scratch.setLight.size() < t.samples) scratch.setLight.resize(t.samples);
+    if (scratch.setBlocked.size() < t.samples) scratch.setBlocked.resize(t.samples);
     size_t k = 0, pixel = 0;
     for (int y = t.y0; y < t.y1; ++y)
       for (int x = t.x0; x < t.x1; ++x, ++pixel) {
@@ -207,30 +207,37 @@ class TileRenderer {
     }
     occlude(scene_.figureScene(), incoherent, scratch.setOcclusion.data(), scratch.setOcclusion.size());
     for (size_t r = 0; r < scratch.setRays.size(); ++r)
-      if (occluded(scratch.setOcclusion[r])) scratch.setLight[scratch.setRays[r].sample] -= scratch.setRays[r].radiance;
+      if (occluded(scratch.setOcclusion[r])) scratch.setBlocked[scratch.setRays[r].sample] += scratch.setRays[r].radiance;
   }
 
   // Each pixel: the mean of its samples, a hit's shading, the set layer's light or the
-  // background.
+  // background; a pixel whose samples meet no figure shows the layer's still light for the
+  // pixel instead.
   void writePixels(const Tile& t, const TileScratch& scratch, float* out) const {
     const auto spp = static_cast<uint32_t>(s_.spp);
     const Vec3Lanes radiance = scratch.hits.radiance;
+    const float toMean = 1.0f / static_cast<float>(spp);
     size_t k = 0;
     for (int y = t.y0; y < t.y1; ++y)
-      for (int x = t.x0; x < t.x1; ++x) {
+      for (int x = t.x0; x < t.x1; ++x, k += spp) {
+        const size_t pixel = static_cast<size_t>(y) * static_cast<size_t>(s_.width) + static_cast<size_t>(x);
+        bool still = layer_ != nullptr;
+        for (uint32_t i = 0; i < spp && still; ++i) still = scratch.hitOf[k + i] == kNoHit;
         glm::vec3 sum(0.0f);
-        for (uint32_t i = 0; i < spp; ++i, ++k) {
-          if (scratch.hitOf[k] != kNoHit) {
-            sum += radiance[scratch.hitOf[k]];
+        for (uint32_t i = 0; i < spp; ++i) {
+          const uint32_t hit = scratch.hitOf[k + i];
+          if (hit != kNoHit) {
+            sum += radiance[hit];
           } else if (layer_) {
-            sum += scratch.setLight[k];
+            const glm::vec3& light = still ? layer_->pixelLight(pixel) : layer_->light(sampleIndex(x, y, i));
+            sum += light - scratch.setBlocked[k + i];
           } else {
-            const RTCRay& ray = scratch.primary[scratch.filmRay[k]].ray;
+            const RTCRay& ray = scratch.primary[scratch.filmRay[k + i]].ray;
             sum += background(glm::vec3(ray.dir_x, ray.dir_y, ray.dir_z));
           }
         }
-        const glm::vec3 c = sum / static_cast<float>(spp);
-        float* px = out + 3 * (static_cast<size_t>(y) * static_cast<size_t>(s_.width) + static_cast<size_t>(x));
+        const glm::vec3 c = sum * toMean;
+        float* px = out + 3 * pixel;
         px[0] = c.x, px[1] = c.y, px[2] = c.z;
       }
   }
@@ -265,7 +272,7 @@ class TileRenderer {
   // traced past the figures, to take off what a figure blocks. A tile no figure comes near
   // reads the light alone.
   void addSetRays(size_t k, size_t layerSample, const SetLayer::TileReach& reach, TileScratch& scratch) const {
-    scratch.setLight[k] = layer_->light(layerSample);
+    scratch.setBlocked[k] = glm::vec3(0.0f);
     if (!reach.anyRay() || !layer_->reachable(layerSample)) return;
     const glm::vec3 origin = layer_->origin(layerSample);
     const SetLayer::Ray* rays = layer_->rays(layerSample);

@@ -5,6 +5,7 @@
 // Given the clip's set layer (render/set_layer.h), a frame traces the figures only.
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <mutex>
@@ -27,6 +28,20 @@ struct FrameSettings {
   int spp = 4;
   int aoSamples = 1;            // ambient-occlusion rays per pixel sample
   float aoDistance = 0.5f;      // metres: occluders farther than this do not darken
+  // The set's own shadows and ambient occlusion are the same in every frame, so the set layer
+  // traces them once per clip with many rays: each pixel's set points send this many rays
+  // toward each shadowing light and as many ambient rays, spread over its samples (at least
+  // one per sample). A frame's rays then only ask what the figures block (render/set_layer.h).
+  int setRaysPerPixel = 64;
+  // The set layer also sees each pixel of the still set through this many film samples (at
+  // least spp), so the set's edges are antialiased once, for the clip (render/set_layer.h).
+  int stillSamplesPerPixel = 16;
+  uint32_t stillSamples() const { return static_cast<uint32_t>(std::max(stillSamplesPerPixel, spp)); }
+  // The set's own rays of each of those samples: setRaysPerPixel over them, at least one.
+  uint32_t setRaysPerSample() const {
+    const int still = static_cast<int>(stillSamples());
+    return static_cast<uint32_t>(std::max(1, (setRaysPerPixel + still - 1) / still));
+  }
   // How rays go to Embree: a tile's film rays as one coherent stream (rtcIntersect1M), its
   // shadow and ambient rays as packets of the device's width (render/ray_packets.h).
   // scripts/bench.d/60-render measures each mix.
@@ -41,6 +56,8 @@ constexpr auto jsonFields(const FrameSettings*) {
   using S = FrameSettings;
   return std::tuple{jsonField("width", &S::width), jsonField("height", &S::height), jsonField("spp", &S::spp),
                     jsonField("aoSamples", &S::aoSamples), jsonField("aoDistance", &S::aoDistance),
+                    jsonField("setRaysPerPixel", &S::setRaysPerPixel),
+                    jsonField("stillSamplesPerPixel", &S::stillSamplesPerPixel),
                     jsonField("primaryStreams", &S::primaryStreams), jsonField("occlusionRays", &S::occlusionRays),
                     jsonField("seed", &S::seed)};
 }

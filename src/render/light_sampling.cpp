@@ -20,6 +20,13 @@ LightPatterns lightPatterns(uint64_t key, size_t shadowLights) {
   return p;
 }
 
+LightPatterns setLightPatterns(uint64_t key, size_t shadowLights) {
+  LightPatterns p;
+  p.ambient = pixelPattern(key, kSetAmbientDimension);
+  for (size_t l = 0; l < shadowLights; ++l) p.light[l] = pixelPattern(key, kSetLightDimension + static_cast<uint32_t>(l));
+  return p;
+}
+
 size_t writeOcclusionRays(const SurfaceHit& hit, glm::vec3 origin, const LightRig& rig,
                           const std::vector<size_t>& shadowLights, const LightPatterns& patterns,
                           const LightSamplers& samplers, uint32_t i, float aoDistance, RTCRay* rays,

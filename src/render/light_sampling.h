@@ -29,8 +29,16 @@ inline constexpr size_t kMaxShadowLights = 8;
 // of the light's point, so the light's own surface never blocks it.
 inline constexpr float kShadowRayReach = 0.999f;
 
-// Sampling dimensions of a pixel's patterns (render/sampler.h).
+// The depth the shadow filter gives the background (render/shadow_filter.h), in metres.
+inline constexpr float kBackgroundDepth = 1e4f;
+
+// Sampling dimensions of a pixel's patterns (render/sampler.h): the film, the ambient and key
+// light rays a frame traces, then the many rays the set layer spends on the set's own shadows
+// and ambient occlusion (one dimension per shadowing light).
 inline constexpr uint32_t kFilmDimension = 0, kAmbientDimension = 1, kLightDimension = 2;
+inline constexpr uint32_t kSetAmbientDimension = kLightDimension + static_cast<uint32_t>(kMaxShadowLights);
+inline constexpr uint32_t kSetLightDimension = kSetAmbientDimension + 1;
+inline constexpr uint32_t kStillFilmDimension = kSetLightDimension + static_cast<uint32_t>(kMaxShadowLights);
 
 // The set and the camera do not move during a clip, so the film's samples and the light
 // samples of set surfaces are drawn for this one "frame": a still part of the picture keeps
@@ -44,14 +52,19 @@ struct LightPatterns {
   std::array<uint32_t, kMaxShadowLights> light{};
 };
 LightPatterns lightPatterns(uint64_t pixelKey, size_t shadowLights);  // render/sampler.h
+// The patterns of the set's own rays (kSetAmbientDimension, kSetLightDimension + l).
+LightPatterns setLightPatterns(uint64_t pixelKey, size_t shadowLights);
 
 // The light samplers of a frame's settings: sample i of a pixel's `spp` draws its point on each
-// key light from `light` and its ambient directions i * aoSamples ... from `ambient`.
+// key light from `light` and its ambient directions i * aoSamples ... from `ambient`. The set
+// layer's own rays of sample i are setRays ... of `setLight` and `setAmbient`, from
+// i * setRays: stratified over all the pixel's spp * setRays.
 struct LightSamplers {
-  LightSamplers(uint32_t spp, uint32_t aoPerSample)
-      : light(CmjTable::of(spp)), ambient(CmjTable::of(spp * aoPerSample)), aoSamples(aoPerSample) {}
-  std::shared_ptr<const CmjTable> light, ambient;
-  uint32_t aoSamples;
+  LightSamplers(uint32_t spp, uint32_t aoPerSample, uint32_t setRaysPerSample = 1)
+      : light(CmjTable::of(spp)), ambient(CmjTable::of(spp * aoPerSample)),
+        setLight(CmjTable::of(spp * setRaysPerSample)), aoSamples(aoPerSample), setRays(setRaysPerSample) {}
+  std::shared_ptr<const CmjTable> light, ambient, setLight;
+  uint32_t aoSamples, setRays;
 };
 
 // Inline, written straight into the caller's ray: built out of line and copied, a film ray

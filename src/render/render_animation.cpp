@@ -14,14 +14,9 @@
 #include "core/error.h"
 #include "core/progress.h"
 #include "render/animation_clip.h"
-#include "render/camera.h"
+#include "render/clip_frames.h"
 #include "render/frame_key.h"
 #include "render/image_io.h"
-#include "render/integrator.h"
-#include "render/lights.h"
-#include "render/render_scene.h"
-#include "render/set_builder.h"
-#include "render/set_layer.h"
 
 namespace animconv::render {
 
@@ -60,8 +55,9 @@ FrameRange framesToRender(const AnimationClip& clip, const std::optional<std::pa
   return {asked->first, std::min(r.last, asked->second)};
 }
 
-// The frames whose figures the set layer makes room for: job.layerFrames, never less than
-// the frames drawn (a figure there must find its rays kept), clamped to the clip.
+// The frames the first set layer makes room for: job.layerFrames, never less than the frames
+// drawn, clamped to the clip. Only how long a layer serves depends on it, not a byte of any
+// frame (render/clip_frames.h).
 FrameRange layerFrames(const RenderJob& job, const AnimationClip& clip, FrameRange drawn) {
   if (!job.layerFrames) return drawn;
   return {std::clamp<int64_t>(job.layerFrames->first, 0, drawn.first),
@@ -107,21 +103,6 @@ class FrameWriter {
   std::future<void> writing_;
 };
 
-// The set layer for the frames to render, made when the first frame is drawn (not on a
-// full resume); null when it would not fit the budget: every frame then traces the whole
-// scene, which gives the same image.
-std::unique_ptr<SetLayer> setLayerFor(const RenderJob& job, const RenderScene& world, const AnimationClip& clip,
-                                      const CameraRig& camera, const LightRig& lights,
-                                      const FrameSettings& settings, FrameRange frames) {
-  if (!job.setLayer || SetLayer::fixedBytesFor(settings) > kSetLayerBudget) return nullptr;
-  // Only set samples that a figure may shadow in these frames keep their rays.
-  auto layer = std::make_unique<SetLayer>(world, camera, lights, settings,
-                                          world.figureSpace(clip, frames.first, frames.last),
-                                          kSetLayerBudget - SetLayer::fixedBytesFor(settings));
-  if (!layer->complete()) layer.reset();
-  return layer;
-}
-
 }  // namespace
 
 RenderReport renderAnimation(const RenderJob& job) {
@@ -142,12 +123,9 @@ RenderReport renderAnimation(const RenderJob& job) {
   tbb::task_arena arena(job.threads > 0 ? job.threads : tbb::task_arena::automatic);
   arena.execute([&] {
     const auto buildStart = std::chrono::steady_clock::now();
-    RenderScene world(clip, buildSet(scene.stage));
+    const FrameRange room = layerFrames(job, clip, frames);
+    ClipFrames drawing(scene, clip, settings, room.first, room.last, job.setLayer);
     report.sceneBuildSeconds = secondsSince(buildStart);
-    const CameraRig camera = clipCamera(scene, world, clip, job.width, job.height);
-    const LightRig lights = lightsFor(scene);
-    std::unique_ptr<SetLayer> layer;
-    bool layerTried = false;
     FrameWriter writer(job, key.metadata());
     ProgressReporter progress("render", frames.last - frames.first + 1, job.quiet);
     for (int64_t f = frames.first; f <= frames.last; ++f) {
@@ -157,19 +135,12 @@ RenderReport renderAnimation(const RenderJob& job) {
         progress.update();
         continue;
       }
-      if (!layerTried) {
-        const auto layerStart = std::chrono::steady_clock::now();
-        layer = setLayerFor(job, world, clip, camera, lights, settings, layerFrames(job, clip, frames));
-        report.setLayerSeconds = secondsSince(layerStart);
-        layerTried = true;
-      }
-      const auto t0 = std::chrono::steady_clock::now();
-      world.update(clip.pose(f));
-      report.updateSeconds += secondsSince(t0);
-      writer.write(f, renderFrame(world, camera, lights, settings, f, &rays, nullptr, layer.get()));
+      writer.write(f, drawing.render(f, &rays));
       ++report.rendered;
       progress.update();
     }
+    report.setLayerSeconds = drawing.layerSeconds();
+    report.updateSeconds = drawing.updateSeconds();
     writer.finish();
     progress.done();
   });

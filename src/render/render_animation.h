@@ -22,9 +22,9 @@ struct RenderJob {
   std::filesystem::path framesDir;                    // <run>/frames
   int width = 1280, height = 720, spp = 4;
   std::optional<std::pair<int64_t, int64_t>> frames;  // inclusive; clamped to the clip
-  // The frames whose figures the set layer makes room for (default: `frames`). A chunk of a
-  // longer clip passes the clip's frames, so that its layer, and whether the layer fits its
-  // budget, are the whole clip's: its frames are then the whole render's bytes.
+  // The frames whose figures the first set layer makes room for (default: `frames`). A chunk
+  // of a longer clip may pass the clip's frames; its frames are the whole render's bytes
+  // either way (render/clip_frames.h), this only sets how long the layer serves.
   std::optional<std::pair<int64_t, int64_t>> layerFrames;
   int threads = 0;                                    // 0: all cores
   bool quiet = false;
@@ -34,10 +34,6 @@ struct RenderJob {
   // sRGB pixels when it was rendered now, with null when it was already there (PNG only).
   std::function<void(int64_t frame, const std::vector<uint8_t>* rgb, int width, int height)> onFrame;
 };
-
-// The most memory the set layer may take (render/set_layer.h); above it every frame traces
-// the whole scene, which gives the same image more slowly.
-inline constexpr size_t kSetLayerBudget = size_t{384} << 20;
 
 struct RenderReport {
   int64_t rendered = 0, skipped = 0;

@@ -9,19 +9,19 @@
 #include <limits>
 
 #include "render/integrator.h"
-#include "render/light_sampling.h"
-#include "render/sampler.h"
-#include "render/shading.h"
+#include "render/set_tracer.h"
 
 namespace animconv::render {
 
 size_t SetLayer::fixedBytesFor(const FrameSettings& s) {
-  const size_t samples = static_cast<size_t>(s.width) * static_cast<size_t>(s.height) * static_cast<size_t>(s.spp);
-  return samples * (sizeof(float) + sizeof(glm::vec3) + sizeof(uint32_t));
+  const size_t pixels = static_cast<size_t>(s.width) * static_cast<size_t>(s.height);
+  return pixels * static_cast<size_t>(s.spp) * (sizeof(float) + sizeof(glm::vec3) + sizeof(uint32_t)) +
+         pixels * (2 * sizeof(glm::vec3) + sizeof(float));
 }
 
 size_t SetLayer::bytes() const {
   return distance_.size() * (sizeof(float) + sizeof(glm::vec3) + sizeof(uint32_t)) +
+         normal_.size() * (2 * sizeof(glm::vec3) + sizeof(float)) +
          origins_.size() * sizeof(glm::vec3) + rays_.size() * sizeof(Ray);
 }
 
@@ -32,113 +32,43 @@ struct SetLayer::RowRecords {
   std::vector<Ray> rays;
 };
 
-namespace {
-
-// What every sample of the layer's build shares.
-struct SetTrace {
-  const RenderScene& scene;
-  const CameraRig& camera;
-  const LightRig& rig;
-  const FrameSettings& s;
-  const std::vector<size_t>& shadowLights;
-  const CmjTable& film;
-  const LightSamplers& samplers;
-  const std::vector<Box>& figureSpace;
-};
-
-// What one film sample sees of the set alone.
-struct SetSample {
-  float distance = std::numeric_limits<float>::infinity();
-  glm::vec3 light{0.0f};   // with every ray the set leaves open
-  glm::vec3 origin{0.0f};  // where its rays start
-  bool reachable = false;  // some figure of these frames may block one of its rays
-};
-
-// Film sample i of pixel (x, y), of film pattern `film`, traced against the set alone; its
-// rays go to `rays`, each with the light it carries, none where no figure can come near.
-SetSample traceSetSample(const SetTrace& t, int x, int y, uint32_t i, uint32_t film, const LightPatterns& patterns,
-                         RTCIntersectContext& ctx, std::vector<RTCRay>& occlusion, std::vector<glm::vec3>& lightPoints,
-                         SetLayer::Ray* rays) {
-  SetSample out;
-  const glm::vec3 dir = t.camera.direction(x, y, t.film.square(i, film), t.s.width, t.s.height);
-  RTCRayHit rh;
-  rh.ray = makeRay(t.camera.eye, dir, std::numeric_limits<float>::infinity());
-  rh.hit.geomID = rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(t.scene.setScene(), &ctx, &rh);
-  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
-    out.light = background(dir);
-    return out;  // no rays: the background has no shadows
-  }
-  SurfaceHit hit = t.scene.surface(rh);
-  const glm::vec3 toViewer = -dir;
-  out.distance = rh.ray.tfar;
-  out.origin = prepareHit(hit, toViewer);
-  writeOcclusionRays(hit, out.origin, t.rig, t.shadowLights, patterns, t.samplers, i, t.s.aoDistance, occlusion.data(),
-                     lightPoints.data());
-  const glm::vec3 albedo = albedoAt(hit);
-  for (const RenderLight& light : t.rig.lights)
-    if (!light.castsShadow && lights(light, hit)) out.light += lightTerm(light, hit, albedo, toViewer, light.position);
-  for (size_t j = 0; j < occlusion.size(); ++j) {
-    rays[j] = {{occlusion[j].dir_x, occlusion[j].dir_y, occlusion[j].dir_z}, glm::vec3(0.0f)};
-    const float tfar = occlusion[j].tfar;
-    rtcOccluded1(t.scene.setScene(), &ctx, &occlusion[j]);
-    if (occlusion[j].tfar < 0.0f) continue;  // the set blocks it: it carries nothing
-    if (j < t.shadowLights.size()) {
-      const RenderLight& light = t.rig.lights[t.shadowLights[j]];
-      if (lights(light, hit)) rays[j].radiance = lightTerm(light, hit, albedo, toViewer, lightPoints[j]);
-    } else {
-      rays[j].radiance = t.rig.ambient * albedo / static_cast<float>(t.s.aoSamples);
-    }
-    out.light += rays[j].radiance;  // in ray order, as the frames before the layer's records did
-    // A ray no figure can come near in these frames is never asked again.
-    if (segmentMeetsAny(t.figureSpace, out.origin, rays[j].dir, tfar)) out.reachable = out.reachable || rays[j].radiance != glm::vec3(0.0f);
-    else rays[j].radiance = glm::vec3(0.0f);
-  }
-  return out;
-}
-
-}  // namespace
-
 SetLayer::SetLayer(const RenderScene& scene, const CameraRig& camera, const LightRig& rig, const FrameSettings& s,
                    const std::vector<Box>& figureSpace, size_t recordBudget)
     : camera_(camera), width_(s.width), height_(s.height), tilesX_((s.width + kTileSize - 1) / kTileSize),
       aoDistance_(s.aoDistance) {
-  const std::vector<size_t> shadowLights = shadowLightsOf(rig);
-  for (const size_t l : shadowLights) lights_.push_back({rig.lights[l].position, rig.lights[l].radius});
-  raysPerSample_ = shadowLights.size() + static_cast<size_t>(s.aoSamples);
+  for (const size_t l : shadowLightsOf(rig)) lights_.push_back({rig.lights[l].position, rig.lights[l].radius});
+  raysPerSample_ = lights_.size() + static_cast<size_t>(s.aoSamples);
   const auto spp = static_cast<uint32_t>(s.spp);
-  const std::shared_ptr<const CmjTable> filmSamples = CmjTable::of(spp);
-  const LightSamplers lightSamplers(spp, static_cast<uint32_t>(s.aoSamples));
-  const SetTrace trace{scene, camera, rig, s, shadowLights, *filmSamples, lightSamplers, figureSpace};
-  const size_t samples = static_cast<size_t>(s.width) * static_cast<size_t>(s.height) * spp;
-  distance_.assign(samples, std::numeric_limits<float>::infinity());
-  light_.assign(samples, glm::vec3(0.0f));
-  record_.assign(samples, kNoRecord);
+  const size_t pixels = static_cast<size_t>(s.width) * static_cast<size_t>(s.height);
+  distance_.assign(pixels * spp, std::numeric_limits<float>::infinity());
+  light_.assign(pixels * spp, glm::vec3(0.0f));
+  record_.assign(pixels * spp, kNoRecord);
+  pixelLight_.assign(pixels, glm::vec3(0.0f));
+  normal_.assign(pixels, glm::vec3(0.0f));
+  depth_.assign(pixels, 0.0f);
   std::vector<RowRecords> rows(static_cast<size_t>(s.height));
   const size_t recordBytes = sizeof(glm::vec3) + raysPerSample_ * sizeof(Ray);
   std::atomic<size_t> recorded{0};
   std::atomic<bool> overBudget{false};
   tbb::parallel_for(tbb::blocked_range<int>(0, s.height), [&](const tbb::blocked_range<int>& range) {
-    RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-    std::vector<RTCRay> occlusion(raysPerSample_);
-    std::vector<glm::vec3> lightPoints(shadowLights.size());
-    std::vector<Ray> r(raysPerSample_);
+    SetTracer tracer(scene, camera, rig, s, figureSpace);
+    std::vector<SetSample> samples(spp);
+    std::vector<Ray> r(spp * raysPerSample_);
     for (int y = range.begin(); y != range.end() && !overBudget; ++y) {
       RowRecords& row = rows[static_cast<size_t>(y)];
       for (int x = 0; x < s.width; ++x) {
-        const uint64_t key = pixelKey(s.seed, kStillFrame, x, y);
-        const uint32_t film = pixelPattern(key, kFilmDimension);
-        const LightPatterns patterns = lightPatterns(key, shadowLights.size());
+        const size_t p = static_cast<size_t>(y) * static_cast<size_t>(s.width) + static_cast<size_t>(x);
+        StillPixel still;
+        tracer.trace(x, y, still, samples.data(), r.data());
+        pixelLight_[p] = still.light, normal_[p] = still.normal, depth_[p] = still.depth;
         for (uint32_t i = 0; i < spp; ++i) {
-          const size_t inRow = static_cast<size_t>(x) * spp + i;
-          const size_t k = static_cast<size_t>(y) * static_cast<size_t>(s.width) * spp + inRow;
-          const SetSample sample = traceSetSample(trace, x, y, i, film, patterns, ctx, occlusion, lightPoints, r.data());
-          distance_[k] = sample.distance, light_[k] = sample.light;
-          if (!sample.reachable) continue;
-          row.sample.push_back(static_cast<uint32_t>(inRow));
-          row.origins.push_back(sample.origin);
-          row.rays.insert(row.rays.end(), r.begin(), r.end());
+          const size_t k = p * spp + i;
+          distance_[k] = samples[i].distance, light_[k] = samples[i].light;
+          if (!samples[i].reachable) continue;
+          row.sample.push_back(static_cast<uint32_t>(static_cast<size_t>(x) * spp + i));
+          row.origins.push_back(samples[i].origin);
+          row.rays.insert(row.rays.end(), r.begin() + static_cast<std::ptrdiff_t>(i * raysPerSample_),
+                          r.begin() + static_cast<std::ptrdiff_t>((i + 1) * raysPerSample_));
         }
       }
       if ((recorded += row.origins.size()) * recordBytes > recordBudget) overBudget = true;

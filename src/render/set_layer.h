@@ -21,6 +21,7 @@
 #include "render/light_sampling.h"
 #include "render/lights.h"
 #include "render/render_scene.h"
+#include "render/set_tracer.h"
 
 namespace animconv::render {
 
@@ -29,11 +30,8 @@ struct FrameSettings;
 class SetLayer {
  public:
   // An occlusion ray of a set sample that some figure may block, and the radiance it takes
-  // off when one does. Its length follows from its kind (rayLength).
-  struct Ray {
-    glm::vec3 dir{0.0f};
-    glm::vec3 radiance{0.0f};  // zero: the set blocks it, or no figure comes near it
-  };
+  // off when one does (render/set_tracer.h). Its length follows from its kind (rayLength).
+  using Ray = SetRay;
 
   // What of one tile the figures can reach this frame. A film ray of the tile can meet a
   // figure only if the tile overlaps a figure box's outline on the film; a set sample's ray
@@ -87,16 +85,26 @@ class SetLayer {
 
   // Along film sample k's ray to the set; infinite: the background.
   float distance(size_t k) const { return distance_[k]; }
+  // Pixel p (y * width + x) as its still samples see the set: many film samples, each with
+  // its share of the set's own rays, traced once (FrameSettings::stillSamples). A pixel no
+  // figure covers in a frame shows this light, less what the figures block of its samples'
+  // rays. Its mean depth and shading normal (facing the camera; zero where it sees only the
+  // background) guide the shadow filter (render/shadow_filter.h).
+  const glm::vec3& pixelLight(size_t p) const { return pixelLight_[p]; }
+  const glm::vec3& normal(size_t p) const { return normal_[p]; }
+  float depth(size_t p) const { return depth_[p]; }
   // The light sample k gets while no figure is in the way: from the lights that cast no
   // shadow, plus what each ray the set leaves open carries (the background, for a miss). A
   // frame takes off what the figures block.
   const glm::vec3& light(size_t k) const { return light_[k]; }
   // Whether some figure may block one of sample k's rays in the frames to be rendered; then
-  // its rays start at origin(k).
+  // its rays start at origin(k). Rays 0 .. shadowRays() - 1 go to the shadowing lights, the
+  // others are ambient.
   bool reachable(size_t k) const { return record_[k] != kNoRecord; }
   glm::vec3 origin(size_t k) const { return origins_[record_[k]]; }
   const Ray* rays(size_t k) const { return &rays_[static_cast<size_t>(record_[k]) * raysPerSample_]; }
   size_t raysPerSample() const { return raysPerSample_; }
+  size_t shadowRays() const { return lights_.size(); }
   // How far ray j of a sample reaches: to its light (kShadowRayReach of the unnormalized
   // direction), or the ambient-occlusion distance.
   float rayLength(size_t j) const { return j < lights_.size() ? kShadowRayReach : aoDistance_; }
@@ -123,6 +131,9 @@ class SetLayer {
   std::vector<float> distance_;
   std::vector<glm::vec3> light_;
   std::vector<uint32_t> record_;
+  // Per pixel, y * width + x:
+  std::vector<glm::vec3> pixelLight_, normal_;
+  std::vector<float> depth_;
   // Per record: where its rays start, and raysPerSample_ rays.
   std::vector<glm::vec3> origins_;
   std::vector<Ray> rays_;

@@ -15,6 +15,7 @@
 #include "render/image_io.h"
 #include "render/integrator.h"
 #include "render/lights.h"
+#include "render/clip_frames.h"
 #include "render/render_animation.h"
 #include "render/set_layer.h"
 #include "scene/scene.h"
@@ -86,29 +87,55 @@ TEST_CASE("a frame's bytes are the same for 1, 2 and 16 threads and from run to 
   }
 }
 
-TEST_CASE("the set layer gives the frame that tracing the whole scene gives", "[render]") {
+TEST_CASE("the set layer's frames have the expectation of frames traced against the whole scene", "[render]") {
+  // The layer lights the still set with many rays of its own and each frame takes off what
+  // the figures block; the whole scene sends one ray per light and sample. At 64 samples per
+  // pixel (no shadow filter) the two differ only by their grain.
   const scene::Scene scene = scene::loadScene("scenes/bank.json");
   std::vector<std::filesystem::path> frames;
   for (bool layer : {true, false}) {
     auto dir = test::scratchDir(layer ? "render-layer-on" : "render-layer-off");
     test::writeSyntheticClip(dir / "animation.glb");
     RenderJob job = smallJob(scene, dir, 2);
+    job.spp = 64;
     job.extension = ".exr";  // linear float: no 8-bit rounding between the two
     job.setLayer = layer;
-    job.frames = {{0, 5}};
-    REQUIRE(renderAnimation(job).rendered == 6);
+    job.frames = {{5, 5}};
+    REQUIRE(renderAnimation(job).rendered == 1);
     frames.push_back(framePath(job.framesDir, 5, ".exr"));
   }
   // Frame 5: the arm has swung and the jaw is open, so figure shadows fall on the set anew.
   OIIO::ImageBuf a(frames[0].string()), b(frames[1].string());
-  const auto cmp = OIIO::ImageBufAlgo::compare(a, b, 2e-3f, 2e-3f);
-  CHECK(cmp.nfail == 0);
-  CHECK(cmp.maxerror < 2e-3);
-  // What the layer keeps for every sample fits its budget at 1920x1080 and 4 spp, so frames
-  // that large use it too, unless their records outgrow the rest.
+  const auto cmp = OIIO::ImageBufAlgo::compare(a, b, 0.05f, 0.05f);
+  INFO("mean error " << cmp.meanerror << ", RMS " << cmp.rms_error << ", " << cmp.nfail << " pixels above 0.05");
+  CHECK(cmp.meanerror < 2e-3);
+  CHECK(cmp.rms_error < 6e-3);
+  CHECK(cmp.nfail < 96 * 54 / 100);
+  // What the layer keeps for every sample and pixel fits its budget at 1920x1080 and 4 spp,
+  // so frames that large use it too, in shorter spans if their records outgrow the rest.
   FrameSettings big;
   big.width = 1920, big.height = 1080, big.spp = 4;
-  CHECK(SetLayer::fixedBytesFor(big) < kSetLayerBudget / 2);
+  CHECK(SetLayer::fixedBytesFor(big) < kSetLayerBudget * 2 / 3);
+}
+
+TEST_CASE("a clip rendered in chunks gives the bytes of the clip rendered whole", "[render]") {
+  const scene::Scene scene = scene::loadScene("scenes/bank.json");
+  std::vector<std::string> whole;
+  for (const std::vector<std::pair<int64_t, int64_t>>& chunks :
+       {std::vector<std::pair<int64_t, int64_t>>{{0, 5}}, {{0, 1}, {2, 5}}, {{0, 3}, {4, 4}, {5, 5}}}) {
+    auto dir = test::scratchDir("render-chunks-" + std::to_string(chunks.size()));
+    test::writeSyntheticClip(dir / "animation.glb");
+    RenderJob job = smallJob(scene, dir, 2);
+    for (const auto& chunk : chunks) {
+      job.frames = chunk;
+      REQUIRE(renderAnimation(job).rendered == chunk.second - chunk.first + 1);
+    }
+    for (int64_t f = 0; f <= 5; ++f) {
+      const std::string bytes = readFile(framePath(job.framesDir, f));
+      if (whole.size() <= static_cast<size_t>(f)) whole.push_back(bytes);
+      CHECK(bytes == whole[static_cast<size_t>(f)]);
+    }
+  }
 }
 
 TEST_CASE("frames show the motion: consecutive frames of a moving clip differ", "[render]") {

@@ -204,7 +204,8 @@ void writeSyntheticClip(const std::filesystem::path& glb, const SyntheticClipOpt
     const double a = o.armSwingDegrees * M_PI / 180 * i / std::max(1, o.frames - 1);
     rot.insert(rot.end(), {static_cast<float>(-std::sin(a / 2)), 0.0f, 0.0f, static_cast<float>(std::cos(a / 2))});
     weights.push_back(static_cast<float>(i) / static_cast<float>(std::max(1, o.frames - 1)));
-    trans.insert(trans.end(), {0.0f, static_cast<float>(-0.02 * std::sin(i * 0.9)), 0.0f});
+    const double step = o.georgeStepMetres * i / std::max(1, o.frames - 1);
+    trans.insert(trans.end(), {0.0f, static_cast<float>(-0.02 * std::sin(i * 0.9)), static_cast<float>(step)});
   }
   b.channel(anim, gilbertArm, "rotation", input, b.accessor(rot, TINYGLTF_TYPE_VEC4, 4));
   b.channel(anim, gilbertHead, "weights", input, b.accessor(weights, TINYGLTF_TYPE_SCALAR, 1));

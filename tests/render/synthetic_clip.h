@@ -16,6 +16,7 @@ struct SyntheticClipOptions {
   double fps = 30;
   std::string hash = "synthetic-0001";
   double armSwingDegrees = 60;   // how far the right arm turns over the clip
+  double georgeStepMetres = 0;   // how far George steps toward the camera over the clip
 };
 
 void writeSyntheticClip(const std::filesystem::path& glb, const SyntheticClipOptions& options = {});

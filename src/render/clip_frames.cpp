@@ -1,0 +1,57 @@
+#include "render/clip_frames.h"
+
+#include <chrono>
+
+#include "render/set_builder.h"
+#include "render/set_layer.h"
+
+namespace animconv::render {
+
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+ClipFrames::ClipFrames(const scene::Scene& scene, const AnimationClip& clip, const FrameSettings& settings,
+                       int64_t first, int64_t last, bool setLayer, size_t layerBudget)
+    : clip_(clip), settings_(settings), first_(first), last_(last),
+      useLayer_(setLayer && SetLayer::fixedBytesFor(settings) <= layerBudget), layerBudget_(layerBudget),
+      world_(clip, buildSet(scene.stage)), camera_(clipCamera(scene, world_, clip, settings.width, settings.height)),
+      lights_(lightsFor(scene)) {}
+
+ClipFrames::~ClipFrames() = default;
+
+// The layer for frame f: the last one while f is in its span; else one for the frames from f
+// to the last, halved until its records fit the budget.
+void ClipFrames::layerFor(int64_t frame) {
+  if (!useLayer_ || (layer_ && frame >= spanFirst_ && frame <= spanLast_)) return;
+  layer_.reset();
+  const auto t0 = std::chrono::steady_clock::now();
+  const size_t recordBudget = layerBudget_ - SetLayer::fixedBytesFor(settings_);
+  for (int64_t length = last_ - frame + 1; length >= 1; length = length / 2) {
+    auto layer = std::make_unique<SetLayer>(world_, camera_, lights_, settings_,
+                                            world_.figureSpace(clip_, frame, frame + length - 1), recordBudget);
+    ++layersBuilt_;
+    if (layer->complete()) {
+      layer_ = std::move(layer);
+      spanFirst_ = frame, spanLast_ = frame + length - 1;
+      break;
+    }
+  }
+  // Too many rays even for this frame alone: it traces the whole scene, the next tries again.
+  if (!layer_) spanFirst_ = frame, spanLast_ = frame - 1;
+  layerSeconds_ += secondsSince(t0);
+}
+
+Image ClipFrames::render(int64_t frame, RayCounts* counts) {
+  layerFor(frame);
+  const auto t0 = std::chrono::steady_clock::now();
+  world_.update(clip_.pose(frame));
+  updateSeconds_ += secondsSince(t0);
+  return renderFrame(world_, camera_, lights_, settings_, frame, counts, nullptr, layer_.get());
+}
+
+}  // namespace animconv::render

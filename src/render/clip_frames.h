@@ -1,0 +1,74 @@
+#pragma once
+// One clip's frames as `animconv render` draws them: the animation's Embree scene in the
+// scene's set, the camera and lights, and the set layers (render/set_layer.h) that spare each
+// frame the still set. renderAnimation draws through it, and so do the benches, so what they
+// time is what a render does.
+//
+// A layer serves a span of consecutive frames; it keeps rays only for the set samples that a
+// figure may shadow during its span. When the rays of a span outgrow the layer's budget, the
+// span is halved until they fit; a frame that cannot fit alone is traced against the whole
+// scene. None of this changes a frame's bytes: a layer's frame does not depend on the span
+// it was built for (tested), so any split of a clip into chunks (`--frames A:B`) gives the
+// frames that rendering it whole gives.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+
+#include "render/animation_clip.h"
+#include "render/camera.h"
+#include "render/integrator.h"
+#include "render/lights.h"
+#include "render/render_scene.h"
+#include "scene/scene.h"
+
+namespace animconv::render {
+
+class SetLayer;
+
+// The most memory the set layer may take; above it frames trace the whole scene, which gives
+// the image with the same expectation (and more grain on the set) more slowly.
+inline constexpr size_t kSetLayerBudget = size_t{384} << 20;
+
+class ClipFrames {
+ public:
+  // Frames first..last of `clip` in `scene`'s set; `setLayer` false traces every frame against
+  // the whole scene. Nothing is traced until the first frame is drawn.
+  ClipFrames(const scene::Scene& scene, const AnimationClip& clip, const FrameSettings& settings, int64_t first,
+             int64_t last, bool setLayer = true, size_t layerBudget = kSetLayerBudget);
+  ~ClipFrames();
+  ClipFrames(const ClipFrames&) = delete;
+  ClipFrames& operator=(const ClipFrames&) = delete;
+
+  // Frame f's image, f in first..last; the scene is posed for it, and a set layer built when
+  // f leaves the last one's span. Frames go in increasing order for the layers to serve spans.
+  Image render(int64_t frame, RayCounts* counts = nullptr);
+
+  RenderScene& world() { return world_; }
+  const CameraRig& camera() const { return camera_; }
+  const LightRig& lights() const { return lights_; }
+  const FrameSettings& settings() const { return settings_; }
+  // The layer serving the last frame drawn (null: the whole scene was traced).
+  const SetLayer* layer() const { return layer_.get(); }
+  // Seconds spent building set layers and updating the scene, so far.
+  double layerSeconds() const { return layerSeconds_; }
+  double updateSeconds() const { return updateSeconds_; }
+  int layersBuilt() const { return layersBuilt_; }
+
+ private:
+  void layerFor(int64_t frame);
+
+  const AnimationClip& clip_;
+  FrameSettings settings_;
+  int64_t first_, last_;
+  bool useLayer_;
+  size_t layerBudget_;
+  RenderScene world_;
+  CameraRig camera_;
+  LightRig lights_;
+  std::unique_ptr<SetLayer> layer_;
+  int64_t spanFirst_ = 0, spanLast_ = -1;  // the frames layer_ serves (none yet)
+  double layerSeconds_ = 0, updateSeconds_ = 0;
+  int layersBuilt_ = 0;
+};
+
+}  // namespace animconv::render
