@@ -1,13 +1,13 @@
 # The Embree renderer (docs/render.md): animation.glb + the scene's stage -> frames/NNNNN.png.
 animconv_library(render
   SOURCES mesh.cpp animation_clip.cpp gltf_accessor.cpp set_builder.cpp render_scene.cpp camera.cpp
-          lights.cpp cmj_table.cpp light_sampling.cpp ray_packets.cpp hit_batch.cpp tile_lanes.cpp set_tracer.cpp set_layer.cpp integrator.cpp shading.cpp png_file.cpp image_io.cpp frame_key.cpp clip_frames.cpp render_animation.cpp
+          lights.cpp cmj_table.cpp light_sampling.cpp ray_packets.cpp hit_batch.cpp tile_lanes.cpp shadow_filter.cpp set_tracer.cpp set_layer.cpp integrator.cpp shading.cpp png_file.cpp image_io.cpp frame_key.cpp clip_frames.cpp render_animation.cpp
   DEPS animconv::core animconv::scene embree TBB::tbb OpenImageIO::OpenImageIO
        OpenEXR::OpenEXR PkgConfig::LIBDEFLATE TinyGLTF::TinyGLTF glm::glm fmt::fmt)
 
 # The hits' lighting loops vectorize: a square root is one instruction only without errno, and
 # no multiply-add may fuse, so every SIMD clone rounds as the one-by-one path does.
-set_source_files_properties(tile_lanes.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
+set_source_files_properties(tile_lanes.cpp shadow_filter.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
 
 # The raw-Embree limit and the renderer's own rays per second on one frame (scripts/bench.d/60-render).
 add_executable(animconv-render-bench render_bench.cpp)

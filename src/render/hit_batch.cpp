@@ -4,9 +4,9 @@ namespace animconv::render {
 
 void HitBatch::reset(size_t capacity, size_t shadowLights, size_t aoSamples) {
   size_ = 0;
-  // Arrays of `capacity` floats: eight vectors, the film points, three scalars, six per
+  // Arrays of `capacity` floats: eleven vectors, the film points, five scalars, six per
   // light, two per ambient ray and the ambient count.
-  const size_t lanes = 8 * 3 + 2 + 3 + shadowLights * 6 + aoSamples * 2 + 1;
+  const size_t lanes = 11 * 3 + 2 + 5 + shadowLights * 6 + aoSamples * 2 + 1;
   if (capacity == capacity_ && storage_.size() == lanes * (capacity + 16) && lightDisc.size() == shadowLights &&
       ambientDisc.size() == aoSamples)
     return;  // the same shape as the last tile's: the arrays stand
@@ -25,8 +25,9 @@ void HitBatch::reset(size_t capacity, size_t shadowLights, size_t aoSamples) {
   auto three = [&] { return Vec3Lanes{one(), one(), one()}; };
   position = three(), normal = three(), geometric = three(), toViewer = three(), albedo = three();
   origin = three(), rayDir = three(), radiance = three();
+  unblocked = three(), shadowLight = three(), ambientLight = three();
   film = two();
-  specular = one(), shininess = one(), figure = one();
+  specular = one(), shininess = one(), figure = one(), shadowBlocked = one(), ambientBlocked = one();
   lightDisc.clear(), lightPoint.clear(), lightOpen.clear(), ambientDisc.clear();
   for (size_t l = 0; l < shadowLights; ++l) lightDisc.push_back(two()), lightPoint.push_back(three()), lightOpen.push_back(one());
   for (size_t a = 0; a < aoSamples; ++a) ambientDisc.push_back(two());

@@ -41,6 +41,12 @@ class HitBatch {
   Vec3Lanes rayDir;    // the direction of the film rays, then of the occlusion rays being
                        // traced, one kind at a time
   Vec3Lanes radiance;  // what the hit sends to the camera
+  // The same light split for the shadow filter (render/shadow_filter.h): what would reach the
+  // camera if no occlusion ray were blocked, of it what the shadow rays and the ambient rays
+  // carry, and the luminance of the part of each that they found blocked.
+  Vec3Lanes unblocked, shadowLight, ambientLight;
+  float* shadowBlocked = nullptr;
+  float* ambientBlocked = nullptr;
 
  private:
   std::vector<float> storage_;

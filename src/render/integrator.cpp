@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <type_traits>
 
@@ -16,6 +17,7 @@
 #include "render/sampler.h"
 #include "render/set_layer.h"
 #include "render/shading.h"
+#include "render/shadow_filter.h"
 #include "render/tile_lanes.h"
 
 namespace animconv::render {
@@ -29,6 +31,13 @@ constexpr float kInfinity = std::numeric_limits<float>::infinity();
 struct SetRay {
   size_t sample;
   glm::vec3 radiance;
+  bool shadow;  // a shadow ray, not an ambient one
+};
+
+// What a set sample's rays that a figure may block carry, for the shadow filter.
+struct SetSplit {
+  glm::vec3 shadowLight{0.0f}, ambientLight{0.0f};
+  float shadowBlocked = 0, ambientBlocked = 0;
 };
 
 // A worker's buffers, kept from tile to tile: allocating them per tile cost more page faults
@@ -41,6 +50,7 @@ struct TileScratch {
   std::vector<RTCRay> setOcclusion;     // set samples' rays, against the figures alone
   std::vector<SetRay> setRays;
   std::vector<glm::vec3> setBlocked;    // per sample: what the figures block of its set light
+  std::vector<SetSplit> setSplit;       // per sample: its light split for the shadow filter
   std::vector<uint32_t> filmRay;        // per sample: its ray in `primary`, or kNotTraced
   std::vector<uint64_t> stillKey;       // per pixel: its key in the still frame (film, set lights)
 };
@@ -54,8 +64,8 @@ bool hitSomething(const RTCRayHit& rh) { return rh.hit.geomID != RTC_INVALID_GEO
 class TileRenderer {
  public:
   TileRenderer(const RenderScene& scene, const CameraRig& camera, const LightRig& lights,
-               const FrameSettings& s, int64_t frame, const SetLayer* layer)
-      : scene_(scene), camera_(camera), lights_(lights), s_(s), frame_(frame), layer_(layer),
+               const FrameSettings& s, int64_t frame, const SetLayer* layer, ShadowFilm* film)
+      : scene_(scene), camera_(camera), lights_(lights), s_(s), frame_(frame), layer_(layer), film_(film),
         shadowLights_(shadowLightsOf(lights)), filmSamples_(CmjTable::of(static_cast<uint32_t>(s.spp))),
         lightSamplers_(static_cast<uint32_t>(s.spp), static_cast<uint32_t>(s.aoSamples)),
         packetWidth_(nativePacketWidth(scene.device())),
@@ -154,7 +164,7 @@ class TileRenderer {
     scratch.hitOf.assign(t.samples, kNoHit);
     scratch.setOcclusion.clear();
     scratch.setRays.clear();
-    if (scratch.setBlocked.size() < t.samples) scratch.setBlocked.resize(t.samples);
+    if (scratch.setBlocked.size() < t.samples) scratch.setBlocked.resize(t.samples), scratch.setSplit.resize(t.samples);
     size_t k = 0, pixel = 0;
     for (int y = t.y0; y < t.y1; ++y)
       for (int x = t.x0; x < t.x1; ++x, ++pixel) {
@@ -206,16 +216,23 @@ class TileRenderer {
       traceKind(s_.aoDistance, hits.ambientOpen);
     }
     occlude(scene_.figureScene(), incoherent, scratch.setOcclusion.data(), scratch.setOcclusion.size());
-    for (size_t r = 0; r < scratch.setRays.size(); ++r)
-      if (occluded(scratch.setOcclusion[r])) scratch.setBlocked[scratch.setRays[r].sample] += scratch.setRays[r].radiance;
+    for (size_t r = 0; r < scratch.setRays.size(); ++r) {
+      if (!occluded(scratch.setOcclusion[r])) continue;
+      const SetRay& ray = scratch.setRays[r];
+      scratch.setBlocked[ray.sample] += ray.radiance;
+      SetSplit& split = scratch.setSplit[ray.sample];
+      (ray.shadow ? split.shadowBlocked : split.ambientBlocked) += luminance(ray.radiance);
+    }
   }
 
   // Each pixel: the mean of its samples, a hit's shading, the set layer's light or the
   // background; a pixel whose samples meet no figure shows the layer's still light for the
-  // pixel instead.
+  // pixel instead. With the shadow filter, the same light split as the filter reads it
+  // (render/shadow_filter.h).
   void writePixels(const Tile& t, const TileScratch& scratch, float* out) const {
     const auto spp = static_cast<uint32_t>(s_.spp);
-    const Vec3Lanes radiance = scratch.hits.radiance;
+    const HitBatch& hits = scratch.hits;
+    const Vec3Lanes radiance = hits.radiance;
     const float toMean = 1.0f / static_cast<float>(spp);
     size_t k = 0;
     for (int y = t.y0; y < t.y1; ++y)
@@ -224,21 +241,47 @@ class TileRenderer {
         bool still = layer_ != nullptr;
         for (uint32_t i = 0; i < spp && still; ++i) still = scratch.hitOf[k + i] == kNoHit;
         glm::vec3 sum(0.0f);
+        ShadowFilm::Pixel split;
         for (uint32_t i = 0; i < spp; ++i) {
           const uint32_t hit = scratch.hitOf[k + i];
           if (hit != kNoHit) {
             sum += radiance[hit];
+            if (film_) {
+              split.unblocked += hits.unblocked[hit];
+              split.shadowLight += hits.shadowLight[hit], split.ambientLight += hits.ambientLight[hit];
+              split.shadowBlocked += hits.shadowBlocked[hit], split.ambientBlocked += hits.ambientBlocked[hit];
+              split.depth += scratch.primary[scratch.filmRay[k + i]].ray.tfar;
+              split.normal += hits.normal[hit];
+            }
           } else if (layer_) {
             const glm::vec3& light = still ? layer_->pixelLight(pixel) : layer_->light(sampleIndex(x, y, i));
             sum += light - scratch.setBlocked[k + i];
+            if (film_) {
+              const SetSplit& set = scratch.setSplit[k + i];
+              split.unblocked += light;
+              split.shadowLight += set.shadowLight, split.ambientLight += set.ambientLight;
+              split.shadowBlocked += set.shadowBlocked, split.ambientBlocked += set.ambientBlocked;
+              split.depth += still ? layer_->depth(pixel) : std::min(layer_->distance(sampleIndex(x, y, i)), kBackgroundDepth);
+              split.normal += layer_->normal(pixel);
+            }
           } else {
             const RTCRay& ray = scratch.primary[scratch.filmRay[k + i]].ray;
-            sum += background(glm::vec3(ray.dir_x, ray.dir_y, ray.dir_z));
+            const glm::vec3 sky = background(glm::vec3(ray.dir_x, ray.dir_y, ray.dir_z));
+            sum += sky;
+            split.unblocked += sky;
+            split.depth += kBackgroundDepth;
           }
         }
         const glm::vec3 c = sum * toMean;
         float* px = out + 3 * pixel;
         px[0] = c.x, px[1] = c.y, px[2] = c.z;
+        if (film_) {
+          split.unblocked *= toMean, split.shadowLight *= toMean, split.ambientLight *= toMean;
+          split.shadowBlocked *= toMean, split.ambientBlocked *= toMean;
+          split.shadowCarried = luminance(split.shadowLight), split.ambientCarried = luminance(split.ambientLight);
+          split.depth *= toMean, split.normal *= toMean;
+          film_->set(pixel, split);
+        }
       }
   }
 
@@ -273,6 +316,9 @@ class TileRenderer {
   // reads the light alone.
   void addSetRays(size_t k, size_t layerSample, const SetLayer::TileReach& reach, TileScratch& scratch) const {
     scratch.setBlocked[k] = glm::vec3(0.0f);
+    SetSplit& split = scratch.setSplit[k];
+    split = {};
+    // Where no figure comes near this tile, nothing is blocked and the filter pools nothing.
     if (!reach.anyRay() || !layer_->reachable(layerSample)) return;
     const glm::vec3 origin = layer_->origin(layerSample);
     const SetLayer::Ray* rays = layer_->rays(layerSample);
@@ -282,7 +328,12 @@ class TileRenderer {
       const float tfar = layer_->rayLength(j);
       if (!reach.ray(j) || !segmentMeetsAny(boxes, origin, rays[j].dir, tfar)) continue;
       scratch.setOcclusion.push_back(makeRay(origin, rays[j].dir, tfar));
-      scratch.setRays.push_back({k, rays[j].radiance});
+      const bool shadow = j < layer_->shadowRays();
+      scratch.setRays.push_back({k, rays[j].radiance, shadow});
+      // A figure could block what it carries: the shadow filter weighs it, blocked or not.
+      // Only rays that meet a figure's box in this frame count, so that which other frames
+      // the layer serves changes nothing.
+      (shadow ? split.shadowLight : split.ambientLight) += rays[j].radiance;
     }
   }
 
@@ -315,6 +366,7 @@ class TileRenderer {
   const FrameSettings& s_;
   int64_t frame_;
   const SetLayer* layer_;
+  ShadowFilm* film_;  // null: no shadow filter; each tile writes its own pixels
   std::vector<size_t> shadowLights_;
   std::shared_ptr<const CmjTable> filmSamples_;
   LightSamplers lightSamplers_;
@@ -331,7 +383,9 @@ Image renderFrame(const RenderScene& scene, const CameraRig& camera, const Light
   image.width = settings.width;
   image.height = settings.height;
   image.rgb.assign(static_cast<size_t>(settings.width) * static_cast<size_t>(settings.height) * 3, 0.0f);
-  const TileRenderer tiles(scene, camera, lights, settings, frame, layer);
+  const int radius = settings.shadowFilter ? shadowFilterRadius(settings.spp) : 0;
+  std::unique_ptr<ShadowFilm> film = radius > 0 ? std::make_unique<ShadowFilm>(settings.width, settings.height) : nullptr;
+  const TileRenderer tiles(scene, camera, lights, settings, frame, layer, film.get());
   const int tx = (settings.width + kTileSize - 1) / kTileSize, ty = (settings.height + kTileSize - 1) / kTileSize;
   tbb::parallel_for(tbb::blocked_range<int>(0, tx * ty, 1), [&](const tbb::blocked_range<int>& r) {
     for (int t = r.begin(); t != r.end(); ++t) {
@@ -340,6 +394,7 @@ Image renderFrame(const RenderScene& scene, const CameraRig& camera, const Light
                    image.rgb.data(), counts, log);
     }
   });
+  if (film) filterShadows(*film, radius, image);
   return image;
 }
 

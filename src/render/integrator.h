@@ -48,6 +48,9 @@ struct FrameSettings {
   using OcclusionRays = render::OcclusionRays;
   bool primaryStreams = true;
   OcclusionRays occlusionRays = OcclusionRays::Packets;
+  // Pools each pixel's blocked share of light with its neighbours' (render/shadow_filter.h),
+  // below 64 samples per pixel.
+  bool shadowFilter = true;
   uint64_t seed = 1;            // the scene's seed
 };
 // Every setting is part of the key of the frames on disk (render/frame_key.h): a member
@@ -59,7 +62,7 @@ constexpr auto jsonFields(const FrameSettings*) {
                     jsonField("setRaysPerPixel", &S::setRaysPerPixel),
                     jsonField("stillSamplesPerPixel", &S::stillSamplesPerPixel),
                     jsonField("primaryStreams", &S::primaryStreams), jsonField("occlusionRays", &S::occlusionRays),
-                    jsonField("seed", &S::seed)};
+                    jsonField("shadowFilter", &S::shadowFilter), jsonField("seed", &S::seed)};
 }
 
 // Linear RGB, row after row from the top.

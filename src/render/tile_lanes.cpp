@@ -9,6 +9,7 @@
 
 #include "render/light_sampling.h"
 #include "render/shading.h"
+#include "render/shadow_filter.h"
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #define ANIMCONV_SIMD_CLONES __attribute__((target_clones("default", "avx2", "avx512f")))
@@ -72,13 +73,16 @@ void aimAmbientRays(HitBatch& batch, size_t a) {
 
 namespace {
 
-// One light's share of every hit's radiance; a template, so neither loop asks per lane
-// whether the light casts shadows or lights the figures only.
+// One light's share of every hit's radiance, and of the light split for the shadow filter;
+// a template, so neither loop asks per lane whether the light casts shadows or lights the
+// figures only.
 template <bool Shadows, bool FiguresOnly>
 [[gnu::always_inline]] inline void addLight(HitBatch& batch, const RenderLight& light, size_t shadowed) {
   const size_t n = batch.size();
   const Vec3Lanes position = batch.position, normal = batch.normal, toViewer = batch.toViewer;
-  const Vec3Lanes albedo = batch.albedo, radiance = batch.radiance;
+  const Vec3Lanes albedo = batch.albedo, radiance = batch.radiance, unblocked = batch.unblocked;
+  const Vec3Lanes shadowLight = batch.shadowLight;
+  float* shadowBlocked = batch.shadowBlocked;
   const float* specular = batch.specular;
   const float* shininess = batch.shininess;
   const float* figure = batch.figure;
@@ -92,10 +96,17 @@ template <bool Shadows, bool FiguresOnly>
     if constexpr (Shadows) target = point[j];
     const glm::vec3 add = lightTerm(irradiance, reference, position[j], normal[j], toViewer[j], albedo[j],
                                     Reflectance{specular[j], shininess[j]}, target);
-    bool reaches = true;
-    if constexpr (Shadows) reaches = open[j] > 0.0f;
-    if constexpr (FiguresOnly) reaches = reaches && figure[j] > 0.0f;
+    bool lit = true;
+    if constexpr (FiguresOnly) lit = figure[j] > 0.0f;
+    const glm::vec3 shown = lit ? add : glm::vec3(0.0f);
+    bool reaches = lit;
+    if constexpr (Shadows) reaches = open[j] > 0.0f && lit;
     radiance.set(j, radiance[j] + (reaches ? add : glm::vec3(0.0f)));
+    unblocked.set(j, unblocked[j] + shown);
+    if constexpr (Shadows) {
+      shadowLight.set(j, shadowLight[j] + shown);
+      shadowBlocked[j] += reaches ? 0.0f : luminance(shown);
+    }
   }
 }
 
@@ -104,8 +115,11 @@ template <bool Shadows, bool FiguresOnly>
 ANIMCONV_SIMD_CLONES
 void shadeHits(HitBatch& batch, const LightRig& rig, int aoSamples) {
   const size_t n = batch.size();
-  const Vec3Lanes albedo = batch.albedo, radiance = batch.radiance;
-  std::fill_n(radiance.x, n, 0.0f), std::fill_n(radiance.y, n, 0.0f), std::fill_n(radiance.z, n, 0.0f);
+  const Vec3Lanes albedo = batch.albedo, radiance = batch.radiance, unblocked = batch.unblocked;
+  const Vec3Lanes ambientLight = batch.ambientLight;
+  for (const Vec3Lanes& v : {radiance, unblocked, batch.shadowLight})
+    std::fill_n(v.x, n, 0.0f), std::fill_n(v.y, n, 0.0f), std::fill_n(v.z, n, 0.0f);
+  std::fill_n(batch.shadowBlocked, n, 0.0f);
   size_t shadowed = 0;
   for (const RenderLight& light : rig.lights) {
     if (light.castsShadow && light.figuresOnly) addLight<true, true>(batch, light, shadowed++);
@@ -117,8 +131,15 @@ void shadeHits(HitBatch& batch, const LightRig& rig, int aoSamples) {
   const glm::vec3 ambient = rig.ambient;
   const float count = static_cast<float>(std::max(aoSamples, 1));
   const float* open = batch.ambientOpen;
+  float* ambientBlocked = batch.ambientBlocked;
 #pragma GCC ivdep
-  for (size_t j = 0; j < n; ++j) radiance.set(j, radiance[j] + ambient * albedo[j] * (open[j] / count));
+  for (size_t j = 0; j < n; ++j) {
+    const glm::vec3 sky = ambient * albedo[j];
+    radiance.set(j, radiance[j] + sky * (open[j] / count));
+    unblocked.set(j, unblocked[j] + sky);
+    ambientLight.set(j, sky);
+    ambientBlocked[j] = luminance(sky) * (1.0f - open[j] / count);
+  }
 }
 
 }  // namespace animconv::render

@@ -1,0 +1,166 @@
+// Built with -fno-math-errno and -ffp-contract=off, as render/tile_lanes.cpp is: the loops over
+// a row vectorize, no clone fuses a multiply and an add, so every clone gives the same bits.
+#include "render/shadow_filter.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cstdlib>
+
+#include "render/integrator.h"
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define ANIMCONV_SIMD_CLONES __attribute__((target_clones("default", "avx2", "avx512f")))
+#else
+#define ANIMCONV_SIMD_CLONES
+#endif
+
+namespace animconv::render {
+
+namespace {
+
+// How far a neighbour's depth may stray, per pixel of offset, as a share of the pixel's own
+// before its weight halves: a surface seen at a grazing angle changes depth by well under a
+// percent per pixel, a figure in front of the wall by tens of percent.
+constexpr float kDepthTolerance = 0.02f;
+
+// The binomial weights of one axis, C(2r, r + d) / 4^r: a discrete Gaussian with exact
+// float weights.
+std::vector<float> binomialWeights(int radius) {
+  std::vector<float> w(static_cast<size_t>(2 * radius + 1), 0.0f);
+  std::vector<double> row{1.0};
+  for (int n = 0; n < 2 * radius; ++n) {
+    std::vector<double> next(row.size() + 1, 0.0);
+    for (size_t k = 0; k < row.size(); ++k) next[k] += row[k], next[k + 1] += row[k];
+    row = next;
+  }
+  double sum = 0;
+  for (double v : row) sum += v;
+  for (size_t k = 0; k < row.size(); ++k) w[k] = static_cast<float>(row[k] / sum);
+  return w;
+}
+
+struct RowSums {
+  std::vector<float> shadowBlocked, shadowCarried, ambientBlocked, ambientCarried, tolerance;
+  void reset(int width) {
+    for (auto* v : {&shadowBlocked, &shadowCarried, &ambientBlocked, &ambientCarried}) v->assign(static_cast<size_t>(width), 0.0f);
+    tolerance.resize(static_cast<size_t>(width));
+  }
+};
+
+// Adds the neighbours at offset (dx, dy) of pixels x0..x1 of row y, their weight `spatial`
+// times the likeness of their normal and depth.
+ANIMCONV_SIMD_CLONES
+void addNeighbours(const ShadowFilm& f, RowSums& sums, int y, int dx, int dy, float spatial, int x0, int x1) {
+  const size_t row = static_cast<size_t>(y) * static_cast<size_t>(f.width());
+  const size_t other = static_cast<size_t>(y + dy) * static_cast<size_t>(f.width());
+  const float* nx = f.normal[0] + row;
+  const float* ny = f.normal[1] + row;
+  const float* nz = f.normal[2] + row;
+  const float* depth = f.depth + row;
+  const float* qx = f.normal[0] + other + dx;
+  const float* qy = f.normal[1] + other + dx;
+  const float* qz = f.normal[2] + other + dx;
+  const float* qDepth = f.depth + other + dx;
+  const float* qsb = f.shadowBlocked + other + dx;
+  const float* qsc = f.shadowCarried + other + dx;
+  const float* qab = f.ambientBlocked + other + dx;
+  const float* qac = f.ambientCarried + other + dx;
+  float* sb = sums.shadowBlocked.data();
+  float* sc = sums.shadowCarried.data();
+  float* ab = sums.ambientBlocked.data();
+  float* ac = sums.ambientCarried.data();
+  const float* tolerance = sums.tolerance.data();
+  const float perOffset = 1.0f / static_cast<float>(std::abs(dx) + std::abs(dy));
+#pragma GCC ivdep
+  for (int x = x0; x < x1; ++x) {
+    const float n = std::max(nx[x] * qx[x] + ny[x] * qy[x] + nz[x] * qz[x], 0.0f);
+    const float n2 = n * n, n4 = n2 * n2, n8 = n4 * n4;
+    const float rel = (qDepth[x] - depth[x]) * tolerance[x] * perOffset;
+    const float w = spatial * n8 / (1.0f + rel * rel);
+    sb[x] += w * qsb[x], sc[x] += w * qsc[x], ab[x] += w * qab[x], ac[x] += w * qac[x];
+  }
+}
+
+// Row y's pixels, their blocked fractions pooled.
+ANIMCONV_SIMD_CLONES
+void writeRow(const ShadowFilm& f, const RowSums& sums, int y, float* rgb) {
+  const size_t row = static_cast<size_t>(y) * static_cast<size_t>(f.width());
+  const int width = f.width();
+#pragma GCC ivdep
+  for (int x = 0; x < width; ++x) {
+    const size_t p = row + static_cast<size_t>(x);
+    const float sc = sums.shadowCarried[static_cast<size_t>(x)], ac = sums.ambientCarried[static_cast<size_t>(x)];
+    const float s = sc > 0.0f ? std::min(sums.shadowBlocked[static_cast<size_t>(x)] / sc, 1.0f) : 0.0f;
+    const float a = ac > 0.0f ? std::min(sums.ambientBlocked[static_cast<size_t>(x)] / ac, 1.0f) : 0.0f;
+    for (int c = 0; c < 3; ++c)
+      rgb[3 * p + static_cast<size_t>(c)] = f.unblocked[c][p] - s * f.shadowLight[c][p] - a * f.ambientLight[c][p];
+  }
+}
+
+}  // namespace
+
+ShadowFilm::ShadowFilm(int width, int height) : width_(width), height_(height) {
+  constexpr size_t kArrays = 17;
+  const size_t n = pixels();
+  storage_.reset(new float[kArrays * n]);
+  float* next = storage_.get();
+  auto array = [&] {
+    float* a = next;
+    next += n;
+    return a;
+  };
+  for (int c = 0; c < 3; ++c) unblocked[c] = array(), shadowLight[c] = array(), ambientLight[c] = array(), normal[c] = array();
+  shadowBlocked = array(), shadowCarried = array(), ambientBlocked = array(), ambientCarried = array(), depth = array();
+}
+
+void ShadowFilm::set(size_t i, const Pixel& p) {
+  for (int c = 0; c < 3; ++c) {
+    unblocked[c][i] = p.unblocked[c], shadowLight[c][i] = p.shadowLight[c], ambientLight[c][i] = p.ambientLight[c];
+    normal[c][i] = p.normal[c];
+  }
+  shadowBlocked[i] = p.shadowBlocked, shadowCarried[i] = p.shadowCarried;
+  ambientBlocked[i] = p.ambientBlocked, ambientCarried[i] = p.ambientCarried;
+  depth[i] = p.depth;
+}
+
+int shadowFilterRadius(int spp) {
+  if (spp >= 64) return 0;
+  int radius = 0;
+  while ((2 * radius + 1) * (2 * radius + 1) * spp < 64) ++radius;
+  return radius;
+}
+
+void filterShadows(const ShadowFilm& f, int radius, Image& out) {
+  const std::vector<float> k = binomialWeights(radius);
+  const int width = f.width(), height = f.height();
+  tbb::parallel_for(tbb::blocked_range<int>(0, height), [&](const tbb::blocked_range<int>& rows) {
+    RowSums sums;
+    for (int y = rows.begin(); y != rows.end(); ++y) {
+      sums.reset(width);
+      const size_t row = static_cast<size_t>(y) * static_cast<size_t>(width);
+      for (int x = 0; x < width; ++x) {
+        const size_t p = row + static_cast<size_t>(x);
+        sums.tolerance[static_cast<size_t>(x)] = 1.0f / (kDepthTolerance * f.depth[p]);
+        // The pixel itself, whatever its guides say.
+        const float own = k[static_cast<size_t>(radius)] * k[static_cast<size_t>(radius)];
+        sums.shadowBlocked[static_cast<size_t>(x)] = own * f.shadowBlocked[p];
+        sums.shadowCarried[static_cast<size_t>(x)] = own * f.shadowCarried[p];
+        sums.ambientBlocked[static_cast<size_t>(x)] = own * f.ambientBlocked[p];
+        sums.ambientCarried[static_cast<size_t>(x)] = own * f.ambientCarried[p];
+      }
+      for (int dy = -radius; dy <= radius; ++dy) {
+        if (y + dy < 0 || y + dy >= height) continue;
+        for (int dx = -radius; dx <= radius; ++dx) {
+          if (dx == 0 && dy == 0) continue;
+          const float spatial = k[static_cast<size_t>(dx + radius)] * k[static_cast<size_t>(dy + radius)];
+          addNeighbours(f, sums, y, dx, dy, spatial, std::max(0, -dx), std::min(width, width - dx));
+        }
+      }
+      writeRow(f, sums, y, out.rgb.data());
+    }
+  });
+}
+
+}  // namespace animconv::render

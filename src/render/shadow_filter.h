@@ -1,0 +1,75 @@
+#pragma once
+// The shadow filter: an edge-aware, deterministic filter of how much of its light each
+// pixel's occlusion rays found blocked. At a few samples per pixel a soft shadow is a
+// fraction that each pixel estimates from a handful of rays, hence grain; the neighbouring
+// pixels on the same surface estimate nearly the same fraction. So the filter pools the
+// blocked and the carried light of the pixels around, weighted by how alike their depth and
+// normal are (a cross-bilateral filter, as in Dammertz et al., "Edge-Avoiding A-Trous
+// Wavelet Transform for fast Global Illumination Filtering", 2010, with the blocked fraction
+// filtered apart from the light it darkens, as in Heitz et al., "Combining Analytic Direct
+// Illumination and Stochastic Shadows", 2018). Only the fraction is pooled, never the
+// colour: a pixel keeps its own albedo, highlight and unshadowed light, so texture and
+// edges stay sharp, and albedo needs no guide. Shadow rays and ambient rays are pooled apart.
+//
+// No denoising library is packaged for Debian 12 (Open Image Denoise is not), so the filter
+// is written here. It is a pure function of the frame's buffers with fixed weights and no
+// transcendental functions; built like render/tile_lanes.cpp (no fused multiply-adds), it
+// gives the same bytes for any thread count and every SIMD clone.
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace animconv::render {
+
+struct Image;
+
+// What the filter reads of a frame, per pixel (row after row), as the mean over its samples.
+// A sample's light splits in three: `unblocked`, what would reach the camera if no occlusion
+// ray were blocked; of it, `shadowLight` is what its shadow rays carry and `ambientLight`
+// what its ambient rays carry; `shadowBlocked` and `ambientBlocked` are the luminance of
+// the part of those its rays found blocked, `shadowCarried` and `ambientCarried` the
+// luminance of the whole.
+class ShadowFilm {
+ public:
+  ShadowFilm(int width, int height);
+  int width() const { return width_; }
+  int height() const { return height_; }
+  size_t pixels() const { return static_cast<size_t>(width_) * static_cast<size_t>(height_); }
+
+  struct Pixel {
+    glm::vec3 unblocked{0.0f}, shadowLight{0.0f}, ambientLight{0.0f};
+    float shadowBlocked = 0, shadowCarried = 0, ambientBlocked = 0, ambientCarried = 0;
+    float depth = 0;           // along the film rays; the background counts as far away
+    glm::vec3 normal{0.0f};    // the mean of the samples' shading normals, facing the camera
+  };
+  void set(size_t pixel, const Pixel& p);
+
+  // One array per quantity, for loops that vectorize.
+  float* unblocked[3];
+  float* shadowLight[3];
+  float* ambientLight[3];
+  float *shadowBlocked, *shadowCarried, *ambientBlocked, *ambientCarried, *depth;
+  float* normal[3];
+
+ private:
+  int width_, height_;
+  // Every pixel is written before it is read: the storage is not cleared (at 1280x720 that
+  // would cost a tenth of the frame's time in stores).
+  std::unique_ptr<float[]> storage_;
+};
+
+// The radius of the filter for `spp` samples per pixel: wide enough that it pools about 64
+// samples, none from 64 samples per pixel up (then the pixel's own rays suffice, and a
+// reference image is not blurred).
+int shadowFilterRadius(int spp);
+
+// Writes every pixel's light with its blocked fractions pooled over (2 radius + 1)^2 pixels
+// to `out` (linear RGB, the film's size).
+void filterShadows(const ShadowFilm& film, int radius, Image& out);
+
+// The luminance that weighs light in the pooled fractions (Rec. 709).
+inline float luminance(glm::vec3 c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
+
+}  // namespace animconv::render

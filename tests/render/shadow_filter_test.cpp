@@ -1,0 +1,127 @@
+// The shadow filter (render/shadow_filter.h) on films made in the test: it pools the blocked
+// fraction of light over a surface, so grain falls; it does not pool across a depth or a
+// normal edge, nor across albedo (it never touches the colour); the same film gives the same
+// bits for any thread count; and its radius follows the sample count.
+#include <catch2/catch.hpp>
+
+#include <tbb/task_arena.h>
+
+#include <cmath>
+#include <random>
+
+#include "render/integrator.h"
+#include "render/shadow_filter.h"
+
+using namespace animconv::render;
+
+namespace {
+
+// A film of one surface facing the camera at 3 m, lit by 1 through its shadow rays, each
+// pixel finding a fraction `blocked(x, y)` of that blocked; albedo(x, y) scales its light.
+template <typename Blocked, typename Albedo>
+ShadowFilm flatFilm(int width, int height, Blocked blocked, Albedo albedo) {
+  ShadowFilm film(width, height);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      ShadowFilm::Pixel p;
+      const float a = albedo(x, y);
+      p.unblocked = glm::vec3(0.2f * a + a);  // an unshadowed light, and what the shadow rays carry
+      p.shadowLight = glm::vec3(a);
+      p.shadowCarried = luminance(p.shadowLight);
+      p.shadowBlocked = blocked(x, y) * p.shadowCarried;
+      p.depth = 3.0f;
+      p.normal = {0.0f, 0.0f, 1.0f};
+      film.set(static_cast<size_t>(y * width + x), p);
+    }
+  return film;
+}
+
+Image filtered(const ShadowFilm& film, int radius) {
+  Image out;
+  out.width = film.width(), out.height = film.height();
+  out.rgb.assign(film.pixels() * 3, 0.0f);
+  filterShadows(film, radius, out);
+  return out;
+}
+
+// The fraction of the shadow rays' light a filtered pixel lost.
+float lostAt(const Image& image, const ShadowFilm& film, int x, int y) {
+  const size_t p = static_cast<size_t>(y * film.width() + x);
+  return (film.unblocked[0][p] - image.rgb[3 * p]) / film.shadowLight[0][p];
+}
+
+}  // namespace
+
+TEST_CASE("the shadow filter pools a surface's blocked light, so its grain falls", "[render]") {
+  std::mt19937 rng(5);
+  std::bernoulli_distribution ray(0.4);
+  // Four rays per pixel, 40 % of them blocked: a soft shadow's grain.
+  std::vector<float> blocked(64 * 64);
+  for (float& b : blocked) b = static_cast<float>(ray(rng) + ray(rng) + ray(rng) + ray(rng)) / 4.0f;
+  const ShadowFilm film = flatFilm(64, 64, [&](int x, int y) { return blocked[static_cast<size_t>(y * 64 + x)]; },
+                                   [](int, int) { return 0.7f; });
+  const Image out = filtered(film, shadowFilterRadius(4));
+  double before = 0, after = 0, mean = 0;
+  int n = 0;
+  for (int y = 8; y < 56; ++y)
+    for (int x = 8; x < 56; ++x, ++n) {
+      const float b = blocked[static_cast<size_t>(y * 64 + x)], a = lostAt(out, film, x, y);
+      before += (b - 0.4) * (b - 0.4), after += (a - 0.4) * (a - 0.4), mean += a;
+    }
+  INFO("RMS of the blocked fraction: " << std::sqrt(before / n) << " before, " << std::sqrt(after / n) << " after");
+  CHECK(std::abs(mean / n - 0.4) < 0.02);          // the shadow stays as dark
+  CHECK(std::sqrt(after / n) < 0.3 * std::sqrt(before / n));  // its grain falls by more than 3x
+}
+
+TEST_CASE("the shadow filter keeps a shadow's edge at a depth or normal edge and the albedo's", "[render]") {
+  // Left half in full shadow, right half lit; then the halves differ only in depth, only in
+  // normal, or in neither (a shadow edge on one surface, which the filter may soften).
+  for (const char* edge : {"depth", "normal"}) {
+    ShadowFilm film = flatFilm(32, 16, [](int x, int) { return x < 16 ? 1.0f : 0.0f; }, [](int, int) { return 0.5f; });
+    for (int y = 0; y < 16; ++y)
+      for (int x = 16; x < 32; ++x) {
+        const size_t p = static_cast<size_t>(y * 32 + x);
+        if (std::string(edge) == "depth") film.depth[p] = 2.0f;  // 1 m in front of the left half
+        else film.normal[0][p] = 1.0f, film.normal[2][p] = 0.0f;  // a corner
+      }
+    const Image out = filtered(film, 4);
+    INFO(edge << " edge: the pixels beside it lost " << lostAt(out, film, 15, 8) << " and " << lostAt(out, film, 16, 8));
+    CHECK(lostAt(out, film, 15, 8) > 0.97f);
+    CHECK(lostAt(out, film, 16, 8) < 0.03f);
+  }
+  // Albedo is no guide, and needs none: a checkerboard of albedo under an even half shadow
+  // keeps its contrast, since only the blocked fraction is pooled.
+  const ShadowFilm film = flatFilm(32, 32, [](int, int) { return 0.5f; },
+                                   [](int x, int y) { return ((x / 2 + y / 2) % 2) ? 0.9f : 0.1f; });
+  const Image out = filtered(film, 4);
+  for (int y = 4; y < 28; ++y)
+    for (int x = 4; x < 28; ++x) CHECK(std::abs(lostAt(out, film, x, y) - 0.5f) < 1e-5f);
+}
+
+TEST_CASE("the shadow filter gives the same bits for 1, 2 and 7 threads", "[render]") {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  ShadowFilm film = flatFilm(97, 61, [&](int, int) { return u(rng); }, [&](int, int) { return 0.2f + 0.8f * u(rng); });
+  for (size_t p = 0; p < film.pixels(); ++p) film.depth[p] = 2.0f + u(rng), film.normal[1][p] = u(rng);
+  std::vector<float> reference;
+  for (const int threads : {1, 2, 7}) {
+    tbb::task_arena arena(threads);
+    Image out;
+    arena.execute([&] { out = filtered(film, 2); });
+    if (reference.empty()) reference = out.rgb;
+    CHECK(out.rgb == reference);
+  }
+}
+
+TEST_CASE("the shadow filter pools about 64 samples, and none from 64 samples per pixel", "[render]") {
+  CHECK(shadowFilterRadius(1) == 4);
+  CHECK(shadowFilterRadius(4) == 2);
+  CHECK(shadowFilterRadius(16) == 1);
+  CHECK(shadowFilterRadius(64) == 0);
+  CHECK(shadowFilterRadius(1024) == 0);
+  // Radius 0 leaves every pixel as its own rays found it.
+  const ShadowFilm film = flatFilm(8, 8, [](int x, int y) { return ((x + y) % 3) / 2.0f; }, [](int, int) { return 0.6f; });
+  const Image out = filtered(film, 0);
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x) CHECK(std::abs(lostAt(out, film, x, y) - ((x + y) % 3) / 2.0f) < 1e-5f);
+}
