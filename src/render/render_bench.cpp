@@ -280,6 +280,12 @@ void measureFrame(RenderScene& world, const AnimationClip& clip, const CameraRig
               100.0 * static_cast<double>(layer.records) / (static_cast<double>(s.width) * s.height * s.spp),
               layer.frame.cpu, static_cast<double>(layer.rays), static_cast<double>(layer.film),
               static_cast<double>(layer.occlusion), best.cpu / layer.frame.cpu, 100.0 * update.cpu / layer.frame.cpu);
+  // The path `animconv render` takes: its rays (against the figures alone) per CPU-second of
+  // the whole frame, shading and the shadow filter included, against bare Embree's rate.
+  const double layerRate = static_cast<double>(layer.rays) / layer.frame.cpu;
+  std::printf("render set-layer path rays/s: %.2f Mrays/s per CPU-second (%.2f M rays in %.3f CPU-s); ratio to "
+              "embree limit: %.2f\n",
+              layerRate / 1e6, static_cast<double>(layer.rays) / 1e6, layer.frame.cpu, layerRate / (total / raw.cpu));
 }
 
 }  // namespace
