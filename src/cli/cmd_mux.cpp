@@ -1,5 +1,7 @@
 // animconv mux: frames/NNNNN.png + speech.wav -> <scene>.mp4, with <scene>.srt and score.png
 // beside it (docs/video.md).
+#include <malloc.h>
+
 #include <fmt/core.h>
 
 #include "behavior/score.h"
@@ -18,18 +20,37 @@ namespace animconv::cli {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// libx264 reads some memory it has not written (docs/video.md, deterministic bytes), so what
+// a segment's bytes are would depend on what the process did before it: how many segments it
+// had encoded, which frames it had decoded. glibc's perturbation fills every block malloc
+// hands out with one byte, so each encoder finds the same memory in any process.
+void fillAllocatedMemory() { mallopt(M_PERTURB, 0x5a); }
+
+}  // namespace
+
 void stageMux(const StageContext& ctx) {
+  fillAllocatedMemory();
   const speech::Timeline timeline = speech::readTimeline(ctx.outDir / "speech.json");
   const video::ClipRange clip = video::clipRange(timeline.duration, ctx.scene.render.fps, ctx.frames);
 
+  // What the frames show at the render size: the key of the video segments, and of every
+  // frame with --verify-frames.
+  std::optional<render::FrameKey> key;
+  if (fs::exists(ctx.outDir / "animation.glb")) {
+    const render::RenderSize size = renderSizeOf(ctx);
+    key = render::frameKeyFor(render::AnimationClip::load(ctx.outDir / "animation.glb").hash, ctx.scene, size.width,
+                              size.height, size.spp);
+  }
   if (ctx.verifyFrames && !ctx.framesFromStdin) {
     // Every frame must be there and be this animation's at these settings: a chunked render
     // leaves no gap, and a frame of an earlier animation or size is never encoded.
-    const render::RenderSize size = renderSizeOf(ctx);
-    const render::FrameKey key = render::frameKeyFor(render::AnimationClip::load(ctx.outDir / "animation.glb").hash,
-                                                     ctx.scene, size.width, size.height, size.spp);
-    render::requireFrames(ctx.outDir / "frames", clip.first, clip.last, key);
+    if (!key) throw InputError((ctx.outDir / "animation.glb").string() + ": missing (run 'animconv animate' first)");
+    render::requireFrames(ctx.outDir / "frames", clip.first, clip.last, *key);
   }
+  if (ctx.segmentsWithin && !key)
+    throw InputError((ctx.outDir / "animation.glb").string() + ": missing (run 'animconv animate' first)");
 
   video::MuxRequest request;
   request.framesDir = ctx.outDir / "frames";
@@ -42,7 +63,19 @@ void stageMux(const StageContext& ctx) {
   request.preset = ctx.preview ? "superfast" : "medium";
   if (ctx.framesFromStdin) request.streamFd = 0;
   request.quiet = ctx.quiet;
-  video::muxClip(request);
+  request.segmentsDir = ctx.outDir / "segments";
+  if (key) request.framesKey = key->animation + " " + key->settings;
+  request.segmentsWithin = ctx.segmentsWithin;
+  const video::MuxResult result = video::muxClip(request);
+  if (ctx.segmentsWithin) {
+    if (!ctx.quiet)
+      fmt::print(stderr, "mux: {} video segments encoded into {}, {} there already\n", result.segmentsEncoded,
+                 request.segmentsDir.string(), result.segmentsJoined);
+    return;
+  }
+  if (!ctx.quiet && result.segmentsJoined > 0)
+    fmt::print(stderr, "mux: {} video segments joined from {}, {} encoded\n", result.segmentsJoined,
+               request.segmentsDir.string(), result.segmentsEncoded);
 
   writeFileAtomic(ctx.outDir / (ctx.scene.name + ".srt"),
                   video::srtText(video::subtitleCues(timeline), clip.start(), clip.end()));
@@ -50,7 +83,10 @@ void stageMux(const StageContext& ctx) {
   video::writeScorePicture(ctx.outDir / "score.png", video::layoutScore(score, timeline));
 
   // Only after the MP4 is complete: until then the frames are what a resumed run starts from.
-  if (ctx.discardFrames) fs::remove_all(request.framesDir);
+  if (ctx.discardFrames) {
+    fs::remove_all(request.framesDir);
+    fs::remove_all(request.segmentsDir);
+  }
 }
 
 }  // namespace animconv::cli

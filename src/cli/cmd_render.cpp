@@ -2,9 +2,14 @@
 
 #include <fmt/core.h>
 
+#include <memory>
+
+#include "cli/child_stage.h"
 #include "cli/stage_context.h"
+#include "core/error.h"
 #include "core/json_io.h"
 #include "render/render_animation.h"
+#include "video/frame_stream.h"
 
 namespace animconv::cli {
 
@@ -32,6 +37,20 @@ void writeRenderReport(const std::filesystem::path& path, const render::RenderRe
                              {"updateSeconds", r.updateSeconds}});
 }
 
+// render --encode-segments: the mux child that encodes the video segments of the clip that
+// lie within this render's frames, from the frames as they are drawn (a fresh process, as
+// run's mux is: cli/child_stage.h).
+std::unique_ptr<ChildStage> startSegmentEncoder(const StageContext& ctx, const render::RenderSize& size,
+                                                std::pair<int64_t, int64_t> within) {
+  const auto range = [](std::pair<int64_t, int64_t> r) { return fmt::format("{}:{}", r.first, r.second); };
+  std::vector<std::string> args{"mux", ctx.scenePath.string(), "--out", ctx.outDir.string(),
+                                "--frames", range(*ctx.encodeSegmentsOf), "--segments-within", range(within),
+                                "--resolution", fmt::format("{}x{}", size.width, size.height),
+                                "--spp", std::to_string(size.spp), "--frames-from-stdin", "--quiet"};
+  if (ctx.preview) args.push_back("--preview");
+  return std::make_unique<ChildStage>(args);
+}
+
 }  // namespace
 
 // Reads animation.glb from the run folder and writes frames/NNNNN.png (docs/render.md).
@@ -50,7 +69,19 @@ void stageRender(const StageContext& ctx) {
   job.threads = ctx.threads;
   job.quiet = ctx.quiet;
   job.onFrame = ctx.frameSink;
+  std::unique_ptr<ChildStage> encoder;
+  if (ctx.encodeSegmentsOf) {
+    const auto within = ctx.frames.value_or(*ctx.encodeSegmentsOf);
+    encoder = startSegmentEncoder(ctx, size, within);
+    job.onFrame = [&encoder](int64_t f, const std::vector<uint8_t>* rgb, int width, int height) {
+      video::writeStreamedFrame(encoder->input(), f, rgb ? rgb->data() : nullptr, width, height);
+    };
+  }
   const render::RenderReport r = render::renderAnimation(job);
+  if (encoder)
+    if (const int code = encoder->finish(); code != 0)
+      throw Error(fmt::format("the encoder of the video segments (animconv mux --segments-within) failed with exit {}",
+                              code));
   if (!ctx.quiet)
     fmt::print(stderr, "render: {} frames rendered, {} already done, {:.1f} s ({}x{}, {} spp)\n", r.rendered,
                r.skipped, r.seconds, job.width, job.height, job.spp);

@@ -42,12 +42,15 @@ struct Options {
   bool verifyFrames = false;
   std::string renderReport;
   std::string layerFrames;
+  std::string encodeSegmentsOf;
+  std::string segmentsWithin;
   std::string stopBefore;
 };
 
 StageContext makeContext(const Options& o) {
   StageContext ctx;
   ctx.scene = scene::loadScene(o.scenePath);
+  ctx.scenePath = o.scenePath;
   ctx.outDir = o.outDir.empty() ? std::filesystem::path("render") / ctx.scene.name
                                 : std::filesystem::path(o.outDir);
   ctx.threads = o.threads;
@@ -57,6 +60,8 @@ StageContext makeContext(const Options& o) {
   if (o.spp > 0) ctx.spp = o.spp;
   if (!o.frames.empty()) ctx.frames = parseFrameRange(o.frames);
   if (!o.layerFrames.empty()) ctx.layerFrames = parseFrameRange(o.layerFrames, "--set-layer-frames");
+  if (!o.encodeSegmentsOf.empty()) ctx.encodeSegmentsOf = parseFrameRange(o.encodeSegmentsOf, "--encode-segments");
+  if (!o.segmentsWithin.empty()) ctx.segmentsWithin = parseFrameRange(o.segmentsWithin, "--segments-within");
   ctx.discardFrames = o.discardFrames;
   ctx.trace = o.trace;
   ctx.framesFromStdin = o.framesFromStdin;
@@ -130,6 +135,9 @@ std::vector<std::string> muxArguments(const Options& o, const StageContext& ctx)
   if (o.threads > 0) args.insert(args.end(), {"--threads", std::to_string(o.threads)});
   if (o.quiet) args.push_back("--quiet");
   if (o.preview) args.push_back("--preview");
+  // The size and samples of the frames, for the key of the video segments (docs/video.md).
+  if (!o.resolution.empty()) args.insert(args.end(), {"--resolution", o.resolution});
+  if (o.spp > 0) args.insert(args.end(), {"--spp", std::to_string(o.spp)});
   if (!o.frames.empty()) args.insert(args.end(), {"--frames", o.frames});
   if (o.discardFrames) args.push_back("--discard-frames");
   return args;
@@ -223,6 +231,9 @@ int main(int argc, char** argv) {
       cmd->add_option("--set-layer-frames", o.layerFrames,
                       "Build the set layer for the figures of frames FIRST:LAST (default: --frames); a chunk of a "
                       "clip gives the clip's, to draw the bytes a render of the whole clip draws");
+      cmd->add_option("--encode-segments", o.encodeSegmentsOf,
+                      "Also encode the video segments of the clip FIRST:LAST that lie within --frames, into "
+                      "segments/, as a farm task does (docs/farm.md)");
     }
     if (name == "mux") {
       cmd->add_flag("--discard-frames", o.discardFrames, "Delete frames/ after a successful mux");
@@ -233,9 +244,13 @@ int main(int argc, char** argv) {
       cmd->add_flag("--verify-frames", o.verifyFrames,
                     "Refuse, before writing anything, a frame that is missing or not of this animation at "
                     "the render size (--resolution, --spp, --preview as for render)");
-      cmd->add_option("--resolution", o.resolution, "With --verify-frames: the size the frames were rendered at");
-      cmd->add_option("--spp", o.spp, "With --verify-frames: the samples per pixel the frames were rendered with")
+      cmd->add_option("--resolution", o.resolution,
+                      "The size the frames were rendered at (the key of --verify-frames and of the video segments)");
+      cmd->add_option("--spp", o.spp, "The samples per pixel the frames were rendered with (as --resolution)")
           ->check(CLI::Range(1, 1024));
+      cmd->add_option("--segments-within", o.segmentsWithin,
+                      "Only encode the clip's video segments that lie within frames FIRST:LAST, into segments/; "
+                      "no MP4 (a farm task's share)");
     }
     const StageInfo* info = &stage;
     cmd->callback([&o, &exitCode, info] { exitCode = runStage(*info, o); });

@@ -16,6 +16,7 @@ namespace animconv::cli {
 
 struct StageContext {
   scene::Scene scene;
+  std::filesystem::path scenePath;                         // the file it was read from
   std::filesystem::path outDir;                            // render/<scene name>/ by default
   int threads = 0;                                         // 0: all cores
   bool quiet = false;
@@ -29,6 +30,10 @@ struct StageContext {
   bool framesFromStdin = false;                            // mux: run hands the frames over
   bool verifyFrames = false;                               // mux: refuse a missing or stale frame
   std::filesystem::path renderReport;                      // render --report: its timings as JSON
+  // render --encode-segments A:B: the video segments of clip A:B within --frames are encoded
+  // as they are drawn, by a mux child (mux --segments-within), for a farm's mux to join.
+  std::optional<std::pair<int64_t, int64_t>> encodeSegmentsOf;
+  std::optional<std::pair<int64_t, int64_t>> segmentsWithin;  // mux --segments-within A:B
   // render: called in frame order with each frame's 8-bit sRGB pixels, or null for a frame
   // already on disk (run hands them to its mux child, video/frame_stream.h).
   std::function<void(int64_t frame, const std::vector<uint8_t>* rgb, int width, int height)> frameSink;

@@ -2,4 +2,4 @@
 animconv_library(farm
   SOURCES process.cpp chunks.cpp farm_run.cpp task_state.cpp job_scripts.cpp slurm.cpp submit.cpp run_status.cpp
           watch.cpp farm_command.cpp
-  DEPS animconv::core animconv::scene animconv::render CLI11::CLI11 fmt::fmt)
+  DEPS animconv::core animconv::scene animconv::render animconv::video CLI11::CLI11 fmt::fmt)

@@ -24,4 +24,11 @@ struct Chunking {
 // must be positive.
 std::vector<Chunk> cutIntoChunks(int64_t first, int64_t last, const Chunking& rule);
 
+// The chunks with every boundary moved to the nearest start of a video segment
+// (`segmentStarts`, ascending, the first one the first chunk's first frame; video/clip.h), so
+// that each task encodes whole segments and the mux only joins them. When two boundaries
+// would meet (more chunks than segments allow), the chunks are kept as they were: the mux
+// then encodes the segments that no single chunk holds.
+std::vector<Chunk> alignToSegments(const std::vector<Chunk>& chunks, const std::vector<int64_t>& segmentStarts);
+
 }  // namespace animconv::farm

@@ -19,6 +19,7 @@
 #include "render/animation_clip.h"
 #include "render/render_size.h"
 #include "scene/scene.h"
+#include "video/clip.h"
 
 namespace animconv::farm {
 
@@ -130,11 +131,20 @@ void planJobs(Planned& p, const SubmitRequest& r) {
     run.last = std::min(run.last, r.frames->second);
   }
   const std::string size = fmt::format("{}x{}", run.width, run.height), spp = std::to_string(run.spp);
-  for (const Chunk& c : cutIntoChunks(run.first, run.last, r.chunking))
-    run.chunks.push_back({c,
-                          {r.animconv.string(), "render", run.scene.string(), "--out", run.runDir.string(), "--frames",
-                           fmt::format("{}:{}", c.first, c.last), "--set-layer-frames",
-                           fmt::format("{}:{}", run.first, run.last), "--resolution", size, "--spp", spp}});
+  // Each task encodes the video segments of its chunk as it draws them (docs/farm.md), so the
+  // chunks end where segments do.
+  std::vector<int64_t> segmentStarts;
+  const video::ClipRange frames{run.first, run.last, clip.fps};
+  for (const video::ClipRange& s : video::clipSegments(frames, video::segmentFramesFor(clip.fps)))
+    segmentStarts.push_back(s.first);
+  const std::string clipFrames = fmt::format("{}:{}", run.first, run.last);
+  for (const Chunk& c : alignToSegments(cutIntoChunks(run.first, run.last, r.chunking), segmentStarts)) {
+    std::vector<std::string> command{r.animconv.string(), "render", run.scene.string(), "--out", run.runDir.string(),
+                                     "--frames", fmt::format("{}:{}", c.first, c.last), "--set-layer-frames", clipFrames,
+                                     "--encode-segments", clipFrames, "--resolution", size, "--spp", spp};
+    if (run.preview) command.push_back("--preview");  // the encoder's preset
+    run.chunks.push_back({c, command});
+  }
   run.muxCommand = {r.animconv.string(), "mux", run.scene.string(), "--out", run.runDir.string(),
                     "--verify-frames", "--resolution", size, "--spp", spp};
   if (run.preview) run.muxCommand.push_back("--preview");

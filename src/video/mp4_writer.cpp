@@ -4,8 +4,6 @@ extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
 #include <libavutil/channel_layout.h>
-#include <libavutil/opt.h>
-#include <libswscale/swscale.h>
 }
 
 #include <fmt/core.h>
@@ -24,26 +22,23 @@ struct Mp4Writer::Impl {
   std::filesystem::path path;
   std::string shown;  // the file named in errors
   AVFormatContext* format = nullptr;
-  AVCodecContext* videoCodec = nullptr;
   AVCodecContext* audioCodec = nullptr;
   AVStream* videoStream = nullptr;
   AVStream* audioStream = nullptr;
-  SwsContext* sws = nullptr;
-  AVFrame* picture = nullptr;
   AVFrame* sound = nullptr;
   AVPacket* packet = nullptr;
-  int64_t videoPts = 0;          // in frames
+  int64_t videoFrames = 0;       // written so far
+  int64_t lastDts = INT64_MIN;   // of the last video packet, in frames from the clip's start
+  AVRational frameTime{1, 30};   // a frame: the video codec's time base
+  std::vector<uint8_t> extradata;  // the stream's parameter sets, which every segment must have
   int64_t audioPts = 0;          // in samples
   std::vector<float> pending;    // audio not yet a whole frame_size chunk
   bool headerWritten = false;
   bool finished = false;
 
   ~Impl() {
-    sws_freeContext(sws);
-    av_frame_free(&picture);
     av_frame_free(&sound);
     av_packet_free(&packet);
-    avcodec_free_context(&videoCodec);
     avcodec_free_context(&audioCodec);
     if (format) {
       if (format->pb) avio_closep(&format->pb);
@@ -73,45 +68,18 @@ struct Mp4Writer::Impl {
     encode(audioCodec, audioStream, sound);
   }
 
+  // The stream's parameters are those of an encoder opened with the settings every segment
+  // is encoded with (video/h264_encoder.h): the same size, tags and parameter sets.
   void openVideo(const VideoSettings& v) {
-    if (v.width <= 0 || v.height <= 0 || v.width % 2 || v.height % 2)
-      throw InputError(fmt::format("{}x{} frames: H.264 in yuv420p needs an even width and height",
-                                   v.width, v.height));
-    const AVCodec* x264 = avcodec_find_encoder_by_name("libx264");
-    if (!x264) throw Error("libavcodec was built without libx264");
+    AVCodecContext* codec = openH264Encoder(v);
     videoStream = avformat_new_stream(format, nullptr);
-    videoCodec = avcodec_alloc_context3(x264);
-    const AVRational rate = av_d2q(v.fps, 1001000);
-    videoCodec->width = v.width;
-    videoCodec->height = v.height;
-    videoCodec->framerate = rate;
-    videoCodec->time_base = av_inv_q(rate);
-    videoCodec->pix_fmt = AV_PIX_FMT_YUV420P;
-    videoCodec->gop_size = std::max(1, static_cast<int>(std::lround(2 * v.fps)));  // a key frame every 2 s, for seeking
-    videoCodec->thread_count = v.threads;
-    videoCodec->color_primaries = AVCOL_PRI_BT709;
-    videoCodec->color_trc = AVCOL_TRC_BT709;
-    videoCodec->colorspace = AVCOL_SPC_BT709;
-    videoCodec->color_range = AVCOL_RANGE_MPEG;
-    if (format->oformat->flags & AVFMT_GLOBALHEADER) videoCodec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
-    av_opt_set(videoCodec->priv_data, "preset", v.preset.c_str(), 0);
-    av_opt_set_double(videoCodec->priv_data, "crf", v.crf, 0);
-    checkAv(avcodec_open2(videoCodec, x264, nullptr), "opening libx264");
-    checkAv(avcodec_parameters_from_context(videoStream->codecpar, videoCodec), "video stream");
-    videoStream->time_base = videoCodec->time_base;
-    videoStream->avg_frame_rate = rate;
-
-    picture = av_frame_alloc();
-    picture->format = AV_PIX_FMT_YUV420P;
-    picture->width = v.width;
-    picture->height = v.height;
-    checkAv(av_frame_get_buffer(picture, 0), "video frame");
-    sws = sws_getContext(v.width, v.height, AV_PIX_FMT_RGB24, v.width, v.height, AV_PIX_FMT_YUV420P,
-                         SWS_BICUBIC | SWS_ACCURATE_RND | SWS_BITEXACT, nullptr, nullptr, nullptr);
-    if (!sws) throw Error("libswscale cannot convert RGB to yuv420p");
-    // Full-range RGB in, limited-range BT.709 YCbCr out: what the stream is tagged with.
-    const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
-    sws_setColorspaceDetails(sws, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
+    const int ret = avcodec_parameters_from_context(videoStream->codecpar, codec);
+    frameTime = codec->time_base;
+    extradata.assign(codec->extradata, codec->extradata + codec->extradata_size);
+    videoStream->time_base = codec->time_base;
+    videoStream->avg_frame_rate = codec->framerate;
+    avcodec_free_context(&codec);
+    checkAv(ret, "video stream");
   }
 
   void openAudio(const AudioSettings& a) {
@@ -163,14 +131,34 @@ Mp4Writer::Mp4Writer(const std::filesystem::path& path, const VideoSettings& vid
 
 Mp4Writer::~Mp4Writer() = default;
 
-void Mp4Writer::addVideoFrame(const uint8_t* rgb, std::ptrdiff_t stride) {
+void Mp4Writer::addVideoSegment(const EncodedSegment& segment, int64_t firstFrame) {
   Impl& m = *impl_;
-  checkAv(av_frame_make_writable(m.picture), "video frame");
-  const uint8_t* src[1] = {rgb};
-  const int srcStride[1] = {static_cast<int>(stride)};
-  sws_scale(m.sws, src, srcStride, 0, m.videoCodec->height, m.picture->data, m.picture->linesize);
-  m.picture->pts = m.videoPts++;
-  m.encode(m.videoCodec, m.videoStream, m.picture);
+  if (firstFrame != m.videoFrames)
+    throw Error(fmt::format("{}: a video segment from frame {} after {} frames", m.shown, firstFrame,
+                            m.videoFrames));
+  if (segment.width != m.videoStream->codecpar->width || segment.height != m.videoStream->codecpar->height ||
+      segment.extradata != m.extradata)
+    throw Error(fmt::format("{}: the video segment from frame {} ({}x{}) was encoded with other parameters than "
+                            "the stream's", m.shown, firstFrame, segment.width, segment.height));
+  for (const SegmentPacket& p : segment.packets) {
+    // Each segment's decode times start before its first frame by the same B-frame delay,
+    // and end before its last: moved by the frames before it, they rise across the join.
+    const int64_t dts = p.dts + firstFrame;
+    if (dts <= m.lastDts)
+      throw Error(fmt::format("{}: the video segment from frame {} decodes at frame time {}, not after {}",
+                              m.shown, firstFrame, dts, m.lastDts));
+    m.lastDts = dts;
+    checkAv(av_new_packet(m.packet, static_cast<int>(p.data.size())), "video packet");
+    std::copy(p.data.begin(), p.data.end(), m.packet->data);
+    m.packet->pts = p.pts + firstFrame;
+    m.packet->dts = dts;
+    m.packet->duration = p.duration;
+    m.packet->flags = p.key ? AV_PKT_FLAG_KEY : 0;
+    m.packet->stream_index = m.videoStream->index;
+    av_packet_rescale_ts(m.packet, m.frameTime, m.videoStream->time_base);
+    checkAv(av_interleaved_write_frame(m.format, m.packet), "writing " + m.shown);
+  }
+  m.videoFrames += segment.frames;
 }
 
 void Mp4Writer::addAudio(const float* samples, size_t count) {
@@ -188,14 +176,13 @@ void Mp4Writer::finish() {
   if (m.finished) return;
   if (!m.pending.empty()) m.encodeAudioChunk(m.pending.data(), static_cast<int>(m.pending.size()));
   m.pending.clear();
-  m.encode(m.videoCodec, m.videoStream, nullptr);
   m.encode(m.audioCodec, m.audioStream, nullptr);
   checkAv(av_write_trailer(m.format), "cannot write " + m.shown + " (its index)");
   checkAv(avio_closep(&m.format->pb), "cannot write " + m.shown);
   m.finished = true;
 }
 
-int64_t Mp4Writer::videoFrames() const { return impl_->videoPts; }
+int64_t Mp4Writer::videoFrames() const { return impl_->videoFrames; }
 int64_t Mp4Writer::audioSamples() const { return impl_->audioPts + static_cast<int64_t>(impl_->pending.size()); }
 
 }  // namespace animconv::video

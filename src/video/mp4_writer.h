@@ -3,24 +3,18 @@
 // and one AAC stream (48 kHz, planar float, one channel), on one clock: video frame k is
 // the instant k / fps and audio sample n the instant n / sampleRate, both from 0, so the two
 // streams start together. The index (moov) is moved before the media data (faststart) so a
-// browser can play the file while it downloads.
+// browser can play the file while it downloads. The video arrives as encoded segments
+// (video/segment_encoder.h), their packets written one after the other.
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
 
-namespace animconv::video {
+#include "video/encoded_segment.h"
+#include "video/h264_encoder.h"
 
-struct VideoSettings {
-  int width = 0, height = 0;   // even: yuv420p halves both for the chroma planes
-  double fps = 30;
-  int crf = 20;                // libx264's constant rate factor (scene.render.crf)
-  // A fixed thread count rather than "all cores": libx264's output depends on its thread
-  // count, so a fixed one makes the bytes the same on every machine.
-  int threads = 2;
-  std::string preset = "medium";
-};
+namespace animconv::video {
 
 struct AudioSettings {
   int sampleRate = 48000;
@@ -36,8 +30,11 @@ class Mp4Writer {
   Mp4Writer(const Mp4Writer&) = delete;
   Mp4Writer& operator=(const Mp4Writer&) = delete;
 
-  // The next picture: 8-bit RGB rows `stride` bytes apart, width x height as configured.
-  void addVideoFrame(const uint8_t* rgb, std::ptrdiff_t stride);
+  // The next segment of the video, whose first frame is frame `firstFrame` of the clip (the
+  // frames before it written already): its packets with pts and dts moved by `firstFrame`.
+  // Throws Error when the segment is not of this stream (another size, other parameter
+  // sets), does not continue it, or its decode times would not increase across the join.
+  void addVideoSegment(const EncodedSegment& segment, int64_t firstFrame);
   // Mono samples continuing the audio track; the encoder receives them in chunks of exactly
   // its frame_size, but for the last one, which AAC takes short (AV_CODEC_CAP_SMALL_LAST_FRAME)
   // so that the sound ends where the pictures do.

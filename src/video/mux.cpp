@@ -1,5 +1,9 @@
 #include "video/mux.h"
 
+extern "C" {
+#include <libavcodec/version.h>
+}
+
 #include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
 
@@ -16,7 +20,9 @@
 #include "core/progress.h"
 #include "render/frame_files.h"
 #include "video/frame_stream.h"
+#include "video/encoded_segment.h"
 #include "video/mp4_writer.h"
+#include "video/segment_encoder.h"
 #include "video/speech_audio.h"
 
 namespace animconv::video {
@@ -41,33 +47,41 @@ void readFrameInto(const fs::path& path, RgbImage& img) {
   img.width = spec.width;
   img.height = spec.height;
   img.pixels.resize(static_cast<size_t>(spec.width) * static_cast<size_t>(spec.height) * 3);
-  if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, img.pixels.data()))
-    throw InputError(path.string() + ": cannot read the frame: " + in->geterror());
+  // The renderer's 8-bit RGB is read as it is stored; anything else is converted, through a
+  // buffer OpenImageIO allocates (64 MB), which glibc's perturbation would fill (cmd_mux.cpp).
+  const bool native = spec.nchannels == 3 && spec.format == OIIO::TypeDesc::UINT8;
+  const bool ok = native ? in->read_native_scanlines(0, 0, 0, spec.height, 0, img.pixels.data())
+                         : in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, img.pixels.data());
+  if (!ok) throw InputError(path.string() + ": cannot read the frame: " + in->geterror());
 }
 
 
-// Every frame of the clip must be there before the muxer starts: a missing one means the
+// Every frame the mux will encode must be there before it starts: a missing one means the
 // render stage did not finish (or rendered another range).
-void requireFrames(const MuxRequest& r) {
-  for (int64_t f = r.clip.first; f <= r.clip.last; ++f)
+void requireFrames(const MuxRequest& r, const ClipRange& frames) {
+  for (int64_t f = frames.first; f <= frames.last; ++f)
     if (!fs::exists(framePath(r.framesDir, f)))
       throw InputError(fmt::format("{}: missing (frames {}:{} are needed; run 'animconv render' first)",
                                    framePath(r.framesDir, f).string(), r.clip.first, r.clip.last));
 }
 
-
-// The clip's frames, in order, from frames/: decoding PNGs costs more than encoding them,
+// A segment's frames, in order, from frames/: decoding PNGs costs more than encoding them,
 // so they are decoded eight at a time on all cores, the next eight while these encode, into
 // buffers reused from batch to batch.
 class FramesOnDisk {
  public:
-  explicit FramesOnDisk(const MuxRequest& r) : r_(r) { decoding_ = decode(r.clip.first, 0); }
+  FramesOnDisk(const MuxRequest& r, const ClipRange& frames) : r_(r), frames_(frames) {
+    decoding_ = decode(frames.first, 0);
+  }
+  ~FramesOnDisk() {
+    if (decoding_.valid()) decoding_.wait();
+  }
 
   const RgbImage& frame(int64_t f) {
-    const int64_t inBatch = (f - r_.clip.first) % kBatch, batch = (f - r_.clip.first) / kBatch;
+    const int64_t inBatch = (f - frames_.first) % kBatch, batch = (f - frames_.first) / kBatch;
     if (inBatch == 0) {
       decoding_.get();
-      if (f + kBatch <= r_.clip.last) decoding_ = decode(f + kBatch, static_cast<size_t>((batch + 1) % 2));
+      if (f + kBatch <= frames_.last) decoding_ = decode(f + kBatch, static_cast<size_t>((batch + 1) % 2));
     }
     return batches_[batch % 2][static_cast<size_t>(inBatch)];
   }
@@ -77,7 +91,7 @@ class FramesOnDisk {
 
   std::future<void> decode(int64_t start, size_t buffers) {
     return std::async(std::launch::async, [this, start, buffers] {
-      const int64_t n = std::min(kBatch, r_.clip.last + 1 - start);
+      const int64_t n = std::min(kBatch, frames_.last + 1 - start);
       tbb::parallel_for(int64_t{0}, n, [&](int64_t i) {
         readFrameInto(framePath(r_.framesDir, start + i), batches_[buffers][static_cast<size_t>(i)]);
       });
@@ -85,6 +99,7 @@ class FramesOnDisk {
   }
 
   const MuxRequest& r_;
+  ClipRange frames_;
   std::vector<RgbImage> batches_[2] = {std::vector<RgbImage>(kBatch), std::vector<RgbImage>(kBatch)};
   std::future<void> decoding_;
 };
@@ -111,6 +126,13 @@ class StreamedFrames {
     return image_;
   }
 
+  // Reads what is left of the stream, so that the render handing it over never finds the
+  // pipe closed: a farm task's mux needs only the frames of whole segments.
+  void drain() {
+    while (readStreamedFrame(r_.streamFd, record_)) {
+    }
+  }
+
  private:
   const MuxRequest& r_;
   StreamedFrame record_;
@@ -130,53 +152,128 @@ void removeStaleTemporaries(const fs::path& output) {
     }
 }
 
+namespace {
+
+// What a segment is made from, and by what: the frames' key, its frames, the encoder and its
+// settings. A segment file with another key is encoded again.
+std::string segmentKey(const MuxRequest& r, const ClipRange& segment) {
+  return fmt::format("{} | frames {}:{} at {} fps | libx264 crf {}, preset {}, {} threads | {}", r.framesKey,
+                     segment.first, segment.last, segment.fps, r.crf, r.preset, VideoSettings{}.threads,
+                     LIBAVCODEC_IDENT);
+}
+
+// The mux's frames: handed over by run, or read from frames/ a segment at a time.
+class FrameSource {
+ public:
+  explicit FrameSource(const MuxRequest& r) : r_(r) {}
+  void startSegment(const ClipRange& segment) {
+    if (r_.streamFd >= 0) {
+      if (!streamed_) streamed_.emplace(r_);
+    } else {
+      onDisk_.reset();
+      onDisk_.emplace(r_, segment);
+    }
+  }
+  const RgbImage& frame(int64_t f) { return streamed_ ? streamed_->frame(f) : onDisk_->frame(f); }
+  void finish() {
+    onDisk_.reset();
+    if (r_.streamFd >= 0) {
+      if (!streamed_) streamed_.emplace(r_);
+      streamed_->drain();
+    }
+  }
+
+ private:
+  const MuxRequest& r_;
+  std::optional<FramesOnDisk> onDisk_;
+  std::optional<StreamedFrames> streamed_;
+};
+
+}  // namespace
+
 MuxResult muxClip(const MuxRequest& r) {
   const bool streamed = r.streamFd >= 0;
-  if (!streamed) requireFrames(r);
-  const SpeechAudio audio = loadSpeechAudio(r.wav);
-  std::optional<FramesOnDisk> onDisk;
-  std::optional<StreamedFrames> handedOver;
-  if (streamed) handedOver.emplace(r);
-  else onDisk.emplace(r);
-  auto frameAt = [&](int64_t f) -> const RgbImage& { return streamed ? handedOver->frame(f) : onDisk->frame(f); };
-  // The first frame gives the video's size; it is copied, since the source reuses its buffer.
-  const RgbImage first = frameAt(r.clip.first);
+  const bool useSegmentFiles = !r.framesKey.empty() && !r.segmentsDir.empty();
+  if (r.segmentsWithin && !useSegmentFiles) throw Error("muxClip: segmentsWithin needs segmentsDir and framesKey");
+  const int64_t segmentFrames = r.segmentFrames > 0 ? r.segmentFrames : segmentFramesFor(r.clip.fps);
+  std::vector<ClipRange> segments = clipSegments(r.clip, segmentFrames);
+  if (r.segmentsWithin)
+    std::erase_if(segments, [&](const ClipRange& s) {
+      return s.first < r.segmentsWithin->first || s.last > r.segmentsWithin->second;
+    });
+  auto segmentFile = [&](const ClipRange& s) { return segmentPath(r.segmentsDir, s.first); };
+  if (!streamed)
+    for (const ClipRange& s : segments)
+      if (!useSegmentFiles || !fs::exists(segmentFile(s))) requireFrames(r, s);
 
-  removeStaleTemporaries(r.output);
-  AtomicFile file(r.output);
+  std::optional<SpeechAudio> audio;
+  std::optional<AtomicFile> file;
+  std::optional<Mp4Writer> writer;
+  if (!r.segmentsWithin) {
+    audio.emplace(loadSpeechAudio(r.wav));
+    removeStaleTemporaries(r.output);
+    file.emplace(r.output);
+  }
   VideoSettings vs;
-  vs.width = first.width;
-  vs.height = first.height;
   vs.fps = r.clip.fps;
   vs.crf = r.crf;
   vs.preset = r.preset;
   AudioSettings as;
-  MuxResult result{r.clip.frames(), first.width, first.height, r.clip.duration()};
-  {
-    Mp4Writer writer(file.tempPath(), vs, as, r.output);
-    ProgressReporter progress("mux", r.clip.frames(), r.quiet);
-    // The sound of frame k is the stretch [k, k + 1) / fps of the clip: adding it frame by
-    // frame keeps the two streams interleaved and on one clock.
-    const auto clipStartSample = static_cast<int64_t>(std::llround(r.clip.start() * as.sampleRate));
-    int64_t audioSent = 0;
-    for (int64_t f = r.clip.first; f <= r.clip.last; ++f) {
-      const RgbImage& img = f == r.clip.first ? first : frameAt(f);
-      if (img.width != first.width || img.height != first.height)
-        throw InputError(fmt::format("{}: {}x{}, but the clip's first frame is {}x{}",
-                                     framePath(r.framesDir, f).string(), img.width, img.height,
-                                     first.width, first.height));
-      writer.addVideoFrame(img.pixels.data(), static_cast<std::ptrdiff_t>(img.width) * 3);
-      const double upTo = static_cast<double>(f + 1 - r.clip.first) / r.clip.fps;
-      const auto target = static_cast<int64_t>(std::llround(upTo * as.sampleRate));
-      const std::vector<float> span = audioSpan(audio, clipStartSample + audioSent, target - audioSent);
-      writer.addAudio(span.data(), span.size());
-      audioSent = target;
-      progress.update();
+  MuxResult result{r.clip.frames(), 0, 0, r.clip.duration()};
+  FrameSource source(r);
+  int64_t total = 0;
+  for (const ClipRange& s : segments) total += s.frames();
+  ProgressReporter progress(r.segmentsWithin ? "encode" : "mux", total, r.quiet);
+  // The sound of the clip's frames up to the end of each segment, after its video: the two
+  // streams stay interleaved, and the calls are the same whether a segment was encoded here
+  // or joined from a file, so the bytes are too.
+  const auto clipStartSample = static_cast<int64_t>(std::llround(r.clip.start() * as.sampleRate));
+  int64_t audioSent = 0;
+  for (const ClipRange& s : segments) {
+    std::optional<EncodedSegment> segment;
+    if (useSegmentFiles) segment = readSegmentFile(segmentFile(s), segmentKey(r, s));
+    if (segment) {
+      ++result.segmentsJoined;
+      progress.update(s.frames());
+    } else {
+      source.startSegment(s);
+      const RgbImage& first = source.frame(s.first);
+      if (result.width == 0) result.width = first.width, result.height = first.height;
+      vs.width = result.width, vs.height = result.height;
+      SegmentEncoder encoder(vs, useSegmentFiles ? segmentKey(r, s) : std::string());
+      for (int64_t f = s.first; f <= s.last; ++f) {
+        const RgbImage& img = f == s.first ? first : source.frame(f);
+        if (img.width != result.width || img.height != result.height)
+          throw InputError(fmt::format("{}: {}x{}, but the clip's first frame is {}x{}",
+                                       framePath(r.framesDir, f).string(), img.width, img.height, result.width,
+                                       result.height));
+        encoder.addFrame(img.pixels.data(), static_cast<std::ptrdiff_t>(img.width) * 3);
+        progress.update();
+      }
+      segment = encoder.finish();
+      ++result.segmentsEncoded;
+      if (r.segmentsWithin) writeSegmentFile(segmentFile(s), *segment);
     }
-    writer.finish();
-    progress.done();
+    if (r.segmentsWithin) continue;
+    if (result.width == 0) result.width = segment->width, result.height = segment->height;
+    if (!writer) {
+      vs.width = result.width, vs.height = result.height;
+      writer.emplace(file->tempPath(), vs, as, r.output);
+    }
+    writer->addVideoSegment(*segment, s.first - r.clip.first);
+    const double upTo = static_cast<double>(s.last + 1 - r.clip.first) / r.clip.fps;
+    const auto target = static_cast<int64_t>(std::llround(upTo * as.sampleRate));
+    const std::vector<float> span = audioSpan(*audio, clipStartSample + audioSent, target - audioSent);
+    writer->addAudio(span.data(), span.size());
+    audioSent = target;
   }
-  file.commit();
+  source.finish();
+  progress.done();
+  if (writer) {
+    writer->finish();
+    writer.reset();
+    file->commit();
+  }
   return result;
 }
 

@@ -1,0 +1,52 @@
+#include "video/h264_encoder.h"
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavutil/log.h>
+#include <libavutil/opt.h>
+}
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "video/libav_error.h"
+
+namespace animconv::video {
+
+AVCodecContext* openH264Encoder(const VideoSettings& v) {
+  if (v.width <= 0 || v.height <= 0 || v.width % 2 || v.height % 2)
+    throw InputError(fmt::format("{}x{} frames: H.264 in yuv420p needs an even width and height",
+                                 v.width, v.height));
+  const AVCodec* x264 = avcodec_find_encoder_by_name("libx264");
+  if (!x264) throw Error("libavcodec was built without libx264");
+  av_log_set_level(AV_LOG_ERROR);  // libx264 prints statistics otherwise
+  AVCodecContext* codec = avcodec_alloc_context3(x264);
+  const AVRational rate = av_d2q(v.fps, 1001000);
+  codec->width = v.width;
+  codec->height = v.height;
+  codec->framerate = rate;
+  codec->time_base = av_inv_q(rate);
+  codec->pix_fmt = AV_PIX_FMT_YUV420P;
+  // A key frame at least every 2 s, for seeking; every segment starts with one anyway.
+  codec->gop_size = std::max(1, static_cast<int>(std::lround(2 * v.fps)));
+  codec->thread_count = v.threads;
+  codec->color_primaries = AVCOL_PRI_BT709;
+  codec->color_trc = AVCOL_TRC_BT709;
+  codec->colorspace = AVCOL_SPC_BT709;
+  codec->color_range = AVCOL_RANGE_MPEG;
+  // MP4 keeps the parameter sets once, in the stream's header; segments share them.
+  codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+  av_opt_set(codec->priv_data, "preset", v.preset.c_str(), 0);
+  av_opt_set_double(codec->priv_data, "crf", v.crf, 0);
+  const int ret = avcodec_open2(codec, x264, nullptr);
+  if (ret < 0) {
+    avcodec_free_context(&codec);
+    checkAv(ret, "opening libx264");
+  }
+  return codec;
+}
+
+}  // namespace animconv::video
