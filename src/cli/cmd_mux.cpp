@@ -1,7 +1,5 @@
 // animconv mux: frames/NNNNN.png + speech.wav -> <scene>.mp4, with <scene>.srt and score.png
 // beside it (docs/video.md).
-#include <malloc.h>
-
 #include <fmt/core.h>
 
 #include "behavior/score.h"
@@ -20,18 +18,7 @@ namespace animconv::cli {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-// libx264 reads some memory it has not written (docs/video.md, deterministic bytes), so what
-// a segment's bytes are would depend on what the process did before it: how many segments it
-// had encoded, which frames it had decoded. glibc's perturbation fills every block malloc
-// hands out with one byte, so each encoder finds the same memory in any process.
-void fillAllocatedMemory() { mallopt(M_PERTURB, 0x5a); }
-
-}  // namespace
-
 void stageMux(const StageContext& ctx) {
-  fillAllocatedMemory();
   const speech::Timeline timeline = speech::readTimeline(ctx.outDir / "speech.json");
   const video::ClipRange clip = video::clipRange(timeline.duration, ctx.scene.render.fps, ctx.frames);
 
@@ -73,8 +60,8 @@ void stageMux(const StageContext& ctx) {
                  request.segmentsDir.string(), result.segmentsJoined);
     return;
   }
-  if (!ctx.quiet && result.segmentsJoined > 0)
-    fmt::print(stderr, "mux: {} video segments joined from {}, {} encoded\n", result.segmentsJoined,
+  if (!ctx.quiet)
+    fmt::print(stderr, "mux: {} video segments joined from {}, {} encoded here\n", result.segmentsJoined,
                request.segmentsDir.string(), result.segmentsEncoded);
 
   writeFileAtomic(ctx.outDir / (ctx.scene.name + ".srt"),

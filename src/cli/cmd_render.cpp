@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <chrono>
 #include <memory>
 
 #include "cli/child_stage.h"
@@ -27,14 +28,17 @@ namespace {
 
 // render --report: what the render did and what it paid before its first frame, for the
 // farm's per-task figures (docs/farm.md).
-void writeRenderReport(const std::filesystem::path& path, const render::RenderReport& r) {
+// segmentEncoderSeconds: the wait, after the last frame, for the encoder of the video
+// segments (--encode-segments) to finish.
+void writeRenderReport(const std::filesystem::path& path, const render::RenderReport& r, double encoderWait) {
   writeJsonAtomic(path, Json{{"rendered", r.rendered},
                              {"skipped", r.skipped},
                              {"seconds", r.seconds},
                              {"clipLoadSeconds", r.clipLoadSeconds},
                              {"sceneBuildSeconds", r.sceneBuildSeconds},
                              {"setLayerSeconds", r.setLayerSeconds},
-                             {"updateSeconds", r.updateSeconds}});
+                             {"updateSeconds", r.updateSeconds},
+                             {"segmentEncoderSeconds", encoderWait}});
 }
 
 // render --encode-segments: the mux child that encodes the video segments of the clip that
@@ -78,14 +82,18 @@ void stageRender(const StageContext& ctx) {
     };
   }
   const render::RenderReport r = render::renderAnimation(job);
-  if (encoder)
+  double encoderWait = 0;
+  if (encoder) {
+    const auto waitStart = std::chrono::steady_clock::now();
     if (const int code = encoder->finish(); code != 0)
       throw Error(fmt::format("the encoder of the video segments (animconv mux --segments-within) failed with exit {}",
                               code));
+    encoderWait = std::chrono::duration<double>(std::chrono::steady_clock::now() - waitStart).count();
+  }
   if (!ctx.quiet)
     fmt::print(stderr, "render: {} frames rendered, {} already done, {:.1f} s ({}x{}, {} spp)\n", r.rendered,
                r.skipped, r.seconds, job.width, job.height, job.spp);
-  if (!ctx.renderReport.empty()) writeRenderReport(ctx.renderReport, r);
+  if (!ctx.renderReport.empty()) writeRenderReport(ctx.renderReport, r, encoderWait);
 }
 
 }  // namespace animconv::cli

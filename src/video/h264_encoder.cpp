@@ -6,6 +6,8 @@ extern "C" {
 #include <libavutil/opt.h>
 }
 
+#include <malloc.h>
+
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -16,7 +18,23 @@ extern "C" {
 
 namespace animconv::video {
 
+namespace {
+
+// libx264 reads some memory it has not written, so a segment's bytes would depend on what
+// the process did before: how many segments it had encoded, which frames it had decoded
+// (identical pictures gave different bytes in one process, never in a fresh one). glibc's
+// perturbation fills every block malloc hands out with one byte, so each encoder finds the
+// same memory in any process. It is process-wide and stays on: every allocation after it
+// pays a memset (hence frames are read without OpenImageIO's conversion buffer, mux.cpp).
+void fillAllocatedMemory() {
+  static const bool once = [] { return mallopt(M_PERTURB, 0x5a) == 1; }();
+  (void)once;
+}
+
+}  // namespace
+
 AVCodecContext* openH264Encoder(const VideoSettings& v) {
+  fillAllocatedMemory();
   if (v.width <= 0 || v.height <= 0 || v.width % 2 || v.height % 2)
     throw InputError(fmt::format("{}x{} frames: H.264 in yuv420p needs an even width and height",
                                  v.width, v.height));

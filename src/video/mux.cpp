@@ -202,6 +202,9 @@ MuxResult muxClip(const MuxRequest& r) {
       return s.first < r.segmentsWithin->first || s.last > r.segmentsWithin->second;
     });
   auto segmentFile = [&](const ClipRange& s) { return segmentPath(r.segmentsDir, s.first); };
+  // What a killed task left of its own segments (never another task's, which may be writing).
+  if (r.segmentsWithin)
+    for (const ClipRange& s : segments) removeStaleTemporaries(segmentFile(s));
   if (!streamed)
     for (const ClipRange& s : segments)
       if (!useSegmentFiles || !fs::exists(segmentFile(s))) requireFrames(r, s);

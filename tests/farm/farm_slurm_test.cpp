@@ -8,12 +8,14 @@
 #include <netinet/in.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <regex>
 #include <thread>
 
 #include <OpenImageIO/imageio.h>
+#include <fmt/format.h>
 
 #include "core/atomic_file.h"
 #include "farm_test_support.h"
@@ -55,12 +57,15 @@ void requireJobLayout(const fs::path& run, int chunks, int64_t first, int64_t la
 TEST_CASE("a clip rendered in 1, 3 and 7 chunks has the frames and MP4 bytes of one machine's run") {
   useTestCluster();
   const fs::path base = scratchDir("farm-chunkings");
-  const std::string clip = std::string(" --frames 40:60") + kTiny;
+  // 91 frames: video segments 10-39, 40-69 and 70-100 (docs/video.md). Three chunks end
+  // where segments do, and each task encodes its own; seven are too many for three segments,
+  // so the mux encodes the segments that no chunk holds whole.
+  const std::string clip = std::string(" --frames 10:100") + kTiny;
   const auto one = animconvCommand(std::string("run ") + kBank + " -q" + clip + " --out " + shellPath(base / "one-machine"));
   INFO(one.output);
   REQUIRE(one.exitCode == 0);
   const auto expectedFrames = frameBytes(base / "one-machine");
-  REQUIRE(expectedFrames.size() == 21);
+  REQUIRE(expectedFrames.size() == 91);
   const std::string expectedMp4 = readFile(base / "one-machine" / "bank.mp4");
 
   std::string runs;
@@ -70,7 +75,7 @@ TEST_CASE("a clip rendered in 1, 3 and 7 chunks has the frames and MP4 bytes of 
     INFO(r.output);
     REQUIRE(r.exitCode == 0);
     CHECK(std::regex_search(r.output, std::regex("bank: render job [0-9]+ \\(" + std::to_string(chunks) +
-                                                 " tasks, frames 40:60 at 64x36, 1 spp\\), mux job [0-9]+")));
+                                                 " tasks, frames 10:100 at 64x36, 1 spp\\), mux job [0-9]+")));
     runs += " " + shellPath(run);
   }
   const auto waited = animconvCommand("farm wait -q" + runs);
@@ -80,9 +85,26 @@ TEST_CASE("a clip rendered in 1, 3 and 7 chunks has the frames and MP4 bytes of 
   for (int chunks : {1, 3, 7}) {
     const fs::path run = base / ("chunks-" + std::to_string(chunks));
     INFO(chunks << " chunks");
-    requireJobLayout(run, chunks, 40, 60);
+    requireJobLayout(run, chunks, 10, 100);
     CHECK(frameBytes(run) == expectedFrames);
     CHECK(readFile(run / "bank.mp4") == expectedMp4);
+    // Who encoded which segment: the tasks when the chunks hold whole segments, else the mux.
+    const auto record = farmRecord(run);
+    if (chunks == 3) {
+      CHECK(record.at("chunks")[1].at("first") == 40);
+      CHECK(record.at("chunks")[2].at("first") == 70);
+    }
+    const int byTasks = chunks == 7 ? 0 : 3;
+    for (const char* segment : {"00010.seg", "00040.seg", "00070.seg"})
+      CHECK(fs::exists(run / "segments" / segment) == (byTasks == 3));
+    const std::string muxLog = readFile(run / record.at("muxJob").at("log").get<std::string>());
+    INFO(muxLog);
+    CHECK(muxLog.find(fmt::format("mux: {} video segments joined from {}, {} encoded here", byTasks,
+                                  (run / "segments").string(), 3 - byTasks)) != std::string::npos);
+    // The joined stream decodes cleanly, every frame of it.
+    CHECK(runCommand("ffmpeg -nostdin -v error -i " + shellPath(run / "bank.mp4") + " -f null - 2>&1").output.empty());
+    CHECK(runCommand("ffprobe -v error -select_streams v -count_packets -show_entries stream=nb_read_packets -of csv=p=0 " +
+                     shellPath(run / "bank.mp4")).output.find("91") == 0);
     const auto status = animconvCommand("farm status " + shellPath(run));
     INFO(status.output);
     CHECK(status.exitCode == 0);
@@ -202,6 +224,11 @@ TEST_CASE("a task killed mid-render is retried and resumes from its frames on di
   }
   CHECK(frameBytes(run) == frameBytes(base / "one-machine"));
   CHECK(readFile(run / "bank.mp4") == readFile(base / "one-machine" / "bank.mp4"));
+  // The retry encoded the video segments too, and left no temporary of one.
+  std::vector<std::string> segments;
+  for (const auto& e : fs::directory_iterator(run / "segments")) segments.push_back(e.path().filename().string());
+  std::sort(segments.begin(), segments.end());
+  CHECK(segments == std::vector<std::string>{"00000.seg", "00030.seg", "00060.seg"});
 }
 
 TEST_CASE("a task that fails for good fails its scene: status and wait name the task and its log") {

@@ -20,6 +20,24 @@ nlohmann::json ffprobe(const fs::path& file) {
   return nlohmann::json::parse(r.output);
 }
 
+std::vector<ProbedPacket> videoPackets(const fs::path& file, double fps) {
+  auto r = runCommand("ffprobe -v quiet -select_streams v:0 -show_packets -show_entries packet=pts_time,dts_time,flags "
+                      "-of json " + quoted(file));
+  if (r.exitCode != 0) throw std::runtime_error("ffprobe failed on " + file.string() + ": " + r.output);
+  std::vector<ProbedPacket> packets;
+  const nlohmann::json probe = nlohmann::json::parse(r.output);
+  for (const auto& p : probe.at("packets")) {
+    auto frames = [&](const char* key) { return std::llround(std::stod(p.at(key).get<std::string>()) * fps); };
+    packets.push_back({frames("pts_time"), frames("dts_time"), p.at("flags").get<std::string>().find('K') != std::string::npos});
+  }
+  return packets;
+}
+
+std::string decodeErrors(const fs::path& file) {
+  auto r = runCommand("ffmpeg -nostdin -v error -i " + quoted(file) + " -f null - 2>&1");
+  return r.exitCode == 0 ? r.output : "ffmpeg exit " + std::to_string(r.exitCode) + ": " + r.output;
+}
+
 std::vector<std::string> topLevelBoxes(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   std::vector<std::string> boxes;
