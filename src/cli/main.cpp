@@ -88,14 +88,23 @@ void addRenderOptions(CLI::App* cmd, Options& o) {
 }
 
 // Render chunks share the run folder; every other stage has it alone (core/run_folder_lock.h).
-RunFolderLock::Mode lockModeOf(const StageInfo& stage) {
-  return std::string(stage.name) == "render" ? RunFolderLock::Mode::Shared : RunFolderLock::Mode::Exclusive;
+// A farm task's `mux --segments-within` is part of its render (it encodes the chunk's video
+// segments as the render draws the frames) and writes as a render does: each segment under a
+// temporary name renamed when complete, the same bytes whichever process encodes it.
+bool writesLikeRender(const StageInfo& stage, const StageContext& ctx) {
+  const std::string name = stage.name;
+  return name == "render" || (name == "mux" && ctx.segmentsWithin);
+}
+
+RunFolderLock::Mode lockModeOf(const StageInfo& stage, const StageContext& ctx) {
+  return writesLikeRender(stage, ctx) ? RunFolderLock::Mode::Shared : RunFolderLock::Mode::Exclusive;
 }
 
 // A stage's outputs appear together when it succeeds and not at all when it fails
-// (core/atomic_file.h); the render's frames are committed one by one, so that it resumes.
+// (core/atomic_file.h); the render's frames (and a task's video segments) are committed one
+// by one, so that it resumes.
 void runInBatch(const StageInfo& stage, StageContext& ctx) {
-  if (std::string(stage.name) == "render") return stage.run(ctx);
+  if (writesLikeRender(stage, ctx)) return stage.run(ctx);
   OutputBatch outputs;
   stage.run(ctx);
   outputs.commit();
@@ -103,7 +112,7 @@ void runInBatch(const StageInfo& stage, StageContext& ctx) {
 
 int runStage(const StageInfo& stage, const Options& o) {
   StageContext ctx = makeContext(o);
-  const RunFolderLock lock(ctx.outDir, lockModeOf(stage), std::string("animconv ") + stage.name);
+  const RunFolderLock lock(ctx.outDir, lockModeOf(stage, ctx), std::string("animconv ") + stage.name);
   runInBatch(stage, ctx);
   return kExitOk;
 }

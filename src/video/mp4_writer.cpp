@@ -156,7 +156,7 @@ void Mp4Writer::addVideoSegment(const EncodedSegment& segment, int64_t firstFram
     m.packet->flags = p.key ? AV_PKT_FLAG_KEY : 0;
     m.packet->stream_index = m.videoStream->index;
     av_packet_rescale_ts(m.packet, m.frameTime, m.videoStream->time_base);
-    checkAv(av_interleaved_write_frame(m.format, m.packet), "writing " + m.shown);
+    checkAv(av_interleaved_write_frame(m.format, m.packet), "cannot write " + m.shown);
   }
   m.videoFrames += segment.frames;
 }

@@ -108,7 +108,7 @@ TEST_CASE("a clip rendered in 1, 3 and 7 chunks has the frames and MP4 bytes of 
     const auto status = animconvCommand("farm status " + shellPath(run));
     INFO(status.output);
     CHECK(status.exitCode == 0);
-    CHECK(status.output.find("done; frames 21/21 on disk; tasks: 0 pending, 0 running, " + std::to_string(chunks) +
+    CHECK(status.output.find("done; frames 91/91 on disk; tasks: 0 pending, 0 running, " + std::to_string(chunks) +
                              " done, 0 failed; mux: done") != std::string::npos);
     // Without Slurm (its jobs forgotten, or the controller gone), the run folder still tells.
     const auto offline = runCommand("PATH=/nonexistent " + animconvBinary() + " farm status " + shellPath(run));
