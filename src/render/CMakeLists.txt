@@ -17,7 +17,8 @@ set_target_properties(animconv-render-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY 
 
 # The grain of a few frames at a few sample counts against a reference, and their cost
 # (scripts/bench.d/65-quality).
-add_executable(animconv-quality-bench quality_bench.cpp)
-target_link_libraries(animconv-quality-bench PRIVATE animconv::render CLI11::CLI11 OpenImageIO::OpenImageIO fmt::fmt)
+add_executable(animconv-quality-bench quality_bench.cpp scene_export.cpp)
+target_link_libraries(animconv-quality-bench PRIVATE animconv::render CLI11::CLI11 OpenImageIO::OpenImageIO fmt::fmt
+                      nlohmann_json::nlohmann_json)
 animconv_warnings(animconv-quality-bench)
 set_target_properties(animconv-quality-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -27,6 +27,7 @@
 #include "render/animation_clip.h"
 #include "render/clip_frames.h"
 #include "render/image_io.h"
+#include "render/scene_export.h"
 #include "scene/scene.h"
 
 using namespace animconv;
@@ -96,6 +97,7 @@ int main(int argc, char** argv) {
   std::string scenePath, animation, out, frameList = "103,491,754", size = "640x360", sppList = "1,4,16";
   int reference = 1024, threads = 2, repeat = 3;
   bool skipReference = false;
+  std::string exportDir;
   app.add_option("scene", scenePath, "The scene file")->required();
   app.add_option("animation", animation, "Its animation.glb")->required();
   app.add_option("out", out, "Where the frames go (<spp>spp/NNNNN.png)")->required();
@@ -106,6 +108,8 @@ int main(int argc, char** argv) {
   app.add_flag("--keep-reference", skipReference, "Reuse the reference frames already in OUT");
   app.add_option("--threads", threads, "Worker threads");
   app.add_option("--repeat", repeat, "Timed runs per frame (the best counts)");
+  app.add_option("--export", exportDir,
+                 "Also write each frame's posed scene (NNNNN.obj, .mtl) and camera.json there, for Blender");
   CLI11_PARSE(app, argc, argv);
   try {
     const scene::Scene sc = scene::loadScene(scenePath);
@@ -118,6 +122,16 @@ int main(int argc, char** argv) {
     std::sort(frames.begin(), frames.end());
     tbb::task_arena arena(threads);
     arena.execute([&] {
+      if (!exportDir.empty()) {
+        s.spp = 1;
+        ClipFrames posed(sc, clip, s, 0, clip.frameCount - 1, false);
+        std::filesystem::create_directories(exportDir);
+        writeCameraAndLights(posed.camera(), posed.lights(), std::filesystem::path(exportDir) / "camera.json");
+        for (const int64_t f : frames) {
+          posed.world().update(clip.pose(f));
+          writeSceneObj(posed.world(), std::filesystem::path(exportDir) / fmt::format("{:05d}", f));
+        }
+      }
       if (!skipReference || !std::filesystem::exists(framePng(out, reference, frames.back()))) {
         double layer = 0;
         s.spp = reference;

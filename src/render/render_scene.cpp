@@ -280,6 +280,24 @@ SurfaceHit RenderScene::surface(const RTCRayHit& rh) const {
   return s;
 }
 
+void RenderScene::forEachWorldMesh(
+    const std::function<void(const Mesh&, const std::vector<glm::vec3>&, const std::vector<glm::vec3>&, bool)>& visit)
+    const {
+  std::vector<glm::vec3> positions, normals;
+  for (const Instance& inst : instances_) {
+    const Object& o = objects_[static_cast<size_t>(inst.object)];
+    for (size_t g = 0; g < o.meshes.size(); ++g) {
+      const Mesh& mesh = o.meshes[g];
+      const auto& pos = o.morphing ? o.current[g] : mesh.positions;
+      const auto& nrm = o.morphing ? o.currentNormals[g] : mesh.normals;
+      positions.resize(pos.size()), normals.resize(nrm.size());
+      for (size_t v = 0; v < pos.size(); ++v) positions[v] = glm::vec3(inst.toWorld * glm::vec4(pos[v], 1.0f));
+      for (size_t v = 0; v < nrm.size(); ++v) normals[v] = glm::normalize(inst.normalToWorld * nrm[v]);
+      visit(mesh, positions, normals, inst.node >= 0);
+    }
+  }
+}
+
 SurfaceHit RenderScene::surfaceBeforeUnit(const RTCRayHit& rh) const {
   const Instance& inst = instances_[rh.hit.instID[0]];
   const Object& o = objects_[static_cast<size_t>(inst.object)];

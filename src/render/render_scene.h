@@ -5,6 +5,7 @@
 // (RTC_BUILD_QUALITY_REFIT) and commits. Nothing is rebuilt from scratch per frame.
 #include <embree3/rtcore.h>
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -74,6 +75,10 @@ class RenderScene {
   // World bounds of the figures (all animated meshes) at `pose`: the camera frames them.
   void figureBounds(const Pose& pose, glm::vec3& lo, glm::vec3& hi) const;
 
+  // Each mesh as the last update placed it: its material, and its vertices and smooth normals
+  // in world space (render/scene_export.h writes a frame for another renderer with it).
+  void forEachWorldMesh(const std::function<void(const Mesh& mesh, const std::vector<glm::vec3>& positions,
+                                                 const std::vector<glm::vec3>& normals, bool figure)>& visit) const;
   size_t instanceCount() const { return instances_.size(); }
   size_t morphMeshCount() const;
 
