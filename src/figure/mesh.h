@@ -21,7 +21,10 @@ struct MeshPart {
   void append(const MeshPart& other);  // same material; vertex indices are shifted
 };
 
-// Area-weighted vertex normals: smooth shading on a welded surface.
+// Area-weighted vertex normals: smooth shading on a welded surface; +y where no triangle of
+// any area meets the vertex. The one rule of the program: the figure's NORMAL attributes are
+// made by it, and the renderer uses it for a mesh that carries none and for the change a
+// morph target makes to the normals, so a face shades alike at rest and under its targets.
 std::vector<glm::vec3> smoothNormals(const std::vector<glm::vec3>& positions,
                                      const std::vector<uint32_t>& indices);
 

@@ -9,6 +9,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/rng.h"
+#include "figure/mesh.h"
 #include "render/gltf_accessor.h"
 #include "render/shading.h"
 
@@ -54,7 +55,7 @@ Mesh readPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& prim
   auto nrm = prim.attributes.find("NORMAL");
   if (nrm != prim.attributes.end())
     mesh.normals = toVec3(readFloatAccessor(model, nrm->second, 3, what + " NORMAL"));
-  if (mesh.normals.size() != mesh.positions.size()) mesh.normals = smoothNormals(mesh.positions, mesh.indices);
+  if (mesh.normals.size() != mesh.positions.size()) mesh.normals = figure::smoothNormals(mesh.positions, mesh.indices);
   for (auto& n : mesh.normals) {
     const float len = glm::length(n);
     n = len > 0 ? n / len : glm::vec3(0, 1, 0);
@@ -237,12 +238,12 @@ AnimationClip AnimationClip::load(const std::filesystem::path& glb) {
   return fromModel(model, glb.string(), hex);
 }
 
-Pose AnimationClip::pose(int64_t frame) const {
+FramePose AnimationClip::pose(int64_t frame) const {
   frame = std::clamp<int64_t>(frame, 0, frameCount - 1);
   const size_t n = nodes.size();
   std::vector<glm::vec3> t(n), s(n);
   std::vector<glm::quat> r(n);
-  Pose pose;
+  FramePose pose;
   pose.world.resize(n);
   pose.weights.resize(n);
   for (size_t i = 0; i < n; ++i) {

@@ -48,8 +48,10 @@ struct FrameChannel {
   std::vector<float> perFrame;      // frameCount * width
 };
 
-// Where every node is at one frame, and every node's current morph weights.
-struct Pose {
+// Where every node of animation.glb is at one frame, and every node's current morph weights:
+// the file's sampled transforms, not a kinematic pose (that is figure/kinematics.h's Pose,
+// which animate turned into these).
+struct FramePose {
   std::vector<glm::mat4> world;                 // node to world
   std::vector<std::vector<float>> weights;      // per node (empty: no morph targets)
 };
@@ -60,7 +62,7 @@ class AnimationClip {
   static AnimationClip fromModel(const tinygltf::Model& model, const std::string& sourceName,
                                  const std::string& fallbackHash);
 
-  Pose pose(int64_t frame) const;   // frames outside [0, frameCount) clamp to the ends
+  FramePose pose(int64_t frame) const;  // frames outside [0, frameCount) clamp to the ends
 
   std::vector<ClipNode> nodes;
   std::vector<int> order;           // parents before children

@@ -33,8 +33,10 @@ struct Mesh {
   std::vector<MorphTarget> targets;       // blend shapes (the face), empty for rigid segments
 };
 
-// Angle-weighted smooth normals from the triangles, for meshes that carry none.
-std::vector<glm::vec3> smoothNormals(const std::vector<glm::vec3>& positions,
-                                     const std::vector<uint32_t>& indices);
+// Gives every target that carries no normals the change it makes to the smooth normals, so a
+// frame blends normals like positions (glTF 2.0 §3.7.2.2) instead of recomputing them. The
+// change is taken between the figure's smoothing rule (figure/mesh.h) at rest and moved, so
+// a vertex whose triangles the target leaves alone keeps its normal exactly.
+void addNormalDeltas(Mesh& mesh);
 
 }  // namespace animconv::render

@@ -13,6 +13,7 @@
 #include <glm/matrix.hpp>
 
 #include "core/error.h"
+#include "figure/mesh.h"
 
 namespace animconv::render {
 
@@ -93,16 +94,7 @@ RenderScene::~RenderScene() {
 }
 
 int RenderScene::addObject(std::vector<Mesh> meshes, bool morphing) {
-  // A target without normals gets the change it makes to the smooth normals, once, so a frame
-  // blends normals as glTF does (§3.7.2.2) instead of recomputing them from the triangles.
-  for (auto& mesh : meshes)
-    for (auto& target : mesh.targets) {
-      if (!target.normalDeltas.empty() || target.positionDeltas.size() != mesh.positions.size()) continue;
-      std::vector<glm::vec3> moved = mesh.positions;
-      for (size_t i = 0; i < moved.size(); ++i) moved[i] += target.positionDeltas[i];
-      target.normalDeltas = smoothNormals(moved, mesh.indices);
-      for (size_t i = 0; i < moved.size(); ++i) target.normalDeltas[i] -= mesh.normals[i];
-    }
+  for (auto& mesh : meshes) addNormalDeltas(mesh);
   // A target moves a few vertices (the brows, the lips): a frame visits only those.
   for (auto& mesh : meshes)
     for (auto& target : mesh.targets) {
@@ -206,7 +198,7 @@ void RenderScene::morph(Object& o, const std::vector<float>& weights) {
         }
       }
     } else if (!mesh.targets.empty()) {
-      n = smoothNormals(p, mesh.indices);
+      n = figure::smoothNormals(p, mesh.indices);
     }
     fillVertices(o.geometries[g], p, false);
     rtcUpdateGeometryBuffer(o.geometries[g], RTC_BUFFER_TYPE_VERTEX, 0);
@@ -225,7 +217,7 @@ void RenderScene::extendWorldBox(Box& box, const Instance& inst, const glm::mat4
   }
 }
 
-void RenderScene::update(const Pose& pose) {
+void RenderScene::update(const FramePose& pose) {
   // The faces first, each on its own worker: every morphing object belongs to one instance.
   tbb::parallel_for(size_t{0}, instances_.size(), [&](size_t i) {
     const Instance& inst = instances_[i];
@@ -245,7 +237,7 @@ void RenderScene::update(const Pose& pose) {
   checkDevice();
 }
 
-void RenderScene::boxesAt(const Pose& pose, std::vector<Box>& parts, std::vector<Box>& figures) const {
+void RenderScene::boxesAt(const FramePose& pose, std::vector<Box>& parts, std::vector<Box>& figures) const {
   parts.clear();
   figures.assign(figureBoxes_.size(), Box{});
   for (const Instance& inst : instances_) {
@@ -258,7 +250,7 @@ void RenderScene::boxesAt(const Pose& pose, std::vector<Box>& parts, std::vector
   }
 }
 
-std::vector<Box> RenderScene::figureBoxesAt(const Pose& pose) const {
+std::vector<Box> RenderScene::figureBoxesAt(const FramePose& pose) const {
   std::vector<Box> parts, figures;
   boxesAt(pose, parts, figures);
   return figures;
@@ -319,7 +311,7 @@ SurfaceHit RenderScene::surfaceBeforeUnit(const RTCRayHit& rh) const {
   return s;
 }
 
-void RenderScene::figureBounds(const Pose& pose, glm::vec3& lo, glm::vec3& hi) const {
+void RenderScene::figureBounds(const FramePose& pose, glm::vec3& lo, glm::vec3& hi) const {
   lo = glm::vec3(1e30f), hi = glm::vec3(-1e30f);
   for (const auto& inst : instances_) {
     if (inst.node < 0) continue;

@@ -47,7 +47,7 @@ class RenderScene {
   RenderScene& operator=(const RenderScene&) = delete;
 
   // Moves the instances and refits the face meshes to `pose`, then commits the top level.
-  void update(const Pose& pose);
+  void update(const FramePose& pose);
 
   RTCScene scene() const { return top_; }
   // The same instances split in two: the figures alone (moving every frame) and the set alone
@@ -68,12 +68,12 @@ class RenderScene {
 
   // Each figure's world box at `pose`, as update(pose) would make figureBoxes(), without
   // touching the scene: the set layer asks where the figures will be in every frame.
-  std::vector<Box> figureBoxesAt(const Pose& pose) const;
+  std::vector<Box> figureBoxesAt(const FramePose& pose) const;
   // Where each figure goes in frames first..last of the clip: the union of its boxes.
   std::vector<Box> figureSpace(const AnimationClip& clip, int64_t first, int64_t last) const;
 
   // World bounds of the figures (all animated meshes) at `pose`: the camera frames them.
-  void figureBounds(const Pose& pose, glm::vec3& lo, glm::vec3& hi) const;
+  void figureBounds(const FramePose& pose, glm::vec3& lo, glm::vec3& hi) const;
 
   // Each mesh as the last update placed it: its material, and its vertices and smooth normals
   // in world space (render/scene_export.h writes a frame for another renderer with it).
@@ -107,7 +107,7 @@ class RenderScene {
   void morph(Object& object, const std::vector<float>& weights);
   void extendWorldBox(Box& box, const Instance& inst, const glm::mat4& toWorld) const;
   // Each figure instance's world box at `pose`, and each figure's box around its parts.
-  void boxesAt(const Pose& pose, std::vector<Box>& parts, std::vector<Box>& figures) const;
+  void boxesAt(const FramePose& pose, std::vector<Box>& parts, std::vector<Box>& figures) const;
 
   RTCDevice device_ = nullptr;
   RTCScene top_ = nullptr, figures_ = nullptr, set_ = nullptr;

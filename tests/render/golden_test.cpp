@@ -34,8 +34,7 @@ struct GoldenFrame {
 
 TEST_CASE("the bank scene's golden frames render as stored in golden/", "[render][golden]") {
   std::ifstream in("golden/frames.json");
-  INFO("golden/frames.json is missing: run scripts/regenerate-goldens");
-  REQUIRE(in.good());
+  if (!in.good()) FAIL("golden/frames.json is missing: run scripts/regenerate-goldens");
   const nlohmann::json index = nlohmann::json::parse(in);
   const auto dir = test::scratchDir("render-golden");
   const std::string bin = test::animconvBinary();

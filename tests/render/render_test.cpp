@@ -58,7 +58,7 @@ TEST_CASE("a synthetic animation.glb loads with its nodes, morph targets and key
   }
   REQUIRE(skull >= 0);
   REQUIRE(shoulder >= 0);
-  const Pose first = clip.pose(0), last = clip.pose(5);
+  const FramePose first = clip.pose(0), last = clip.pose(5);
   CHECK(first.weights[static_cast<size_t>(skull)][0] == Approx(0.0f));
   CHECK(last.weights[static_cast<size_t>(skull)][0] == Approx(1.0f));
   // The skull hangs below Gilbert's top node: it sits at his place on the stage, 1.6 m up.
