@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "behavior/face_vocabulary.h"
+
 namespace animconv::behavior {
 
 namespace {
@@ -35,10 +37,10 @@ void appendFace(BmlBlock& b, const AgentScore& a, double from, double to) {
     const std::string sync = syncPoints(b, f.start, f.attackPeak, f.relax, f.end);
     const std::string extra = fmt::format("animconv:group=\"{}\" animconv:reason=\"{}\"", f.group, xmlEscape(f.reason));
     // AU1 with its AU2 partner is the RAISE_BROWS lexeme; AU4 alone is LOWER_BROWS (a frown).
-    if (f.au == "AU2" && f.group != "emblem") continue;
-    if ((f.au == "AU1" || f.au == "AU4") && f.group != "emblem") {
+    if (f.au == kOuterBrowRaiser && f.group != "emblem") continue;
+    if ((f.au == kInnerBrowRaiser || f.au == kBrowLowerer) && f.group != "emblem") {
       b.elements.push_back(fmt::format("<faceLexeme id=\"{}\" lexeme=\"{}\" amount=\"{:.2f}\" {} {}/>", id,
-                                       f.au == "AU1" ? "RAISE_BROWS" : "LOWER_BROWS", f.amount, sync, extra));
+                                       f.au == kInnerBrowRaiser ? "RAISE_BROWS" : "LOWER_BROWS", f.amount, sync, extra));
       continue;
     }
     b.elements.push_back(fmt::format("<faceFacs id=\"{}\" au=\"{}\" amount=\"{:.2f}\" {} {}/>", id, f.au.substr(2),

@@ -8,7 +8,7 @@ namespace animconv::behavior {
 
 namespace {
 
-constexpr double kBlink = 0.22;          // a full blink, seconds
+constexpr double kBlinkSeconds = 0.22;   // a full blink
 constexpr double kMinBlink = 0.10;        // the quickest blink: fits a speaker's 0.1 s phrase pause
 constexpr double kWetted = 1.0;          // no manipulator blink this close to another blink
 
@@ -28,7 +28,7 @@ FacialAction browRaise(const std::string& au, double start, double end, std::opt
 }
 
 void addBrowRaise(std::vector<FacialAction>& out, const speech::Word& w, double amount, const std::string& reason) {
-  for (const char* au : {"AU1", "AU2"}) out.push_back(browRaise(au, w.start, w.end, w.accentPeak, amount, reason));
+  for (const char* au : {kInnerBrowRaiser, kOuterBrowRaiser}) out.push_back(browRaise(au, w.start, w.end, w.accentPeak, amount, reason));
 }
 
 // The silence after phrase p of a turn: the phrase pause, the turn pause, or the nominal
@@ -37,7 +37,7 @@ std::pair<double, double> pauseAfter(const speech::Timeline& t, const speech::Tu
   const double end = turn.phrases[p].end;
   for (const auto& pause : t.pauses)
     if (pause.start >= end - 0.02 && pause.start <= end + 0.05) return {pause.start, pause.end};
-  return {end, std::max(end + kBlink, t.duration)};
+  return {end, std::max(end + kBlinkSeconds, t.duration)};
 }
 
 bool endsSentence(const speech::Turn& turn, size_t p) {
@@ -49,10 +49,10 @@ bool endsSentence(const speech::Turn& turn, size_t p) {
 
 FacialAction blinkAt(double start, double end, std::string group, std::string reason) {
   FacialAction a;
-  a.au = "AU45";
+  a.au = kBlink;
   a.group = std::move(group);
   a.start = start;
-  a.end = start + std::clamp(end - start, kMinBlink, kBlink);
+  a.end = start + std::clamp(end - start, kMinBlink, kBlinkSeconds);
   const double d = a.end - a.start;
   a.attackPeak = start + 0.35 * d;       // closing is quicker than opening
   a.relax = start + 0.5 * d;
@@ -99,7 +99,7 @@ std::vector<FacialAction> punctuators(const speech::Timeline& t, const scene::Ag
         out.push_back(blinkAt(start, end, "punctuator", "pause after " + turn.phrases[p].boundary + " " + after));
       } else if (rng.bernoulli(frown)) {
         FacialAction a;
-        a.au = "AU4";
+        a.au = kBrowLowerer;
         a.group = "punctuator";
         a.start = start;
         a.end = std::max(end, start + 0.15);
@@ -121,12 +121,12 @@ std::vector<FacialAction> manipulators(const speech::Timeline& t, const scene::A
   if (rate <= 0) return out;
   Rng rng(seed, "face/manipulator/" + agent.name);
   const double mean = 60.0 / rate;
-  for (double clock = mean * rng.uniform(0.2, 1.0); clock + kBlink < t.duration;
+  for (double clock = mean * rng.uniform(0.2, 1.0); clock + kBlinkSeconds < t.duration;
        clock += mean * rng.uniform(0.6, 1.4)) {
     bool wetted = false;
     for (const auto& b : punctuatorBlinks)
-      wetted |= b.au == "AU45" && std::abs(b.start - clock) < kWetted;
-    if (!wetted) out.push_back(blinkAt(clock, clock + kBlink, "manipulator", "wetting the eyes"));
+      wetted |= b.au == kBlink && std::abs(b.start - clock) < kWetted;
+    if (!wetted) out.push_back(blinkAt(clock, clock + kBlinkSeconds, "manipulator", "wetting the eyes"));
   }
   return out;
 }

@@ -6,14 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "behavior/face_vocabulary.h"
 #include "behavior/score.h"
 #include "scene/scene.h"
 #include "speech/timeline.h"
 
 namespace animconv::behavior {
-
-// The action units the figure has morph targets for.
-inline const std::vector<std::string> kActionUnits = {"AU1", "AU2", "AU4", "AU12", "AU15", "AU25", "AU26", "AU45"};
 
 // Conversational signals (§4.9, §2.4): a brow raise (AU1+AU2) that starts and ends with
 // each accented word, with probability browRaiseOnAccent; and a brow raise on the last word

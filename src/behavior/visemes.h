@@ -1,17 +1,14 @@
 #pragma once
-// The viseme set and the phoneme -> viseme table (models/visemes.json, §4.9). Visemes are
-// Preston Blair's mouth shapes as Rhubarb Lip Sync names them: A closed (M B P), B slightly
-// open with the teeth together (K S T EE), C open (EH AE), D wide open (AA), E slightly
-// rounded (AO ER), F puckered (UW OW W), G teeth on lip (F V), H tongue up (L), X rest.
-// The figure carries one morph target per viseme, named viseme_<name>.
+// The phoneme -> viseme table (models/visemes.json, §4.9); the visemes themselves and their
+// morph targets are named in face_vocabulary.h.
 #include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
 
-namespace animconv::behavior {
+#include "behavior/face_vocabulary.h"
 
-inline const std::vector<std::string> kVisemes = {"A", "B", "C", "D", "E", "F", "G", "H", "X"};
+namespace animconv::behavior {
 
 struct VisemeInfo {
   double openness = 0;                   // jaw and lip opening, 0 closed .. 1 wide open

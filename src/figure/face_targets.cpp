@@ -7,6 +7,8 @@
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
+#include "behavior/face_vocabulary.h"
+
 namespace animconv::figure {
 namespace {
 
@@ -36,18 +38,18 @@ glm::vec3 lipMotion(const FaceFrame& f, const MouthShape& m, bool upper, const g
 MouthShape mouthShapeOf(const std::string& t) {
   //                                      up    down  spread corner fwd  back  jaw
   static const std::map<std::string, MouthShape> shapes{
-      {"AU12", {0.3f, 0.3f, 0.14f, 3.5f, -0.5f, 0.0f, 0.0f}},
-      {"AU15", {0.0f, 0.4f, 0.02f, -3.0f, 0.0f, 0.0f, 0.0f}},
-      {"AU25", {1.8f, 2.2f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f}},
-      {"AU26", {0.4f, 0.8f, -0.02f, 0.0f, 0.0f, 0.0f, 10.0f}},
-      {"viseme_A", {-0.5f, -0.5f, 0.0f, 0.0f, 0.4f, 0.0f, 0.0f}},   // M B P: closed, pressed
-      {"viseme_B", {1.2f, 1.0f, 0.08f, 0.0f, 0.0f, 0.0f, 1.5f}},    // K S T EE: teeth together
-      {"viseme_C", {1.8f, 1.0f, 0.04f, 0.0f, 0.0f, 0.0f, 6.0f}},    // EH AE: open
-      {"viseme_D", {2.5f, 1.5f, -0.02f, 0.0f, 0.0f, 0.0f, 13.0f}},  // AA: wide open
-      {"viseme_E", {1.5f, 1.0f, -0.25f, 0.0f, 2.5f, 0.0f, 7.0f}},   // AO ER: rounded
-      {"viseme_F", {0.7f, 0.5f, -0.42f, 0.0f, 5.0f, 0.0f, 2.5f}},   // UW OW W: puckered
-      {"viseme_G", {2.0f, -1.5f, 0.0f, 0.0f, 0.0f, 3.5f, 1.5f}},    // F V: lower lip under the teeth
-      {"viseme_H", {2.0f, 1.2f, 0.0f, 0.0f, 0.0f, 0.0f, 7.0f}},     // L: tongue up, open
+      {behavior::kLipCornerPuller, {0.3f, 0.3f, 0.14f, 3.5f, -0.5f, 0.0f, 0.0f}},
+      {behavior::kLipCornerDepressor, {0.0f, 0.4f, 0.02f, -3.0f, 0.0f, 0.0f, 0.0f}},
+      {behavior::kLipsPart, {1.8f, 2.2f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f}},
+      {behavior::kJawDrop, {0.4f, 0.8f, -0.02f, 0.0f, 0.0f, 0.0f, 10.0f}},
+      {behavior::visemeTarget("A"), {-0.5f, -0.5f, 0.0f, 0.0f, 0.4f, 0.0f, 0.0f}},   // M B P: closed, pressed
+      {behavior::visemeTarget("B"), {1.2f, 1.0f, 0.08f, 0.0f, 0.0f, 0.0f, 1.5f}},    // K S T EE: teeth together
+      {behavior::visemeTarget("C"), {1.8f, 1.0f, 0.04f, 0.0f, 0.0f, 0.0f, 6.0f}},    // EH AE: open
+      {behavior::visemeTarget("D"), {2.5f, 1.5f, -0.02f, 0.0f, 0.0f, 0.0f, 13.0f}},  // AA: wide open
+      {behavior::visemeTarget("E"), {1.5f, 1.0f, -0.25f, 0.0f, 2.5f, 0.0f, 7.0f}},   // AO ER: rounded
+      {behavior::visemeTarget("F"), {0.7f, 0.5f, -0.42f, 0.0f, 5.0f, 0.0f, 2.5f}},   // UW OW W: puckered
+      {behavior::visemeTarget("G"), {2.0f, -1.5f, 0.0f, 0.0f, 0.0f, 3.5f, 1.5f}},    // F V: lower lip under the teeth
+      {behavior::visemeTarget("H"), {2.0f, 1.2f, 0.0f, 0.0f, 0.0f, 0.0f, 7.0f}},     // L: tongue up, open
   };
   const auto it = shapes.find(t);
   return it == shapes.end() ? MouthShape{} : it->second;
@@ -55,9 +57,9 @@ MouthShape mouthShapeOf(const std::string& t) {
 
 glm::vec3 browOffset(const FaceFrame& f, const std::string& t, int side, float s) {
   glm::vec3 d(0.0f);
-  if (t == "AU1") d = {float(side) * 0.4f * (1.0f - s), 6.0f * std::pow(1.0f - s, 1.3f), 0.0f};
-  else if (t == "AU2") d = {0.0f, 5.5f * std::pow(s, 1.2f), 0.0f};
-  else if (t == "AU4") d = {-float(side) * 2.2f * (1.0f - s), -3.4f * (1.0f - 0.5f * s), 0.6f};
+  if (t == behavior::kInnerBrowRaiser) d = {float(side) * 0.4f * (1.0f - s), 6.0f * std::pow(1.0f - s, 1.3f), 0.0f};
+  else if (t == behavior::kOuterBrowRaiser) d = {0.0f, 5.5f * std::pow(s, 1.2f), 0.0f};
+  else if (t == behavior::kBrowLowerer) d = {-float(side) * 2.2f * (1.0f - s), -3.4f * (1.0f - 0.5f * s), 0.6f};
   d.z -= 0.12f * d.y;  // the forehead curves back above the brows
   return d * f.mm;
 }

@@ -20,7 +20,7 @@ const glm::vec3 kX(1, 0, 0), kY(0, 1, 0), kZ(0, 0, 1);
 void addFaceTargets(MeshPart& part, const FaceFrame& face, FacePart kind) {
   for (const std::string& t : faceTargetNames()) {
     std::vector<glm::vec3> offsets(part.positions.size(), glm::vec3(0.0f));
-    if (t != "viseme_X" && t != "AU45")
+    if (t != behavior::visemeTarget(behavior::kRestViseme) && t != behavior::kBlink)
       for (size_t i = 0; i < offsets.size(); ++i) offsets[i] = faceOffset(face, t, kind, part.positions[i]);
     part.targetOffsets.push_back(std::move(offsets));
   }
@@ -204,7 +204,7 @@ MeshPart eyelidShell(const glm::vec3& c, float r, bool upper) {
     for (size_t k = 0; k < openRings[i].size(); ++k) closing.push_back(closedRings[i][k] - openRings[i][k]);
   closing.push_back(b2 - b);
   for (const std::string& t : faceTargetNames())
-    part.targetOffsets.push_back(t == "AU45" ? closing : std::vector<glm::vec3>(closing.size(), glm::vec3(0.0f)));
+    part.targetOffsets.push_back(t == behavior::kBlink ? closing : std::vector<glm::vec3>(closing.size(), glm::vec3(0.0f)));
   return part;
 }
 
@@ -260,13 +260,6 @@ Segment jaw(const FaceFrame& face) {
 }
 
 }  // namespace
-
-const std::vector<std::string>& faceTargetNames() {
-  static const std::vector<std::string> names{
-      "AU1", "AU2", "AU4", "AU12", "AU15", "AU25", "AU26", "AU45",
-      "viseme_A", "viseme_B", "viseme_C", "viseme_D", "viseme_E", "viseme_F", "viseme_G", "viseme_H", "viseme_X"};
-  return names;
-}
 
 std::vector<std::pair<std::string, float>> jawOpeningDegrees() {
   std::vector<std::pair<std::string, float>> out;

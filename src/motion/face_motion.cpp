@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "behavior/face_vocabulary.h"
 #include "core/json_document.h"
 #include "motion/gaze_motion.h"
 #include "motion/joint_limits.h"
@@ -13,7 +14,7 @@ namespace animconv::motion {
 namespace {
 
 constexpr double kJawOpenDegrees = 13;     // the widest viseme (D, "AA")
-constexpr double kJawDropDegrees = 10;     // AU26, jaw drop
+constexpr double kJawDropDegrees = 10;     // behavior::kJawDrop (AU26)
 constexpr double kJawMaxDegrees = 25;
 constexpr double kEyelidClosedDegrees = 55;
 constexpr double kLipRestSeconds = 0.1;    // lips settle this fast where the score has no keys
@@ -24,8 +25,8 @@ std::map<std::string, double> jawDegreesFromVisemes(const std::filesystem::path&
   std::map<std::string, double> out;
   auto doc = JsonDocument::parseFile(path);
   for (const auto& [name, v] : doc->root()["visemes"].members())
-    out["viseme_" + name] = kJawOpenDegrees * v.get("openness", 0.0, 0.0, 1.0);
-  out["AU26"] = kJawDropDegrees;
+    out[behavior::visemeTarget(name)] = kJawOpenDegrees * v.get("openness", 0.0, 0.0, 1.0);
+  out[behavior::kJawDrop] = kJawDropDegrees;
   return out;
 }
 
@@ -70,7 +71,7 @@ MorphWeights FaceMotion::weights(double t) const {
     std::map<std::string, double> mix;
     for (const auto& [v, x] : a->weights) mix[v] += wa * x;
     for (const auto& [v, x] : b->weights) mix[v] += wb * x;
-    for (const auto& [v, x] : mix) w["viseme_" + v] = std::clamp(x, 0.0, 1.0);
+    for (const auto& [v, x] : mix) w[behavior::visemeTarget(v)] = std::clamp(x, 0.0, 1.0);
   }
   return w;
 }
@@ -90,7 +91,7 @@ void FaceMotion::applyJoints(const Skeleton& sk, const MorphWeights& w, Pose& po
     pose.rotation[static_cast<size_t>(j)] = q;
   }
   // A blink closes the upper lids (§4.9: blinks synchronized at the phoneme level).
-  double lid = kEyelidClosedDegrees * weight("AU45");
+  double lid = kEyelidClosedDegrees * weight(behavior::kBlink);
   for (const char* name : {"l_eyelid_joint", "r_eyelid_joint"}) {
     int j = sk.find(name);
     if (j < 0) continue;
