@@ -38,15 +38,6 @@ glm::dvec3 vec3(const std::filesystem::path& file, const tinygltf::Value& v, con
 
 }  // namespace
 
-bool RangeOfMotion::contains(const glm::dvec3& e, double slack) const {
-  return e.x >= x[0] - slack && e.x <= x[1] + slack && e.y >= y[0] - slack && e.y <= y[1] + slack &&
-         e.z >= z[0] - slack && e.z <= z[1] + slack;
-}
-
-glm::dvec3 RangeOfMotion::clamp(const glm::dvec3& e) const {
-  return {std::clamp(e.x, x[0], x[1]), std::clamp(e.y, y[0], y[1]), std::clamp(e.z, z[0], z[1])};
-}
-
 const std::vector<std::string>& requiredJointNames() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n{"humanoid_root", "sacroiliac", "vl5", "vt10", "vt1", "vc4", "skullbase", "temporomandibular"};
@@ -65,7 +56,7 @@ const std::vector<std::string>& requiredJointNames() {
   return names;
 }
 
-const Joint& FigureModel::joint(const std::string& name) const {
+const ModelJoint& FigureModel::joint(const std::string& name) const {
   const auto it = jointIndex.find(name);
   if (it == jointIndex.end()) throw Error(file.string() + ": figure " + model + " has no joint '" + name + "'");
   return joints[size_t(it->second)];
@@ -75,6 +66,10 @@ std::optional<int> FigureModel::find(const std::string& name) const {
   const auto it = jointIndex.find(name);
   if (it == jointIndex.end()) return std::nullopt;
   return it->second;
+}
+
+Skeleton FigureModel::skeleton() const {
+  return Skeleton(std::vector<Joint>(joints.begin(), joints.end()), measures);
 }
 
 std::vector<int> FigureModel::morphJoints() const {
@@ -107,7 +102,7 @@ FigureModel loadFigureModel(const std::filesystem::path& path) {
     stack.pop_back();
     const tinygltf::Node& node = g.nodes[size_t(n)];
     const std::string where = "nodes[" + std::to_string(n) + "]";
-    Joint j;
+    ModelJoint j;
     j.name = node.name;
     j.parent = parent;
     j.node = n;
@@ -117,9 +112,9 @@ FigureModel loadFigureModel(const std::filesystem::path& path) {
     if (node.translation.size() == 3) j.restTranslation = {node.translation[0], node.translation[1], node.translation[2]};
     if (node.rotation.size() == 4) j.restRotation = glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
     const tinygltf::Value& limits = member(path, node.extras, "limits", where + ".extras");
-    j.limits.x = range(path, member(path, limits, "x", where + ".extras.limits"), where + ".extras.limits.x");
-    j.limits.y = range(path, member(path, limits, "y", where + ".extras.limits"), where + ".extras.limits.y");
-    j.limits.z = range(path, member(path, limits, "z", where + ".extras.limits"), where + ".extras.limits.z");
+    j.limits = RangeOfMotion{range(path, member(path, limits, "x", where + ".extras.limits"), where + ".extras.limits.x"),
+                             range(path, member(path, limits, "y", where + ".extras.limits"), where + ".extras.limits.y"),
+                             range(path, member(path, limits, "z", where + ".extras.limits"), where + ".extras.limits.z")};
     j.end = vec3(path, member(path, node.extras, "end", where + ".extras"), where + ".extras.end");
     j.segmentLength = number(path, member(path, node.extras, "segmentLength", where + ".extras"), where + ".extras.segmentLength");
     if (node.mesh >= 0) {
@@ -153,11 +148,12 @@ FigureModel loadFigureModel(const std::filesystem::path& path) {
   const std::string rw = "nodes[" + std::to_string(rootNode) + "].extras";
   fig.model = rootExtras.Has("model") && rootExtras.Get("model").IsString() ? rootExtras.Get("model").Get<std::string>()
                                                                             : path.stem().string();
-  fig.height = number(path, member(path, rootExtras, "height", rw), rw + ".height");
-  fig.armLength = number(path, member(path, rootExtras, "armLength", rw), rw + ".armLength");
-  fig.shoulderWidth = number(path, member(path, rootExtras, "shoulderWidth", rw), rw + ".shoulderWidth");
-  fig.eyeHeight = number(path, member(path, rootExtras, "eyeHeight", rw), rw + ".eyeHeight");
-  const Joint& jaw = fig.joint("temporomandibular");
+  Measures& m = fig.measures;
+  m.height = number(path, member(path, rootExtras, "height", rw), rw + ".height");
+  m.armLength = number(path, member(path, rootExtras, "armLength", rw), rw + ".armLength");
+  m.shoulderWidth = number(path, member(path, rootExtras, "shoulderWidth", rw), rw + ".shoulderWidth");
+  m.eyeHeight = number(path, member(path, rootExtras, "eyeHeight", rw), rw + ".eyeHeight");
+  const ModelJoint& jaw = fig.joint("temporomandibular");
   const tinygltf::Value& jx = g.nodes[size_t(jaw.node)].extras;
   if (jx.Has("jawOpeningDegrees")) {
     const tinygltf::Value& o = jx.Get("jawOpeningDegrees");

@@ -118,8 +118,8 @@ double roughnessOf(const std::string& material) {
   return 0.8;
 }
 
-tinygltf::Value limitsValue(const JointLimits& l) {
-  auto pair = [](const std::array<float, 2>& r) {
+tinygltf::Value limitsValue(const RangeOfMotion& l) {
+  auto pair = [](const std::array<double, 2>& r) {
     return tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(tidy(r[0])), tinygltf::Value(tidy(r[1]))});
   };
   return tinygltf::Value(tinygltf::Value::Object{{"x", pair(l.x)}, {"y", pair(l.y)}, {"z", pair(l.z)}});

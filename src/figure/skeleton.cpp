@@ -7,34 +7,34 @@ namespace {
 
 // Ranges of motion for the figure's LEFT side (x to the figure's left, y up, z forward):
 // flexing the hanging arm forward is a negative x rotation, raising it sideways a positive z.
-const JointLimits kFree{{-180, 180}, {-180, 180}, {-180, 180}};
-const JointLimits kPelvis{{-15, 15}, {-15, 15}, {-10, 10}};
-const JointLimits kLumbar{{-20, 45}, {-20, 20}, {-20, 20}};
-const JointLimits kThoracic{{-15, 30}, {-25, 25}, {-15, 15}};
-const JointLimits kNeck{{-45, 55}, {-70, 70}, {-35, 35}};
-const JointLimits kSkull{{-25, 25}, {-20, 20}, {-15, 15}};
-const JointLimits kHip{{-120, 30}, {-40, 45}, {-30, 45}};
-const JointLimits kKnee{{0, 150}, {-10, 10}, {0, 0}};
-const JointLimits kAnkle{{-20, 50}, {-15, 15}, {-25, 25}};
-const JointLimits kClavicle{{-5, 5}, {-25, 15}, {-10, 30}};
-const JointLimits kShoulder{{-180, 60}, {-90, 90}, {-40, 170}};
-const JointLimits kElbow{{-150, 0}, {-90, 90}, {0, 0}};
-const JointLimits kWrist{{-20, 35}, {-10, 10}, {-80, 70}};
-const JointLimits kMetacarpal{{-5, 5}, {-5, 5}, {-15, 5}};
-const JointLimits kKnuckle{{-15, 15}, {-5, 5}, {-90, 20}};
-const JointLimits kProximal{{0, 0}, {-5, 5}, {-110, 0}};
-const JointLimits kDistal{{0, 0}, {-5, 5}, {-80, 0}};
-const JointLimits kThumbBase{{-45, 45}, {-45, 45}, {-60, 25}};
-const JointLimits kThumbKnuckle{{-10, 10}, {-10, 10}, {-60, 10}};
-const JointLimits kThumbTip{{0, 0}, {-5, 5}, {-80, 15}};
-const JointLimits kEyeball{{-30, 30}, {-40, 40}, {0, 0}};
-const JointLimits kEyelid{{-15, 70}, {0, 0}, {0, 0}};
-const JointLimits kEyebrow{{-10, 10}, {0, 0}, {-20, 20}};
-const JointLimits kJaw{{-2, 30}, {-6, 6}, {-5, 5}};
+const RangeOfMotion kFree{{-180, 180}, {-180, 180}, {-180, 180}};
+const RangeOfMotion kPelvis{{-15, 15}, {-15, 15}, {-10, 10}};
+const RangeOfMotion kLumbar{{-20, 45}, {-20, 20}, {-20, 20}};
+const RangeOfMotion kThoracic{{-15, 30}, {-25, 25}, {-15, 15}};
+const RangeOfMotion kNeck{{-45, 55}, {-70, 70}, {-35, 35}};
+const RangeOfMotion kSkull{{-25, 25}, {-20, 20}, {-15, 15}};
+const RangeOfMotion kHip{{-120, 30}, {-40, 45}, {-30, 45}};
+const RangeOfMotion kKnee{{0, 150}, {-10, 10}, {0, 0}};
+const RangeOfMotion kAnkle{{-20, 50}, {-15, 15}, {-25, 25}};
+const RangeOfMotion kClavicle{{-5, 5}, {-25, 15}, {-10, 30}};
+const RangeOfMotion kShoulder{{-180, 60}, {-90, 90}, {-40, 170}};
+const RangeOfMotion kElbow{{-150, 0}, {-90, 90}, {0, 0}};
+const RangeOfMotion kWrist{{-20, 35}, {-10, 10}, {-80, 70}};
+const RangeOfMotion kMetacarpal{{-5, 5}, {-5, 5}, {-15, 5}};
+const RangeOfMotion kKnuckle{{-15, 15}, {-5, 5}, {-90, 20}};
+const RangeOfMotion kProximal{{0, 0}, {-5, 5}, {-110, 0}};
+const RangeOfMotion kDistal{{0, 0}, {-5, 5}, {-80, 0}};
+const RangeOfMotion kThumbBase{{-45, 45}, {-45, 45}, {-60, 25}};
+const RangeOfMotion kThumbKnuckle{{-10, 10}, {-10, 10}, {-60, 10}};
+const RangeOfMotion kThumbTip{{0, 0}, {-5, 5}, {-80, 15}};
+const RangeOfMotion kEyeball{{-30, 30}, {-40, 40}, {0, 0}};
+const RangeOfMotion kEyelid{{-15, 70}, {0, 0}, {0, 0}};
+const RangeOfMotion kEyebrow{{-10, 10}, {0, 0}, {-20, 20}};
+const RangeOfMotion kJaw{{-2, 30}, {-6, 6}, {-5, 5}};
 
 class SkeletonBuilder {
  public:
-  int add(const std::string& name, int parent, glm::vec3 position, glm::vec3 end, JointLimits limits) {
+  int add(const std::string& name, int parent, glm::vec3 position, glm::vec3 end, RangeOfMotion limits) {
     joints_.push_back({name, parent, position, end, limits});
     return int(joints_.size()) - 1;
   }
@@ -44,7 +44,7 @@ class SkeletonBuilder {
   std::vector<JointSpec> joints_;
 };
 
-JointLimits sided(const JointLimits& left, float side) { return side > 0 ? left : mirrorLimits(left); }
+RangeOfMotion sided(const RangeOfMotion& left, float side) { return side > 0 ? left : mirrored(left); }
 
 void addLeg(SkeletonBuilder& s, int sacroiliac, const BodyLandmarks& b, float side, const std::string& p) {
   const glm::vec3 hip(side * b.hipX, b.hipY, 0.0f);
@@ -120,10 +120,6 @@ void addHead(SkeletonBuilder& s, int skullbase, const BodyLandmarks& b) {
 }
 
 }  // namespace
-
-JointLimits mirrorLimits(const JointLimits& l) {
-  return {l.x, {-l.y[1], -l.y[0]}, {-l.z[1], -l.z[0]}};
-}
 
 std::vector<JointSpec> buildSkeleton(const BodyLandmarks& b) {
   SkeletonBuilder s;

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "motion/joint_limits.h"
+#include "motion/skeleton.h"
 
 namespace animconv::motion {
 
@@ -107,7 +107,7 @@ AgentFrame AgentMotion::at(double t) const {
   applyArm(*right_, rightArm_, t, f.pose);
   f.weights = face_->weights(t);
   face_->applyJoints(sk, f.weights, f.pose);
-  clampPose(sk, f.pose);
+  sk.clampToRanges(f.pose);
   return f;
 }
 

@@ -9,7 +9,6 @@
 #include "core/time.h"
 #include "figure/figure_model.h"
 #include "motion/animation_glb.h"
-#include "motion/figure_skeleton.h"
 
 namespace animconv::motion {
 
@@ -36,7 +35,7 @@ AnimateResult animate(const scene::Scene& scene, const behavior::Score& score, c
   for (const auto& a : scene.agents) {
     auto p = std::make_unique<AgentParts>();
     p->figure = figure::loadFigureModel(findModelFile(scene.file, a.figure.model + ".glb"));
-    p->skeleton = skeletonFromFigure(p->figure);
+    p->skeleton = p->figure.skeleton();
     p->placement.position = Vec3(a.position[0], a.position[1], a.position[2]);
     const auto& other = scene.other(a.name);
     // Facing the other agent unless the scene says otherwise.

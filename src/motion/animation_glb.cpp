@@ -144,7 +144,7 @@ void addTracks(tinygltf::Model& out, tinygltf::Animation& anim, const AgentTrack
     q.reserve(frames * 4);
     Quat prev(1, 0, 0, 0);
     for (size_t f = 0; f < frames; ++f) {
-      Quat r = glm::normalize(fig.joints[j].restRotation * agent.frames[f].pose.rotation[j]);
+      Quat r = glm::normalize(fig.joints[j].restRotation * agent.frames[f].pose.rotations[j]);
       if (glm::dot(r, prev) < 0) r = -r;  // the short way between keys for linear interpolation
       prev = r;
       for (double c : {r.x, r.y, r.z, r.w}) q.push_back(static_cast<float>(c));

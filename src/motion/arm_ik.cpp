@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "motion/joint_limits.h"
+#include "motion/skeleton.h"
 
 namespace animconv::motion {
 
@@ -32,9 +32,9 @@ Vec3 perpendicular(const Vec3& v, const Vec3& axis) {
 double limitViolation(const Skeleton& sk, int j, const Quat& q) {
   const auto& lim = sk.joint(j).limits;
   if (!lim) return 0;
-  Vec3 e = eulerXYZDegrees(q);
+  Vec3 e = eulerXYZFromRotation(q);
   double v = 0;
-  for (int i = 0; i < 3; ++i) v += std::max(0.0, lim->min[i] - e[i]) + std::max(0.0, e[i] - lim->max[i]);
+  for (int i = 0; i < 3; ++i) v += std::max(0.0, lim->axis(i)[0] - e[i]) + std::max(0.0, e[i] - lim->axis(i)[1]);
   return v;
 }
 
@@ -62,7 +62,7 @@ Mat4 parentWorld(const Skeleton& sk, const Pose& pose, int joint) {
   for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
     const Joint& jt = sk.joint(*it);
     Vec3 t = jt.parent < 0 ? pose.rootTranslation : jt.restTranslation;
-    m = m * glm::translate(Mat4(1.0), t) * glm::mat4_cast(jt.restRotation * pose.rotation[static_cast<size_t>(*it)]);
+    m = m * glm::translate(Mat4(1.0), t) * glm::mat4_cast(jt.restRotation * pose.rotations[static_cast<size_t>(*it)]);
   }
   return m;
 }
@@ -125,10 +125,10 @@ ArmSolution solveArm(const Skeleton& sk, const ArmChain& arm, const Vec3& goal, 
     }
     if (v <= 0) break;
   }
-  if (sk.joint(arm.shoulder).limits) bestS = clampToLimits(*sk.joint(arm.shoulder).limits, bestS);
-  if (sk.joint(arm.elbow).limits) bestE = clampToLimits(*sk.joint(arm.elbow).limits, bestE);
-  pose.rotation[static_cast<size_t>(arm.shoulder)] = bestS;
-  pose.rotation[static_cast<size_t>(arm.elbow)] = bestE;
+  if (sk.joint(arm.shoulder).limits) bestS = clampToRange(*sk.joint(arm.shoulder).limits, bestS);
+  if (sk.joint(arm.elbow).limits) bestE = clampToRange(*sk.joint(arm.elbow).limits, bestE);
+  pose.rotations[static_cast<size_t>(arm.shoulder)] = bestS;
+  pose.rotations[static_cast<size_t>(arm.elbow)] = bestE;
   sol.swivelDegrees = bestSwivel;
   Mat4 ep = parentWorld(sk, pose, arm.wrist);
   sol.wristReached = Vec3(ep * glm::dvec4(sk.joint(arm.wrist).restTranslation, 1.0));
@@ -148,18 +148,18 @@ void solveWrist(const Skeleton& sk, const ArmChain& arm, const Quat& handRotatio
   Vec3 axisLocal = glm::normalize(glm::inverse(sk.restWorldRotation()[idx(arm.wrist)]) * f0);
   Quat twist = twistAbout(wristLocal, axisLocal);
   if (const auto& lim = sk.joint(arm.elbow).limits) {
-    Quat elbow = pose.rotation[idx(arm.elbow)];
+    Quat elbow = pose.rotations[idx(arm.elbow)];
     // Apply the twist in the elbow's frame about the forearm's own axis.
     Vec3 axisElbow = glm::normalize(glm::inverse(sk.restWorldRotation()[idx(arm.elbow)]) * f0);
     double angle = 2 * std::atan2(glm::dot(Vec3(twist.x, twist.y, twist.z), axisLocal), twist.w);
     Quat candidate = glm::normalize(elbow * glm::angleAxis(angle, axisElbow));
-    pose.rotation[idx(arm.elbow)] = clampToLimits(*lim, candidate);
+    pose.rotations[idx(arm.elbow)] = clampToRange(*lim, candidate);
     wp = parentWorld(sk, pose, arm.wrist);
     foreWorld = rotationOf(wp);
     wristLocal = localForDelta(sk, arm.wrist, foreWorld, handRotation);
   }
-  if (const auto& lim = sk.joint(arm.wrist).limits) wristLocal = clampToLimits(*lim, wristLocal);
-  pose.rotation[idx(arm.wrist)] = wristLocal;
+  if (const auto& lim = sk.joint(arm.wrist).limits) wristLocal = clampToRange(*lim, wristLocal);
+  pose.rotations[idx(arm.wrist)] = wristLocal;
 }
 
 }  // namespace animconv::motion

@@ -14,7 +14,7 @@ void Breathing::apply(const Skeleton& sk, double t, Pose& pose) const {
   for (const char* name : {"vt10", "vt1"}) {
     int j = sk.find(name);
     if (j >= 0)
-      pose.rotation[static_cast<size_t>(j)] =
+      pose.rotations[static_cast<size_t>(j)] =
           restAxesRotation(sk, j, glm::angleAxis(glm::radians(-0.5 * chestDegrees * b), Vec3(1, 0, 0)));
   }
   // The clavicles rise: each shoulder girdle turns up about the forward axis.
@@ -22,7 +22,7 @@ void Breathing::apply(const Skeleton& sk, double t, Pose& pose) const {
     int j = sk.find(s == 0 ? "l_sternoclavicular" : "r_sternoclavicular");
     double sign = s == 0 ? 1 : -1;  // the left is +x: lifting it turns about +z
     if (j >= 0)
-      pose.rotation[static_cast<size_t>(j)] =
+      pose.rotations[static_cast<size_t>(j)] =
           restAxesRotation(sk, j, glm::angleAxis(glm::radians(sign * shoulderDegrees * b), Vec3(0, 0, 1)));
   }
 }

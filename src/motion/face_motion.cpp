@@ -6,7 +6,7 @@
 #include "behavior/face_vocabulary.h"
 #include "core/json_document.h"
 #include "motion/gaze_motion.h"
-#include "motion/joint_limits.h"
+#include "motion/skeleton.h"
 #include "motion/speed_limited_path.h"
 
 namespace animconv::motion {
@@ -87,8 +87,8 @@ void FaceMotion::applyJoints(const Skeleton& sk, const MorphWeights& w, Pose& po
   // Opening turns the chin down: about +x at rest.
   if (int j = sk.find("temporomandibular"); j >= 0) {
     Quat q = restAxesRotation(sk, j, glm::angleAxis(glm::radians(jaw), Vec3(1, 0, 0)));
-    if (const auto& lim = sk.joint(j).limits) q = clampToLimits(*lim, q);
-    pose.rotation[static_cast<size_t>(j)] = q;
+    if (const auto& lim = sk.joint(j).limits) q = clampToRange(*lim, q);
+    pose.rotations[static_cast<size_t>(j)] = q;
   }
   // A blink closes the upper lids (§4.9: blinks synchronized at the phoneme level).
   double lid = kEyelidClosedDegrees * weight(behavior::kBlink);
@@ -96,8 +96,8 @@ void FaceMotion::applyJoints(const Skeleton& sk, const MorphWeights& w, Pose& po
     int j = sk.find(name);
     if (j < 0) continue;
     Quat q = restAxesRotation(sk, j, glm::angleAxis(glm::radians(lid), Vec3(1, 0, 0)));
-    if (const auto& lim = sk.joint(j).limits) q = clampToLimits(*lim, q);
-    pose.rotation[static_cast<size_t>(j)] = q;
+    if (const auto& lim = sk.joint(j).limits) q = clampToRange(*lim, q);
+    pose.rotations[static_cast<size_t>(j)] = q;
   }
 }
 

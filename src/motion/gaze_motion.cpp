@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "motion/arm_ik.h"
-#include "motion/joint_limits.h"
+#include "motion/skeleton.h"
 
 namespace animconv::motion {
 
@@ -84,15 +84,15 @@ void applyGaze(const Skeleton& sk, const glm::dvec3& head, const Vec3& point, Po
   };
   int neck = sk.find("vc4"), skull = sk.find("skullbase");
   if (neck >= 0)
-    pose.rotation[static_cast<size_t>(neck)] =
+    pose.rotations[static_cast<size_t>(neck)] =
         restAxesRotation(sk, neck, rot(head.x * kNeckShare, head.y * kNeckShare, head.z * kNeckShare));
   if (skull >= 0)
-    pose.rotation[static_cast<size_t>(skull)] = restAxesRotation(
+    pose.rotations[static_cast<size_t>(skull)] = restAxesRotation(
         sk, skull, rot(head.x * (1 - kNeckShare), head.y * (1 - kNeckShare), head.z * (1 - kNeckShare)));
   // The head within its range first, so that the eyes make up what it cannot turn.
   for (int j : {neck, skull})
     if (j >= 0 && sk.joint(j).limits)
-      pose.rotation[static_cast<size_t>(j)] = clampToLimits(*sk.joint(j).limits, pose.rotation[static_cast<size_t>(j)]);
+      pose.rotations[static_cast<size_t>(j)] = clampToRange(*sk.joint(j).limits, pose.rotations[static_cast<size_t>(j)]);
   // Each eye turns from its rest direction (+z) onto the point.
   for (const char* name : {"l_eyeball_joint", "r_eyeball_joint"}) {
     int e = sk.find(name);
@@ -104,9 +104,9 @@ void applyGaze(const Skeleton& sk, const glm::dvec3& head, const Vec3& point, Po
     // Yaw and pitch only (the eye does not roll): Rx(pitch) * Ry(yaw) takes +z onto the point.
     double yaw = std::asin(std::clamp(dirLocal.x, -1.0, 1.0));
     double pitch = std::atan2(-dirLocal.y, dirLocal.z);
-    Quat q = fromEulerXYZDegrees(glm::degrees(Vec3(pitch, yaw, 0)));
-    if (const auto& lim = sk.joint(e).limits) q = clampToLimits(*lim, q);
-    pose.rotation[static_cast<size_t>(e)] = q;
+    Quat q = rotationFromEulerXYZ(glm::degrees(Vec3(pitch, yaw, 0)));
+    if (const auto& lim = sk.joint(e).limits) q = clampToRange(*lim, q);
+    pose.rotations[static_cast<size_t>(e)] = q;
   }
 }
 

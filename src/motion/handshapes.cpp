@@ -42,7 +42,7 @@ void setJoint(const Skeleton& sk, const std::string& name, const Quat& worldDelt
   if (j < 0) return;  // a figure with fewer finger joints
   // A rotation given about rest-world axes, carried into the joint's own frame.
   const Quat& rw = sk.restWorldRotation()[static_cast<size_t>(j)];
-  pose.rotation[static_cast<size_t>(j)] = glm::normalize(glm::inverse(rw) * worldDelta * rw);
+  pose.rotations[static_cast<size_t>(j)] = glm::normalize(glm::inverse(rw) * worldDelta * rw);
 }
 
 }  // namespace

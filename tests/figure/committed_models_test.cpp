@@ -64,7 +64,7 @@ TEST_CASE("every segment is a closed, consistently oriented surface with unit no
 TEST_CASE("the figures stand on the floor and are as tall as their stature") {
   for (const char* model : {"models/jack-tall.glb", "models/jack-stout.glb"}) {
     const FigureModel f = loadFigureModel(model);
-    const auto world = forwardKinematics(f, restPose(f));
+    const auto world = f.skeleton().forward(f.skeleton().restPose());
     float lo = 1e9f, hi = -1e9f;
     for (size_t j = 0; j < f.joints.size(); ++j) {
       const tinygltf::Node& node = f.gltf.nodes[size_t(f.joints[j].node)];
@@ -78,6 +78,6 @@ TEST_CASE("the figures stand on the floor and are as tall as their stature") {
     }
     INFO(model);
     CHECK(lo == Approx(0.0).margin(0.003));
-    CHECK(hi == Approx(f.height).margin(0.012));
+    CHECK(hi == Approx(f.measures.height).margin(0.012));
   }
 }

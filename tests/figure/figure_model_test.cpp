@@ -23,8 +23,8 @@ TEST_CASE("the committed figures load with every H-Anim joint and the face's tar
     CHECK(f.morphJoints().size() == 5);  // face, two eyelids, two brows
     CHECK(f.joint("skullbase").hasMorphTargets);
     CHECK(f.jawOpeningDegrees.at("viseme_D") > f.jawOpeningDegrees.at("viseme_C"));
-    CHECK(f.joint("l_elbow").segmentLength == Approx(0.146 * f.height).margin(0.002));
-    CHECK(f.joint("l_elbow").limits.x[0] == Approx(-150));
+    CHECK(f.joint("l_elbow").segmentLength == Approx(0.146 * f.measures.height).margin(0.002));
+    CHECK(f.joint("l_elbow").limits->x[0] == Approx(-150));
   }
 }
 
@@ -33,22 +33,22 @@ TEST_CASE("Gilbert's figure is taller and slimmer than George's") {
   const FigureModel stout = loadFigureModel("models/jack-stout.glb");
   CHECK(tall.model == "jack-tall");
   CHECK(stout.model == "jack-stout");
-  CHECK(tall.height > stout.height + 0.1);
-  CHECK(tall.eyeHeight > stout.eyeHeight);
-  CHECK(tall.armLength > stout.armLength);
-  CHECK(tall.eyeHeight == Approx(0.94 * tall.height).margin(0.02 * tall.height));
+  CHECK(tall.measures.height > stout.measures.height + 0.1);
+  CHECK(tall.measures.eyeHeight > stout.measures.eyeHeight);
+  CHECK(tall.measures.armLength > stout.measures.armLength);
+  CHECK(tall.measures.eyeHeight == Approx(0.94 * tall.measures.height).margin(0.02 * tall.measures.height));
   // Stouter: broader shoulders relative to stature.
-  CHECK(stout.shoulderWidth / stout.height > tall.shoulderWidth / tall.height);
+  CHECK(stout.measures.shoulderWidth / stout.measures.height > tall.measures.shoulderWidth / tall.measures.height);
 }
 
 TEST_CASE("the right side's ranges of motion mirror the left's") {
   const FigureModel f = loadFigureModel("models/jack-tall.glb");
-  for (const Joint& j : f.joints) {
+  for (const ModelJoint& j : f.joints) {
     if (j.name.rfind("l_", 0) != 0) continue;
-    const Joint& r = f.joint("r_" + j.name.substr(2));
-    CHECK(r.limits.x == j.limits.x);
-    CHECK(r.limits.y[0] == Approx(-j.limits.y[1]));
-    CHECK(r.limits.z[1] == Approx(-j.limits.z[0]));
+    const ModelJoint& r = f.joint("r_" + j.name.substr(2));
+    CHECK(r.limits->x == j.limits->x);
+    CHECK(r.limits->y[0] == Approx(-j.limits->y[1]));
+    CHECK(r.limits->z[1] == Approx(-j.limits->z[0]));
     CHECK(r.restTranslation.y == Approx(j.restTranslation.y));
   }
 }

@@ -2,7 +2,7 @@
 // A rig for the motion tests: the committed jack-tall figure and handshape library, a score
 // to fill, and hand-made gestures and poses.
 #include "motion/agent_motion.h"
-#include "motion/joint_limits.h"
+#include "motion/skeleton.h"
 #include "test_models.h"
 
 namespace animconv::motion::test {
@@ -60,7 +60,7 @@ inline void requireWithinLimits(const Skeleton& sk, const Pose& p, double t) {
     const auto& lim = sk.joint(j).limits;
     if (!lim) continue;
     INFO("t = " << t << ", joint " << sk.joint(j).name);
-    REQUIRE(withinLimits(*lim, p.rotation[static_cast<size_t>(j)], 0.05));
+    REQUIRE(withinRange(*lim, p.rotations[static_cast<size_t>(j)], 0.05));
   }
 }
 

@@ -13,7 +13,6 @@
 #include "behavior/score.h"
 #include "figure/figure_model.h"
 #include "figure/kinematics.h"
-#include "motion/figure_skeleton.h"
 #include "motion/gesture_motion.h"
 #include "motion/motion_limits.h"
 #include "scene/scene.h"
@@ -93,7 +92,7 @@ void checkRangesOfMotion(const BankAnimation& b) {
       const glm::dquat restInverse = glm::inverse(j.restRotation);
       for (int f = 0; f < clip.frameCount(); ++f) {
         const glm::dvec3 e = figure::eulerXYZFromRotation(glm::normalize(restInverse * clip.rotation(n, f)));
-        const auto& lim = j.limits;
+        const auto& lim = *j.limits;  // the model gives every joint a range
         const std::array<std::array<double, 2>, 3> axes = {lim.x, lim.y, lim.z};
         for (int k = 0; k < 3; ++k) {
           ++checked;
@@ -157,7 +156,7 @@ void checkStrokeGoals(const BankAnimation& b) {
   double worst = 0;
   for (const auto& a : b.scene.agents) {
     const auto& score = b.score.agent(a.name);
-    const GestureSpace space = gestureSpaceFor(skeletonFromFigure(b.figures.at(a.name)), a.gestureSpace);
+    const GestureSpace space = gestureSpaceFor(b.figures.at(a.name).skeleton(), a.gestureSpace);
     const glm::dmat4 placement = clip.world(clip.node(a.name), 0);
     for (Side side : {Side::Left, Side::Right}) {
       const int wrist = clip.node(a.name + "/" + sideName(side) + "_radiocarpal");

@@ -4,7 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "motion/agent_motion.h"
-#include "motion/joint_limits.h"
+#include "motion/skeleton.h"
 #include "motion_rig.h"
 
 using namespace animconv;
@@ -118,10 +118,10 @@ TEST_CASE("gaze turns the head and the eyes onto the point, and nods pitch the n
   }
   // Before the shift the agent looks at the other agent, straight ahead.
   AgentFrame before = m.at(0.5);
-  CHECK(std::abs(eulerXYZDegrees(before.pose.rotation[static_cast<size_t>(sk.index("skullbase"))]).y) < 2);
+  CHECK(std::abs(eulerXYZFromRotation(before.pose.rotations[static_cast<size_t>(sk.index("skullbase"))]).y) < 2);
   // Mid-nod the head is pitched down (+x) by part of the angle.
-  double still = eulerXYZDegrees(m.at(2.9).pose.rotation[static_cast<size_t>(sk.index("skullbase"))]).x;
-  double mid = eulerXYZDegrees(m.at(3.0 + 10.0 / 60.0).pose.rotation[static_cast<size_t>(sk.index("skullbase"))]).x;
+  double still = eulerXYZFromRotation(m.at(2.9).pose.rotations[static_cast<size_t>(sk.index("skullbase"))]).x;
+  double mid = eulerXYZFromRotation(m.at(3.0 + 10.0 / 60.0).pose.rotations[static_cast<size_t>(sk.index("skullbase"))]).x;
   CHECK(mid - still > 4);
 }
 
@@ -156,18 +156,18 @@ TEST_CASE("no joint leaves its range of motion through a busy conversation") {
   for (double s = 0; s < t + 1.0; s += 1.0 / 30) requireWithinLimits(m.skeleton(), m.at(s).pose, s);
   AgentFrame blinkFrame = m.at(1.1);
   CHECK(blinkFrame.weights["AU45"] == Approx(1.0));
-  CHECK(eulerXYZDegrees(blinkFrame.pose.rotation[static_cast<size_t>(m.skeleton().index("l_eyelid_joint"))]).x > 30);
+  CHECK(eulerXYZFromRotation(blinkFrame.pose.rotations[static_cast<size_t>(m.skeleton().index("l_eyelid_joint"))]).x > 30);
   AgentFrame open = m.at(1.5);
   CHECK(open.weights["viseme_D"] == Approx(1.0));
-  CHECK(eulerXYZDegrees(open.pose.rotation[static_cast<size_t>(m.skeleton().index("temporomandibular"))]).x > 5);
+  CHECK(eulerXYZFromRotation(open.pose.rotations[static_cast<size_t>(m.skeleton().index("temporomandibular"))]).x > 5);
 }
 
 TEST_CASE("a still figure breathes") {
   Rig rig;
   AgentMotion m = rig.motion();
   int vt10 = m.skeleton().index("vt10");
-  double a = eulerXYZDegrees(m.at(0.0).pose.rotation[static_cast<size_t>(vt10)]).x;
-  double b = eulerXYZDegrees(m.at(2.0).pose.rotation[static_cast<size_t>(vt10)]).x;
+  double a = eulerXYZFromRotation(m.at(0.0).pose.rotations[static_cast<size_t>(vt10)]).x;
+  double b = eulerXYZFromRotation(m.at(2.0).pose.rotations[static_cast<size_t>(vt10)]).x;
   CHECK(std::abs(a - b) > 0.1);
   CHECK(std::abs(a - b) < 2.0);
 }

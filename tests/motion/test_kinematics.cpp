@@ -4,7 +4,7 @@
 #include "core/rng.h"
 #include "motion/arm_ik.h"
 #include "motion/gesture_space.h"
-#include "motion/joint_limits.h"
+#include "motion/skeleton.h"
 #include "test_models.h"
 
 using namespace animconv;
@@ -18,7 +18,7 @@ Vec3 wristOf(const Skeleton& sk, const Pose& p, Side side) {
 
 bool poseWithinLimits(const Skeleton& sk, const Pose& p, std::string* which = nullptr) {
   for (int j = 0; j < sk.size(); ++j)
-    if (sk.joint(j).limits && !withinLimits(*sk.joint(j).limits, p.rotation[static_cast<size_t>(j)], 0.05)) {
+    if (sk.joint(j).limits && !withinRange(*sk.joint(j).limits, p.rotations[static_cast<size_t>(j)], 0.05)) {
       if (which) *which = sk.joint(j).name;
       return false;
     }
@@ -38,14 +38,14 @@ TEST_CASE("Euler XYZ angles round trip and clamp to the range of motion") {
   Rng rng(7, "test/euler");
   for (int i = 0; i < 200; ++i) {
     Vec3 e(rng.uniform(-170, 170), rng.uniform(-85, 85), rng.uniform(-170, 170));
-    Vec3 back = eulerXYZDegrees(fromEulerXYZDegrees(e));
+    Vec3 back = eulerXYZFromRotation(rotationFromEulerXYZ(e));
     CHECK(glm::length(back - e) < 1e-6);
   }
-  JointLimits elbow{Vec3(-150, -90, 0), Vec3(0, 90, 0)};
-  Quat over = fromEulerXYZDegrees(Vec3(-170, 20, 15));
-  Quat clamped = clampToLimits(elbow, over);
-  CHECK(withinLimits(elbow, clamped));
-  CHECK(glm::length(eulerXYZDegrees(clamped) - Vec3(-150, 20, 0)) < 1e-6);
+  RangeOfMotion elbow{{-150, 0}, {-90, 90}, {0, 0}};
+  Quat over = rotationFromEulerXYZ(Vec3(-170, 20, 15));
+  Quat clamped = clampToRange(elbow, over);
+  CHECK(withinRange(elbow, clamped));
+  CHECK(glm::length(eulerXYZFromRotation(clamped) - Vec3(-150, 20, 0)) < 1e-6);
 }
 
 TEST_CASE("inverse kinematics finds the wrist that forward kinematics placed") {
@@ -58,9 +58,9 @@ TEST_CASE("inverse kinematics finds the wrist that forward kinematics placed") {
       // A random arm configuration inside the range of motion, in front of the body.
       Pose p = sk.restPose();
       double s = sideSign(side);
-      p.rotation[static_cast<size_t>(arm.shoulder)] =
-          fromEulerXYZDegrees(Vec3(rng.uniform(-110, 0), s * rng.uniform(-30, 30), s * rng.uniform(-10, 60)));
-      p.rotation[static_cast<size_t>(arm.elbow)] = fromEulerXYZDegrees(Vec3(rng.uniform(-120, -15), 0, 0));
+      p.rotations[static_cast<size_t>(arm.shoulder)] =
+          rotationFromEulerXYZ(Vec3(rng.uniform(-110, 0), s * rng.uniform(-30, 30), s * rng.uniform(-10, 60)));
+      p.rotations[static_cast<size_t>(arm.elbow)] = rotationFromEulerXYZ(Vec3(rng.uniform(-120, -15), 0, 0));
       Vec3 target = wristOf(sk, p, side);
       if (target.z < 0.1) continue;  // behind the frontal plane: not gesture space
       ++done;
