@@ -3,4 +3,4 @@
 file(GLOB BEHAVIOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 animconv_library(behavior
   SOURCES ${BEHAVIOR_SOURCES}
-  DEPS animconv::core animconv::scene animconv::speech animconv::patnet)
+  DEPS animconv::core animconv::scene animconv::speech animconv::patnet glm::glm)

@@ -10,23 +10,11 @@ bool usesRight(const std::string& hands) { return hands != "left"; }
 
 HandState restHands(const GestureLimits& limits) { return HandState{limits.restLeft, limits.restRight}; }
 
-static double lookup(const std::map<std::string, double>& table, const std::string& word) {
-  auto it = table.find(word);
-  return it == table.end() ? 0.0 : it->second;
-}
-
-double travelMetres(const HandPose& a, const HandPose& b, const GestureLimits& limits, double scale) {
-  const double dx = lookup(limits.laterals, a.lateral) - lookup(limits.laterals, b.lateral);
-  const double dy = lookup(limits.heights, a.height) - lookup(limits.heights, b.height);
-  const double dz = lookup(limits.distances, a.distance) - lookup(limits.distances, b.distance);
-  return scale * std::sqrt(dx * dx + dy * dy + dz * dz);
-}
-
 double travelTo(const HandState& from, const StrokeKey& key, const std::string& hands, const GestureLimits& limits,
                 double scale) {
   double d = 0;
-  if (usesLeft(hands) && key.left) d = std::max(d, travelMetres(from.left, *key.left, limits, scale));
-  if (usesRight(hands) && key.right) d = std::max(d, travelMetres(from.right, *key.right, limits, scale));
+  if (usesLeft(hands) && key.left) d = std::max(d, limits.space.travel(from.left, *key.left, true, scale));
+  if (usesRight(hands) && key.right) d = std::max(d, limits.space.travel(from.right, *key.right, false, scale));
   return d;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// Where the hands are in the symbolic gesture space, and how far (in metres, approximately)
-// a move between two poses goes: what the speed limits of §4.4 are checked against.
+// Where the hands are in the symbolic gesture space, and how far (in metres, in the gesture
+// space animate moves them in, gesture_space.h) a move between two poses goes: what the speed
+// limits of §4.4 are checked against.
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,9 +16,6 @@ struct HandState {
 };
 
 HandState restHands(const GestureLimits& limits);
-
-// Approximate distance between two poses' wrists, metres, in a gesture space of `scale`.
-double travelMetres(const HandPose& a, const HandPose& b, const GestureLimits& limits, double scale);
 
 // The longest move either hand the gesture uses makes from `from` to the key's poses.
 double travelTo(const HandState& from, const StrokeKey& key, const std::string& hands, const GestureLimits& limits,

@@ -6,6 +6,7 @@
 #include <map>
 #include <string>
 
+#include "behavior/gesture_space.h"
 #include "behavior/score.h"
 #include "scene/motion_limits.h"
 
@@ -16,10 +17,10 @@ class JsonNode;
 namespace animconv::behavior {
 
 // The speeds and phase durations (scene::MotionLimits: handSpeed, preparation, relaxation,
-// minPreparation, minStroke, minRelaxation, restDwell, ...) and, behave's own, the metres of
-// the symbolic gesture space and the hands' rest pose.
+// minPreparation, minStroke, minRelaxation, restDwell, ...), the gesture space (shared with
+// animate) and, behave's own, the hands' rest pose in it.
 struct GestureLimits : scene::MotionLimits {
-  std::map<std::string, double> heights, distances, laterals;  // metres, see the file
+  GestureSpace space;
   HandPose restLeft, restRight;
 
   double seconds(double metres) const { return metres / handSpeed; }

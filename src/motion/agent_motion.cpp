@@ -35,7 +35,7 @@ Vec3 eyeCentre(const Skeleton& sk) {
 
 AgentMotion::AgentMotion(AgentSetup setup) : setup_(std::move(setup)) {
   const Skeleton& sk = *setup_.skeleton;
-  space_ = gestureSpaceFor(sk, setup_.gestureSpace);
+  space_ = gestureSpaceFor(sk, setup_.gestureSpace, setup_.gestureScale);
   leftArm_ = armChain(sk, Side::Left);
   rightArm_ = armChain(sk, Side::Right);
   leftRest_ = restFor(leftArm_);
@@ -75,7 +75,7 @@ HandRest AgentMotion::restFor(const ArmChain& arm) const {
 
 Vec3 AgentMotion::wristTarget(Side side, double t) const {
   const HandMotion& h = hand(side);
-  return h.wrist(t) - Vec3(0, kBeatDip * setup_.gestureSpace * h.beat(t), 0);
+  return h.wrist(t) - Vec3(0, kBeatDip * setup_.gestureScale * h.beat(t), 0);
 }
 
 void AgentMotion::applyArm(const HandMotion& h, const ArmChain& arm, double t, Pose& pose) const {

@@ -31,8 +31,9 @@ struct AgentSetup {
   const HandshapeLibrary* handshapes = nullptr;
   std::map<std::string, double> jawDegrees;     // target -> jaw opening (face_motion.h)
   MotionLimits limits;
+  behavior::GestureSpace gestureSpace;          // models/motion-limits.json, as behave reads it
+  double gestureScale = 1.0;                    // the agent's gestureSpace
   Placement placement;
-  double gestureSpace = 1.0;
   Vec3 otherEyes{0, 1.6, 0};   // world: where "other" is
   double breathingPhase = 0;
 };
@@ -60,7 +61,7 @@ class AgentMotion {
   void applyArm(const HandMotion& hand, const ArmChain& arm, double t, Pose& pose) const;
 
   AgentSetup setup_;
-  GestureSpace space_;
+  FigureGestureSpace space_;
   ArmChain leftArm_, rightArm_;
   HandRest leftRest_, rightRest_;
   std::unique_ptr<HandMotion> left_, right_;

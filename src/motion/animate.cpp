@@ -28,7 +28,9 @@ AnimateResult animate(const scene::Scene& scene, const behavior::Score& score, c
   const int64_t frames = frameCount(score.duration, fps);
 
   const HandshapeLibrary handshapes = HandshapeLibrary::load(findModelFile(scene.file, "handshapes.json"));
-  const MotionLimits limits = loadMotionLimits(findModelFile(scene.file, "motion-limits.json"));
+  const auto limitsFile = findModelFile(scene.file, "motion-limits.json");
+  const MotionLimits limits = loadMotionLimits(limitsFile);
+  const behavior::GestureSpace gestureSpace = behavior::loadGestureSpace(limitsFile);
   const auto visemeJaw = jawDegreesFromVisemes(findModelFile(scene.file, "visemes.json"));
 
   std::vector<std::unique_ptr<AgentParts>> parts;
@@ -58,7 +60,8 @@ AnimateResult animate(const scene::Scene& scene, const behavior::Score& score, c
     setup.jawDegrees = self.figure.jawOpeningDegrees.empty() ? visemeJaw : self.figure.jawOpeningDegrees;
     setup.limits = limits;
     setup.placement = self.placement;
-    setup.gestureSpace = a.gestureSpace;
+    setup.gestureSpace = gestureSpace;
+    setup.gestureScale = a.gestureSpace;
     setup.otherEyes = other.placement.toWorld(eyeCentre(other.skeleton));
     setup.breathingPhase = Rng(scene.seed, "motion/breathing/" + a.name).uniform();
     motions.push_back(std::make_unique<AgentMotion>(std::move(setup)));

@@ -89,7 +89,7 @@ HandMotion::HandMotion(Side side, HandRest rest, const HandshapeLibrary& shapes,
                    [](const Quat& a, const Quat& b, double t) { return glm::slerp(a, b, t); }),
       shape_(shapes.neutral(), limits.handshapeAngularSpeed, largestDifference, blend) {}
 
-void HandMotion::plan(const std::vector<Gesture>& gestures, const GestureSpace& space) {
+void HandMotion::plan(const std::vector<Gesture>& gestures, const FigureGestureSpace& space) {
   struct Key {
     double time;
     std::optional<HandPose> pose;  // nullopt: hold

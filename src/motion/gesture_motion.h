@@ -35,7 +35,7 @@ class HandMotion {
   HandMotion(Side side, HandRest rest, const HandshapeLibrary& shapes, const MotionLimits& limits);
 
   // Plans every channel from the agent's gestures (aborted ones are skipped).
-  void plan(const std::vector<behavior::Gesture>& gestures, const GestureSpace& space);
+  void plan(const std::vector<behavior::Gesture>& gestures, const FigureGestureSpace& space);
 
   Vec3 wrist(double t) const;
   Quat orientation(double t) const;

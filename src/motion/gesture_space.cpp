@@ -11,49 +11,26 @@ const char* sideName(Side s) { return s == Side::Left ? "l" : "r"; }
 
 namespace {
 
-size_t wordIndex(const std::vector<std::string>& words, const std::string& w, const char* what) {
-  auto it = std::find(words.begin(), words.end(), w);
-  if (it == words.end()) throw Error(std::string("score: unknown ") + what + " '" + w + "'");
-  return static_cast<size_t>(it - words.begin());
-}
-
 // An orthonormal frame whose columns are a, b, a x b.
 glm::dmat3 frameOf(const Vec3& a, const Vec3& b) { return glm::dmat3(a, b, glm::cross(a, b)); }
 
 }  // namespace
 
-GestureSpace gestureSpaceFor(const Skeleton& sk, double scale) {
-  const auto& pos = sk.restWorldPosition();
-  const Measures& m = sk.measures();
-  double shoulderY = pos[static_cast<size_t>(sk.index("l_shoulder"))].y;
-  double hipY = pos[static_cast<size_t>(sk.index("l_hip"))].y;
-  double torso = shoulderY - hipY;
-  GestureSpace g;
+FigureGestureSpace gestureSpaceFor(const Skeleton& sk, const behavior::GestureSpace& space, double scale) {
+  const auto at = [&](const char* n) { return sk.restWorldPosition()[static_cast<size_t>(sk.index(n))]; };
+  const Vec3 l = at("l_shoulder"), r = at("r_shoulder");
+  const double torso = l.y - at("l_hip").y;
+  FigureGestureSpace g;
+  g.space = space;
   g.scale = scale;
-  // head, shoulder, chest, abdomen, belt, lap: landmarks of the standing figure.
-  g.heightY = {m.eyeHeight - 0.02, shoulderY - 0.02, shoulderY - 0.30 * torso, shoulderY - 0.62 * torso,
-               shoulderY - 0.86 * torso, hipY - 0.06 * torso};
-  g.chestY = g.heightY[2];
-  // touching .. far: fractions of the arm's reach (shoulder to wrist) in front of the shoulders.
-  const auto at = [&](const char* n) { return pos[static_cast<size_t>(sk.index(n))]; };
-  const double reach = glm::length(at("l_elbow") - at("l_shoulder")) + glm::length(at("l_radiocarpal") - at("l_elbow"));
-  g.forwardZ = {0.24 * reach, 0.38 * reach, 0.52 * reach, 0.68 * reach, 0.84 * reach};
-  g.shoulder = {at("l_shoulder"), at("r_shoulder")};
-  g.reach = reach;
-  const double w = m.shoulderWidth;
-  g.lateralX = {1.05 * w, 0.55 * w, 0.0, -0.55 * w, -1.05 * w};
+  g.origin = Vec3(0, l.y - 0.30 * torso, 0.5 * (l.z + r.z));
+  g.shoulder = {l, r};
+  g.reach = glm::length(at("l_elbow") - l) + glm::length(at("l_radiocarpal") - at("l_elbow"));
   return g;
 }
 
-Vec3 wristGoal(const GestureSpace& g, const behavior::HandPose& p, Side side) {
-  double y = g.heightY[wordIndex(behavior::kHeights, p.height, "height")];
-  double z = g.forwardZ[wordIndex(behavior::kDistances, p.distance, "distance")];
-  double x = g.lateralX[wordIndex(behavior::kLaterals, p.lateral, "lateral")];
-  // Two hands at the centre keep a hand's breadth apart.
-  x += sideSign(side) * 0.05;
-  // Larger or smaller gesture space about its centre, just in front of the chest (§4.5).
-  Vec3 centre(0, g.chestY, g.forwardZ[0]);
-  Vec3 goal = centre + g.scale * (Vec3(x, y, z) - centre);
+Vec3 wristGoal(const FigureGestureSpace& g, const behavior::HandPose& p, Side side) {
+  Vec3 goal = g.origin + g.space.offset(p, side == Side::Left, g.scale);
   // Low and high goals far forward lie beyond the arm: the gesture space is bounded by the
   // reach, so "far" at the lap is as far forward as the arm goes there.
   const Vec3& s = g.shoulder[side == Side::Left ? 0 : 1];

@@ -1,11 +1,14 @@
 #pragma once
-// The agent's gesture space (§4.5): symbolic goals such as "chest-high, slightly forward,
-// far left" and wrist directions such as "fingers forward and up, palm right", all from the
-// gesturer's point of view, turned into metres and unit vectors in the figure's frame
-// (facing +Z, y up, the figure's left is +X). The space is scaled by the agent's
-// gesture-space size and by the figure's proportions.
+// The agent's gesture space on its figure (§4.5): symbolic goals such as "chest-high,
+// slightly forward, far left" put the wrist where behave's gesture space (behavior/
+// gesture_space.h, the one definition both stages use) says, from the figure's sternum and
+// shoulders, scaled by the agent's gesture-space size and bounded by the arm's reach; wrist
+// directions such as "fingers forward and up, palm right" become unit vectors. All from the
+// gesturer's point of view, in the figure's frame (facing +Z, y up, the figure's left is +X).
+#include <array>
 #include <string>
 
+#include "behavior/gesture_space.h"
 #include "behavior/score.h"
 #include "motion/skeleton.h"
 
@@ -15,21 +18,21 @@ enum class Side { Left, Right };
 const char* sideName(Side s);              // "l", "r": the H-Anim joint prefix
 inline double sideSign(Side s) { return s == Side::Left ? 1.0 : -1.0; }  // +X is the left
 
-struct GestureSpace {
-  double chestY = 1.3;                     // centre of the space
-  std::array<double, 6> heightY{};         // kHeights in order, metres above the floor
-  std::array<double, 5> forwardZ{};        // kDistances, metres in front of the shoulders
-  std::array<double, 5> lateralX{};        // kLaterals, metres from the midline (+X = left)
+struct FigureGestureSpace {
+  behavior::GestureSpace space;
   double scale = 1.0;                      // the agent's gestureSpace
+  Vec3 origin{0, 1.3, 0};                  // the sternum on the midline, in the shoulders' plane
   std::array<Vec3, 2> shoulder{};          // left, right shoulder joints at rest
   double reach = 0.6;                      // shoulder to wrist, arm straight
 };
 
-// Landmarks from the figure's rest pose: shoulder, hip and eye heights, arm length.
-GestureSpace gestureSpaceFor(const Skeleton& skeleton, double gestureSpaceScale);
+// The space on a figure at rest: its sternum 30 % of the way from the shoulders down to the
+// hips, its shoulders, its arm's reach.
+FigureGestureSpace gestureSpaceFor(const Skeleton& skeleton, const behavior::GestureSpace& space,
+                                   double gestureSpaceScale);
 
 // The wrist position (figure frame) a hand pose asks for.
-Vec3 wristGoal(const GestureSpace& space, const behavior::HandPose& pose, Side side);
+Vec3 wristGoal(const FigureGestureSpace& space, const behavior::HandPose& pose, Side side);
 
 // "forward-up" -> a unit vector in the figure's frame; "in" is toward the midline.
 Vec3 directionVector(const std::string& words, Side side);

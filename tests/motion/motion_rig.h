@@ -42,6 +42,7 @@ struct Rig {
     s.score = &score;
     s.handshapes = &shapes;
     s.limits = MotionLimits{};
+    s.gestureSpace = behavior::loadGestureSpace("models/motion-limits.json");
     s.otherEyes = Vec3(0, 1.7, 1.2);
     s.jawDegrees = figureModel("jack-tall").jawOpeningDegrees;
     return AgentMotion(s);
@@ -53,7 +54,7 @@ inline Vec3 wristAt(const AgentMotion& m, Side side, double t) {
   return positionOf(m.skeleton().forward(f.pose)[static_cast<size_t>(m.arm(side).wrist)]);
 }
 
-inline Vec3 goalOf(const Skeleton& sk, const HandPose& p) { return wristGoal(gestureSpaceFor(sk, 1.0), p, Side::Right); }
+inline Vec3 goalOf(const Skeleton& sk, const HandPose& p) { return wristGoal(figureSpace(sk), p, Side::Right); }
 
 inline void requireWithinLimits(const Skeleton& sk, const Pose& p, double t) {
   for (int j = 0; j < sk.size(); ++j) {

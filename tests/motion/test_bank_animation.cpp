@@ -156,7 +156,8 @@ void checkStrokeGoals(const BankAnimation& b) {
   double worst = 0;
   for (const auto& a : b.scene.agents) {
     const auto& score = b.score.agent(a.name);
-    const GestureSpace space = gestureSpaceFor(b.figures.at(a.name).skeleton(), a.gestureSpace);
+    const FigureGestureSpace space = gestureSpaceFor(
+        b.figures.at(a.name).skeleton(), behavior::loadGestureSpace("models/motion-limits.json"), a.gestureSpace);
     const glm::dmat4 placement = clip.world(clip.node(a.name), 0);
     for (Side side : {Side::Left, Side::Right}) {
       const int wrist = clip.node(a.name + "/" + sideName(side) + "_radiocarpal");

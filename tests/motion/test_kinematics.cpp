@@ -78,7 +78,7 @@ TEST_CASE("inverse kinematics finds the wrist that forward kinematics placed") {
 
 TEST_CASE("every symbolic goal of the gesture space is reached within the arm's limits") {
   Skeleton sk = test::figureSkeleton("jack-tall");
-  GestureSpace space = gestureSpaceFor(sk, 1.0);
+  const FigureGestureSpace space = test::figureSpace(sk);
   int reached = 0, total = 0;
   for (Side side : {Side::Left, Side::Right}) {
     ArmChain arm = armChain(sk, side);
@@ -104,7 +104,7 @@ TEST_CASE("every symbolic goal of the gesture space is reached within the arm's 
 
 TEST_CASE("the wrist holds its direction independently of the arm") {
   Skeleton sk = test::figureSkeleton("jack-tall");
-  GestureSpace space = gestureSpaceFor(sk, 1.0);
+  const FigureGestureSpace space = test::figureSpace(sk);
   ArmChain arm = armChain(sk, Side::Right);
   // "point the fingers forward and up, and the palm left" (§4.5), at two arm positions.
   Quat goal = handOrientation(directionVector("forward-up", Side::Right), directionVector("left", Side::Right), Side::Right);
