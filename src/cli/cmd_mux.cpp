@@ -4,6 +4,7 @@
 
 #include "behavior/score.h"
 #include "cli/stage_context.h"
+#include "direction/shots.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "render/animation_clip.h"
@@ -22,22 +23,26 @@ void stageMux(const StageContext& ctx) {
   const speech::Timeline timeline = speech::readTimeline(ctx.outDir / "speech.json");
   const video::ClipRange clip = video::clipRange(timeline.duration, ctx.scene.render.fps, ctx.frames);
 
-  // What the frames show at the render size: the key of the video segments, and of every
-  // frame with --verify-frames.
-  std::optional<render::FrameKey> key;
-  if (fs::exists(ctx.outDir / "animation.glb")) {
+  // What the frames show at the render size, each with its shot's camera: the key of the
+  // video segments, and of every frame with --verify-frames.
+  std::optional<render::FrameKeys> keys;
+  const fs::path animation = ctx.outDir / "animation.glb", shotsFile = ctx.outDir / "shots.json";
+  if (fs::exists(animation) && fs::exists(shotsFile)) {
     const render::RenderSize size = renderSizeOf(ctx);
-    key = render::frameKeyFor(render::AnimationClip::load(ctx.outDir / "animation.glb").hash, ctx.scene, size.width,
-                              size.height, size.spp);
+    keys.emplace(render::AnimationClip::load(animation).hash, ctx.scene, size.width, size.height, size.spp,
+                 direction::readShots(shotsFile));
   }
+  const auto requireKeys = [&] {
+    if (!fs::exists(animation)) throw InputError(animation.string() + ": missing (run 'animconv animate' first)");
+    if (!keys) throw InputError(shotsFile.string() + ": missing (run 'animconv direct' first)");
+  };
   if (ctx.verifyFrames && !ctx.framesFromStdin) {
     // Every frame must be there and be this animation's at these settings: a chunked render
     // leaves no gap, and a frame of an earlier animation or size is never encoded.
-    if (!key) throw InputError((ctx.outDir / "animation.glb").string() + ": missing (run 'animconv animate' first)");
-    render::requireFrames(ctx.outDir / "frames", clip.first, clip.last, *key);
+    requireKeys();
+    render::requireFrames(ctx.outDir / "frames", clip.first, clip.last, *keys);
   }
-  if (ctx.segmentsWithin && !key)
-    throw InputError((ctx.outDir / "animation.glb").string() + ": missing (run 'animconv animate' first)");
+  if (ctx.segmentsWithin) requireKeys();
 
   video::MuxRequest request;
   request.framesDir = ctx.outDir / "frames";
@@ -51,7 +56,7 @@ void stageMux(const StageContext& ctx) {
   if (ctx.framesFromStdin) request.streamFd = 0;
   request.quiet = ctx.quiet;
   request.segmentsDir = ctx.outDir / "segments";
-  if (key) request.framesKey = key->animation + " " + key->settings;
+  if (keys) request.framesKey = keys->clipKey();
   request.segmentsWithin = ctx.segmentsWithin;
   const video::MuxResult result = video::muxClip(request);
   if (ctx.segmentsWithin) {

@@ -57,12 +57,13 @@ std::unique_ptr<ChildStage> startSegmentEncoder(const StageContext& ctx, const r
 
 }  // namespace
 
-// Reads animation.glb from the run folder and writes frames/NNNNN.png (docs/render.md).
+// Reads animation.glb and shots.json from the run folder and writes frames/NNNNN.png (docs/render.md).
 void stageRender(const StageContext& ctx) {
   keepFreedMemory();
   render::RenderJob job;
   job.scene = &ctx.scene;
   job.animation = ctx.outDir / "animation.glb";
+  job.shots = ctx.outDir / "shots.json";
   job.framesDir = ctx.outDir / "frames";
   const render::RenderSize size = renderSizeOf(ctx);
   job.width = size.width;

@@ -45,6 +45,7 @@ struct Options {
   std::string encodeSegmentsOf;
   std::string segmentsWithin;
   std::string stopBefore;
+  std::string camera;  // direct: "fixed" or "auto" instead of the scene's stage.camera
 };
 
 StageContext makeContext(const Options& o) {
@@ -67,6 +68,8 @@ StageContext makeContext(const Options& o) {
   ctx.framesFromStdin = o.framesFromStdin;
   ctx.verifyFrames = o.verifyFrames;
   ctx.renderReport = o.renderReport;
+  if (o.camera == "fixed") ctx.scene.stage.camera = scene::Camera{};  // the default two-shot
+  if (o.camera == "auto") ctx.scene.stage.camera.direction = scene::CameraDirection::Auto;
   ProgressReporter::setQuietByDefault(o.quiet);
   return ctx;
 }
@@ -244,6 +247,9 @@ int main(int argc, char** argv) {
                       "Also encode the video segments of the clip FIRST:LAST that lie within --frames, into "
                       "segments/, as a farm task does (docs/farm.md)");
     }
+    if (name == "direct")
+      cmd->add_option("--camera", o.camera, "Film with the default fixed two-shot or by the idioms, whatever the scene says")
+          ->check(CLI::IsMember({"fixed", "auto"}));
     if (name == "mux") {
       cmd->add_flag("--discard-frames", o.discardFrames, "Delete frames/ after a successful mux");
       cmd->add_option("--frames", o.frames, "Only frames FIRST:LAST (inclusive), with their stretch of the speech");

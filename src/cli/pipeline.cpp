@@ -13,6 +13,8 @@ const std::vector<StageInfo>& pipelineStages() {
        "score.json, bml/turn-NN.xml", stageBehave},
       {"animate", "Turn the score into joint rotations and morph weights (§4.5, §4.10)",
        "animation.glb", stageAnimate},
+      {"direct", "Cut the conversation into shots and place a camera for each (He, Cohen, Salesin '96)",
+       "shots.json", stageDirect},
       {"render", "Ray trace every frame with Embree", "frames/NNNNN.png", stageRender},
       {"mux", "Encode the frames and the speech into an MP4", "<scene>.mp4, <scene>.srt", stageMux},
   };

@@ -62,6 +62,7 @@ void stageSay(const StageContext&);
 void stageSpeak(const StageContext&);
 void stageBehave(const StageContext&);
 void stageAnimate(const StageContext&);
+void stageDirect(const StageContext&);
 void stageRender(const StageContext&);
 void stageMux(const StageContext&);
 

@@ -138,7 +138,7 @@ int64_t FrameCounter::count() {
     try {
       const scene::Scene scene = scene::loadScene(run_.scene);
       const render::AnimationClip clip = render::AnimationClip::load(run_.runDir / "animation.glb");
-      key_ = render::frameKeyFor(clip.hash, scene, run_.width, run_.height, run_.spp);
+      key_.emplace(clip.hash, scene, run_.width, run_.height, run_.spp, direction::readShots(run_.runDir / "shots.json"));
     } catch (const Error&) {
       return 0;
     }
@@ -155,7 +155,7 @@ int64_t FrameCounter::count() {
     const uintmax_t size = fs::file_size(path, ec);
     auto it = seen_.find(f);
     if (it == seen_.end() || it->second.time != time || it->second.size != size)
-      it = seen_.insert_or_assign(f, Seen{time, size, render::readFrameKey(path) == *key_}).first;
+      it = seen_.insert_or_assign(f, Seen{time, size, render::readFrameKey(path) == key_->at(f)}).first;
     current += it->second.current;
   }
   return current;

@@ -54,7 +54,7 @@ class FrameCounter {
 
  private:
   const FarmRun& run_;
-  std::optional<render::FrameKey> key_;  // once animation.glb is readable
+  std::optional<render::FrameKeys> key_;  // once animation.glb and shots.json are readable
   struct Seen {
     std::filesystem::file_time_type time;
     uintmax_t size = 0;

@@ -1,11 +1,11 @@
 #pragma once
-// The pinhole camera: the scene's camera when it names one, otherwise a two-shot that frames
-// both agents from the waist up, so their faces, hands and the counter read at 1280x720.
+// The pinhole camera. Where it stands and looks in each frame is the direction stage's
+// choice (shots.json, src/direction/); the renderer only aims its film rays.
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "scene/scene.h"
+#include "direction/shots.h"
 
 namespace animconv::render {
 
@@ -32,18 +32,7 @@ struct CameraRig {
   }
 };
 
-// The two-shot: perpendicular to the line between the agents, on the side away from the back
-// wall, far enough that both figures (tops at `figureTop`) and their gesture space fit.
-CameraRig defaultTwoShot(const scene::Scene& scene, float figureTop, float aspect);
-
-CameraRig cameraFor(const scene::Scene& scene, float figureTop, float aspect);
-
-class AnimationClip;
-class RenderScene;
-
-// The camera of a whole clip on a width x height film: the scene's, or the two-shot framed on
-// the figures as they stand at the clip's first frame (1.8 m tall when it has none).
-CameraRig clipCamera(const scene::Scene& scene, const RenderScene& world, const AnimationClip& clip, int width,
-                     int height);
+// The camera of a shot, on a film of `aspect` (the shot's vertical field of view is kept).
+CameraRig cameraOf(const direction::Shot& shot, float aspect);
 
 }  // namespace animconv::render

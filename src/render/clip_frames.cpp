@@ -1,6 +1,8 @@
 #include "render/clip_frames.h"
 
+#include <algorithm>
 #include <chrono>
+#include <utility>
 
 #include "render/set_builder.h"
 #include "render/set_layer.h"
@@ -13,25 +15,29 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+float aspectOf(const FrameSettings& s) { return static_cast<float>(s.width) / static_cast<float>(s.height); }
 }  // namespace
 
-ClipFrames::ClipFrames(const scene::Scene& scene, const AnimationClip& clip, const FrameSettings& settings,
-                       int64_t first, int64_t last, bool setLayer, size_t layerBudget)
-    : clip_(clip), settings_(settings), first_(first), last_(last),
+ClipFrames::ClipFrames(const scene::Scene& scene, const AnimationClip& clip, direction::ShotList shots,
+                       const FrameSettings& settings, int64_t first, int64_t last, bool setLayer, size_t layerBudget)
+    : clip_(clip), shots_(std::move(shots)), settings_(settings), first_(first), last_(last),
       useLayer_(setLayer && SetLayer::fixedBytesFor(settings) <= layerBudget), layerBudget_(layerBudget),
-      world_(clip, buildSet(scene.stage)), camera_(clipCamera(scene, world_, clip, settings.width, settings.height)),
-      lights_(lightsFor(scene)) {}
+      world_(clip, buildSet(scene.stage)), camera_(cameraOf(shots_.at(first), aspectOf(settings))),
+      shot_(shots_.indexAt(first)), lights_(lightsFor(scene)) {}
 
 ClipFrames::~ClipFrames() = default;
 
 // The layer for frame f: the last one while f is in its span; else one for the frames from f
-// to the last, halved until its records fit the budget.
+// to the last of its shot, halved until its records fit the budget. A span never crosses a
+// cut, so whether f has a layer depends on f and its shot's camera alone, not on where a
+// chunk starts or ends.
 void ClipFrames::layerFor(int64_t frame) {
   if (!useLayer_ || (layer_ && frame >= spanFirst_ && frame <= spanLast_)) return;
   layer_.reset();
   const auto t0 = std::chrono::steady_clock::now();
   const size_t recordBudget = layerBudget_ - SetLayer::fixedBytesFor(settings_);
-  for (int64_t length = last_ - frame + 1; length >= 1; length = length / 2) {
+  const int64_t last = std::min(last_, shots_.at(frame).last);
+  for (int64_t length = last - frame + 1; length >= 1; length = length / 2) {
     auto layer = std::make_unique<SetLayer>(world_, camera_, lights_, settings_,
                                             world_.figureSpace(clip_, frame, frame + length - 1), recordBudget);
     ++layersBuilt_;
@@ -47,6 +53,11 @@ void ClipFrames::layerFor(int64_t frame) {
 }
 
 Image ClipFrames::render(int64_t frame, RayCounts* counts) {
+  if (const size_t shot = shots_.indexAt(frame); shot != shot_) {
+    camera_ = cameraOf(shots_.shots[shot], aspectOf(settings_));
+    shot_ = shot;
+    layer_.reset(), spanFirst_ = 0, spanLast_ = -1;  // a layer holds for its camera alone
+  }
   layerFor(frame);
   const auto t0 = std::chrono::steady_clock::now();
   world_.update(clip_.pose(frame));

@@ -1,19 +1,20 @@
 #pragma once
 // One clip's frames as `animconv render` draws them: the animation's Embree scene in the
-// scene's set, the camera and lights, and the set layers (render/set_layer.h) that spare each
-// frame the still set. renderAnimation draws through it, and so do the benches, so what they
-// time is what a render does.
+// scene's set, each frame seen by the camera of its shot (shots.json), the lights, and the set
+// layers (render/set_layer.h) that spare each frame the still set. renderAnimation draws
+// through it, and so do the benches, so what they time is what a render does.
 //
-// A layer serves a span of consecutive frames; it keeps rays only for the set samples that a
-// figure may shadow during its span. When the rays of a span outgrow the layer's budget, the
-// span is halved until they fit; a frame that cannot fit alone is traced against the whole
-// scene. None of this changes a frame's bytes: a layer's frame does not depend on the span
+// A layer holds for one still camera, so it serves a span of consecutive frames within one
+// shot; it keeps rays only for the set samples that a figure may shadow during its span. When
+// the rays of a span outgrow the layer's budget, the span is halved until they fit; a frame
+// that cannot fit alone is traced against the whole scene. None of this changes a frame's bytes: a layer's frame does not depend on the span
 // it was built for (tested), so any split of a clip into chunks (`--frames A:B`) gives the
 // frames that rendering it whole gives.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
 
+#include "direction/shots.h"
 #include "render/animation_clip.h"
 #include "render/camera.h"
 #include "render/integrator.h"
@@ -31,19 +32,23 @@ inline constexpr size_t kSetLayerBudget = size_t{384} << 20;
 
 class ClipFrames {
  public:
-  // Frames first..last of `clip` in `scene`'s set; `setLayer` false traces every frame against
-  // the whole scene. Nothing is traced until the first frame is drawn.
-  ClipFrames(const scene::Scene& scene, const AnimationClip& clip, const FrameSettings& settings, int64_t first,
-             int64_t last, bool setLayer = true, size_t layerBudget = kSetLayerBudget);
+  // Frames first..last of `clip` in `scene`'s set, filmed by `shots` (which must cover them);
+  // `setLayer` false traces every frame against the whole scene. Nothing is traced until the
+  // first frame is drawn.
+  ClipFrames(const scene::Scene& scene, const AnimationClip& clip, direction::ShotList shots,
+             const FrameSettings& settings, int64_t first, int64_t last, bool setLayer = true,
+             size_t layerBudget = kSetLayerBudget);
   ~ClipFrames();
   ClipFrames(const ClipFrames&) = delete;
   ClipFrames& operator=(const ClipFrames&) = delete;
 
-  // Frame f's image, f in first..last; the scene is posed for it, and a set layer built when
-  // f leaves the last one's span. Frames go in increasing order for the layers to serve spans.
+  // Frame f's image, f in first..last; the scene is posed for it, the camera set to its shot's,
+  // and a set layer built when f leaves the last one's span. Frames go in increasing order for
+  // the layers to serve spans.
   Image render(int64_t frame, RayCounts* counts = nullptr);
 
   RenderScene& world() { return world_; }
+  // The camera of the last frame drawn (of the first shot before any).
   const CameraRig& camera() const { return camera_; }
   const LightRig& lights() const { return lights_; }
   const FrameSettings& settings() const { return settings_; }
@@ -58,12 +63,14 @@ class ClipFrames {
   void layerFor(int64_t frame);
 
   const AnimationClip& clip_;
+  direction::ShotList shots_;
   FrameSettings settings_;
   int64_t first_, last_;
   bool useLayer_;
   size_t layerBudget_;
   RenderScene world_;
   CameraRig camera_;
+  size_t shot_ = 0;  // the shot camera_ is of
   LightRig lights_;
   std::unique_ptr<SetLayer> layer_;
   int64_t spanFirst_ = 0, spanLast_ = -1;  // the frames layer_ serves (none yet)

@@ -54,6 +54,34 @@ FrameKey frameKeyFor(const std::string& animationHash, const scene::Scene& scene
   return frameKeyFor(animationHash, scene, frameSettingsFor(scene, width, height, spp));
 }
 
+// The settings key with a shot's camera (its pose and field of view, on this film's aspect).
+static std::string withCamera(const std::string& settingsKey, const direction::Shot& shot, float aspect) {
+  const Json camera = {{"position", shot.position}, {"target", shot.target}, {"fov", shot.fovDegrees}, {"aspect", aspect}};
+  return fmt::format("{} camera {:016x}", settingsKey, hashName(camera.dump()));
+}
+
+FrameKeys::FrameKeys(std::string animationHash, const scene::Scene& scene, const FrameSettings& settings,
+                     direction::ShotList shots)
+    : animation_(std::move(animationHash)), shots_(std::move(shots)) {
+  const std::string base = renderSettingsKey(scene, settings);
+  const float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
+  for (const auto& shot : shots_.shots) settings_.push_back(withCamera(base, shot, aspect));
+}
+
+FrameKeys::FrameKeys(std::string animationHash, const scene::Scene& scene, int width, int height, int spp,
+                     direction::ShotList shots)
+    : FrameKeys(std::move(animationHash), scene, frameSettingsFor(scene, width, height, spp), std::move(shots)) {
+}
+
+FrameKey FrameKeys::at(int64_t frame) const { return {animation_, settings_[shots_.indexAt(frame)]}; }
+
+std::string FrameKeys::clipKey() const {
+  std::string shots;
+  for (size_t i = 0; i < settings_.size(); ++i)
+    shots += fmt::format("{}:{} {}\n", shots_.shots[i].first, shots_.shots[i].last, settings_[i]);
+  return fmt::format("{} shots {:016x}", animation_, hashName(shots));
+}
+
 FrameKey readFrameKey(const std::filesystem::path& frame) {
   const ImageMetadata m = readImageMetadata(frame);
   FrameKey key;
@@ -73,12 +101,12 @@ std::string frameMismatch(const std::filesystem::path& path, const FrameKey& exp
   return fmt::format("was rendered with other settings ({}, expected {})", key.settings, expected.settings);
 }
 
-void requireFrames(const std::filesystem::path& framesDir, int64_t first, int64_t last, const FrameKey& expected) {
+void requireFrames(const std::filesystem::path& framesDir, int64_t first, int64_t last, const FrameKeys& expected) {
   for (int64_t f = first; f <= last; ++f) {
     const std::filesystem::path path = framePath(framesDir, f);
-    if (const std::string why = frameMismatch(path, expected); !why.empty())
+    if (const std::string why = frameMismatch(path, expected.at(f)); !why.empty())
       throw InputError(fmt::format("{}: {} (frames {}:{} must all be this animation's, rendered at {})", path.string(),
-                                   why, first, last, expected.settings));
+                                   why, first, last, expected.at(f).settings));
   }
 }
 

@@ -24,6 +24,7 @@
 #include <fmt/core.h>
 
 #include "core/error.h"
+#include "direction/direct.h"
 #include "render/animation_clip.h"
 #include "render/clip_frames.h"
 #include "render/image_io.h"
@@ -63,10 +64,11 @@ std::filesystem::path framePng(const std::filesystem::path& dir, int spp, int64_
 }
 
 // Renders `frames` at `spp` into dir/<spp>spp/, each `repeat` times; the best timing per frame.
-std::map<int64_t, Timing> renderAt(const scene::Scene& sc, const AnimationClip& clip, FrameSettings s,
+std::map<int64_t, Timing> renderAt(const scene::Scene& sc, const AnimationClip& clip, const direction::ShotList& shots,
+                                   FrameSettings s,
                                    const std::vector<int64_t>& frames, int repeat, const std::filesystem::path& dir,
                                    double& layerSeconds) {
-  ClipFrames clipFrames(sc, clip, s, 0, clip.frameCount - 1);
+  ClipFrames clipFrames(sc, clip, shots, s, 0, clip.frameCount - 1);
   std::map<int64_t, Timing> best;
   for (const int64_t f : frames) {
     const Image image = clipFrames.render(f);  // the first builds the clip's set layer
@@ -114,6 +116,8 @@ int main(int argc, char** argv) {
   try {
     const scene::Scene sc = scene::loadScene(scenePath);
     const AnimationClip clip = AnimationClip::load(animation);
+    // The default two-shot, whatever the scene's direction, as animconv-render-bench films it.
+    const direction::ShotList shots = direction::fixedShots(sc, direction::FigureTrack::load(animation));
     FrameSettings s;
     if (std::sscanf(size.c_str(), "%dx%d", &s.width, &s.height) != 2) throw InputError("--size: expected WIDTHxHEIGHT");
     s.seed = sc.seed;
@@ -124,7 +128,7 @@ int main(int argc, char** argv) {
     arena.execute([&] {
       if (!exportDir.empty()) {
         s.spp = 1;
-        ClipFrames posed(sc, clip, s, 0, clip.frameCount - 1, false);
+        ClipFrames posed(sc, clip, shots, s, 0, clip.frameCount - 1, false);
         std::filesystem::create_directories(exportDir);
         writeCameraAndLights(posed.camera(), posed.lights(), std::filesystem::path(exportDir) / "camera.json");
         for (const int64_t f : frames) {
@@ -135,12 +139,12 @@ int main(int argc, char** argv) {
       if (!skipReference || !std::filesystem::exists(framePng(out, reference, frames.back()))) {
         double layer = 0;
         s.spp = reference;
-        renderAt(sc, clip, s, frames, 0, out, layer);
+        renderAt(sc, clip, shots, s, frames, 0, out, layer);
       }
       for (const int spp : parseList(sppList)) {
         s.spp = spp;
         double layer = 0;
-        const auto timing = renderAt(sc, clip, s, frames, repeat, out, layer);
+        const auto timing = renderAt(sc, clip, shots, s, frames, repeat, out, layer);
         for (const int64_t f : frames) {
           const double rms = rmsError(framePng(out, spp, f), framePng(out, reference, f));
           std::printf("quality frame %lld %dx%d %d spp: rms %.5f against %d spp; %.4f s wall, %.4f CPU-s per frame\n",

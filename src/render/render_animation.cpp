@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <future>
 #include <memory>
@@ -64,12 +65,23 @@ FrameRange layerFrames(const RenderJob& job, const AnimationClip& clip, FrameRan
           std::clamp(job.layerFrames->second, drawn.last, clip.frameCount - 1)};
 }
 
+// shots.json, which must have been directed for this animation.
+direction::ShotList shotsOf(const RenderJob& job, const AnimationClip& clip) {
+  direction::ShotList shots = direction::readShots(job.shots);
+  if (shots.frameCount != clip.frameCount || (!shots.animation.empty() && shots.animation != clip.hash))
+    throw InputError(fmt::format("{}: directed for another animation ({} frames, hash '{}') than {} ({} frames, hash "
+                                 "'{}'); run 'animconv direct' again",
+                                 job.shots.string(), shots.frameCount, shots.animation, job.animation.string(),
+                                 clip.frameCount, clip.hash));
+  return shots;
+}
+
 // Writes frames in order, each while the next one renders: encoding a PNG would otherwise
 // leave every core but one idle. One write at a time keeps the frames in order on disk, and
 // hands each to job.onFrame in order.
 class FrameWriter {
  public:
-  FrameWriter(const RenderJob& job, ImageMetadata metadata) : job_(job), metadata_(std::move(metadata)) {}
+  explicit FrameWriter(const RenderJob& job) : job_(job) {}
   ~FrameWriter() {  // after an error elsewhere: let the write end, its own error unsaid
     if (writing_.valid()) writing_.wait();
   }
@@ -81,13 +93,13 @@ class FrameWriter {
     job_.onFrame(f, nullptr, job_.width, job_.height);
   }
 
-  void write(int64_t f, Image image) {
+  void write(int64_t f, Image image, ImageMetadata metadata) {
     finish();
-    writing_ = std::async(std::launch::async, [this, f, image = std::move(image)] {
+    writing_ = std::async(std::launch::async, [this, f, image = std::move(image), metadata = std::move(metadata)] {
       const auto path = framePath(job_.framesDir, f, job_.extension);
-      if (job_.extension != ".png" || !job_.onFrame) return writeImage(path, image, metadata_);
+      if (job_.extension != ".png" || !job_.onFrame) return writeImage(path, image, metadata);
       const std::vector<uint8_t> rgb = toSrgb8(image);
-      writePng(path, image.width, image.height, rgb, metadata_);
+      writePng(path, image.width, image.height, rgb, metadata);
       job_.onFrame(f, &rgb, image.width, image.height);
     });
   }
@@ -99,7 +111,6 @@ class FrameWriter {
 
  private:
   const RenderJob& job_;
-  const ImageMetadata metadata_;
   std::future<void> writing_;
 };
 
@@ -114,9 +125,10 @@ RenderReport renderAnimation(const RenderJob& job) {
   if (!clip.sceneName.empty() && clip.sceneName != scene.name)
     std::fprintf(stderr, "animconv: warning: %s was animated for scene '%s', rendering it in '%s'\n",
                  job.animation.string().c_str(), clip.sceneName.c_str(), scene.name.c_str());
+  const direction::ShotList shots = shotsOf(job, clip);
   const FrameRange frames = framesToRender(clip, job.frames);
   const FrameSettings settings = frameSettingsFor(scene, job.width, job.height, job.spp);
-  const FrameKey key = frameKeyFor(clip.hash, scene, settings);
+  const FrameKeys keys(clip.hash, scene, settings, shots);
   removeStaleTemporaries(job.framesDir, frames.first, frames.last, job.extension);
 
   RayCounts rays;
@@ -124,23 +136,25 @@ RenderReport renderAnimation(const RenderJob& job) {
   arena.execute([&] {
     const auto buildStart = std::chrono::steady_clock::now();
     const FrameRange room = layerFrames(job, clip, frames);
-    ClipFrames drawing(scene, clip, settings, room.first, room.last, job.setLayer);
+    ClipFrames drawing(scene, clip, shots, settings, room.first, room.last, job.setLayer);
     report.sceneBuildSeconds = secondsSince(buildStart);
-    FrameWriter writer(job, key.metadata());
+    FrameWriter writer(job);
     ProgressReporter progress("render", frames.last - frames.first + 1, job.quiet);
     for (int64_t f = frames.first; f <= frames.last; ++f) {
+      const FrameKey key = keys.at(f);
       if (readFrameKey(framePath(job.framesDir, f, job.extension)) == key) {
         ++report.skipped;
         writer.kept(f);
         progress.update();
         continue;
       }
-      writer.write(f, drawing.render(f, &rays));
+      writer.write(f, drawing.render(f, &rays), key.metadata());
       ++report.rendered;
       progress.update();
     }
     report.setLayerSeconds = drawing.layerSeconds();
     report.updateSeconds = drawing.updateSeconds();
+    report.layerBuilds = drawing.layersBuilt();
     writer.finish();
     progress.done();
   });

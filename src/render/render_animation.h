@@ -1,7 +1,8 @@
 #pragma once
-// The render stage: every frame of animation.glb in the scene's set, written as
-// frames/NNNNN.png. A frame already on disk that shows this animation with these settings
-// (its metadata says so) is skipped, so a killed render resumes where it stopped.
+// The render stage: every frame of animation.glb in the scene's set, seen by the camera of the
+// frame's shot (shots.json), written as frames/NNNNN.png. A frame already on disk that shows
+// this animation with these settings and this camera (its metadata says so) is skipped, so a
+// killed render resumes where it stopped.
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include <utility>
 
 #include "render/frame_files.h"
+#include "direction/shots.h"
 #include "scene/scene.h"
 
 namespace animconv::render {
@@ -19,17 +21,18 @@ namespace animconv::render {
 struct RenderJob {
   const scene::Scene* scene = nullptr;
   std::filesystem::path animation;                    // animation.glb
+  std::filesystem::path shots;                        // shots.json (animconv direct)
   std::filesystem::path framesDir;                    // <run>/frames
   int width = 1280, height = 720, spp = 4;
   std::optional<std::pair<int64_t, int64_t>> frames;  // inclusive; clamped to the clip
   // The frames whose figures the first set layer makes room for (default: `frames`). A chunk
   // of a longer clip may pass the clip's frames; its frames are the whole render's bytes
-  // either way (render/clip_frames.h), this only sets how long the layer serves.
+  // either way (render/clip_frames.h), this only sets how long a layer serves.
   std::optional<std::pair<int64_t, int64_t>> layerFrames;
   int threads = 0;                                    // 0: all cores
   bool quiet = false;
   std::string extension = ".png";                     // or ".exr" (linear half float)
-  bool setLayer = true;                               // trace the still set once per clip
+  bool setLayer = true;                               // trace the still set once per shot (or span)
   // Called in frame order for every frame of the range once it is on disk: with its 8-bit
   // sRGB pixels when it was rendered now, with null when it was already there (PNG only).
   std::function<void(int64_t frame, const std::vector<uint8_t>* rgb, int width, int height)> onFrame;
@@ -38,9 +41,10 @@ struct RenderJob {
 struct RenderReport {
   int64_t rendered = 0, skipped = 0;
   double seconds = 0, updateSeconds = 0;              // whole run; scene updates alone
-  // What a render pays before its first frame: reading animation.glb, building the Embree
-  // scenes, building the set layer (when a frame is drawn at all).
+  // What a render pays besides its frames: reading animation.glb, building the Embree scenes,
+  // building the set layers (one at least per shot with a frame to draw).
   double clipLoadSeconds = 0, sceneBuildSeconds = 0, setLayerSeconds = 0;
+  int64_t layerBuilds = 0;                            // set layers traced (render/clip_frames.h)
   uint64_t rays = 0;
 };
 

@@ -21,6 +21,7 @@
 #include <fmt/core.h>
 
 #include "core/error.h"
+#include "direction/direct.h"
 #include "render/animation_clip.h"
 #include "render/camera.h"
 #include "render/image_io.h"
@@ -305,7 +306,9 @@ int main(int argc, char** argv) {
       const auto t0 = Clock::now();
       RenderScene world(clip, buildSet(sc.stage));
       const double buildSeconds = since(t0);
-      const CameraRig camera = clipCamera(sc, world, clip, s.width, s.height);
+      // The default two-shot, whatever the scene's direction, so the figures compare across runs.
+      const direction::ShotList still = direction::fixedShots(sc, direction::FigureTrack::load(o.animation));
+      const CameraRig camera = cameraOf(still.shots.front(), static_cast<float>(s.width) / static_cast<float>(s.height));
       const LightRig lights = lightsFor(sc);
       if (o.repeat > 0) return repeatFrame(world, clip, camera, lights, s, frame, o);
       measureFrame(world, clip, camera, lights, s, frame, buildSeconds, arena.max_concurrency(), o);

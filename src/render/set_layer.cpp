@@ -141,6 +141,7 @@ SetLayer::FigureReach SetLayer::figures(const std::vector<Box>& figureBoxes, con
     const int y0 = std::max(0, static_cast<int>(std::floor(std::max(o.ly, -1.0f))));
     const int x1 = std::min(width_ - 1, static_cast<int>(std::floor(std::min(o.hx, static_cast<float>(width_)))));
     const int y1 = std::min(height_ - 1, static_cast<int>(std::floor(std::min(o.hy, static_cast<float>(height_)))));
+    if (x0 > x1) continue;  // wholly beside the film (a close shot leaves parts out)
     for (int y = y0; y <= y1; ++y)
       std::fill(f.cover.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(y) * static_cast<size_t>(width_) + static_cast<size_t>(x0)),
                 f.cover.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(y) * static_cast<size_t>(width_) + static_cast<size_t>(x1) + 1),

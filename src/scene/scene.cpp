@@ -43,16 +43,6 @@ Agent parseAgent(const JsonNode& n) {
   return a;
 }
 
-Camera parseCamera(const JsonNode& n) {
-  n.allowOnly({"position", "target", "fov"});
-  Camera c;
-  c.position = parseVec3(n["position"]);
-  c.target = parseVec3(n["target"]);
-  c.fovDegrees = n.get("fov", 40.0, 5.0, 120.0);
-  c.isDefault = false;
-  return c;
-}
-
 Light parseLight(const JsonNode& n) {
   n.allowOnly({"kind", "position", "color", "intensity", "radius"});
   Light l;
@@ -89,7 +79,6 @@ Stage parseStage(const JsonNode& n) {
   }
   if (auto props = n.find("props"))
     for (const auto& p : props->items()) s.props.push_back(parseProp(p));
-  if (auto c = n.find("camera")) s.camera = parseCamera(*c);
   if (auto lights = n.find("lights"))
     for (const auto& l : lights->items()) s.lights.push_back(parseLight(l));
   return s;
@@ -140,6 +129,9 @@ Scene parse(std::shared_ptr<const JsonDocument> doc, std::filesystem::path file)
   }
   if (auto st = root.find("stage")) s.stage = parseStage(*st);
   if (auto r = root.find("render")) s.render = parseRender(*r);
+  // After the render settings: the shortest shot is at least one frame.
+  if (auto st = root.find("stage"))
+    if (auto c = st->find("camera")) s.stage.camera = parseCamera(*c, s.render.fps);
   if (auto sp = root.find("speech")) s.speech = parseSpeech(*sp);
   s.world = parseWorld(root["world"], names);  // last: it refers to the agents
   return s;

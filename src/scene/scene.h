@@ -11,12 +11,12 @@
 #include <vector>
 
 #include "core/json_document.h"
+#include "scene/camera.h"
 #include "scene/personality.h"
 #include "scene/world.h"
 
 namespace animconv::scene {
 
-using Vec3 = std::array<double, 3>;
 using Color = std::array<double, 3>;  // linear RGB, 0..1
 
 struct FigureSpec {
@@ -33,13 +33,6 @@ struct Agent {
   double gestureSpace = 1.0;           // scale of the symbolic gesture space (§4.5)
   Vec3 position{0, 0, 0};              // on the floor, metres; y is up
   std::optional<double> facingDegrees; // about y; default: facing the other agent
-};
-
-struct Camera {
-  Vec3 position{0, 1.6, 3.2};
-  Vec3 target{0, 1.45, 0};
-  double fovDegrees = 40;              // vertical
-  bool isDefault = true;               // no camera in the scene: the default two-shot
 };
 
 struct Light {
@@ -63,7 +56,7 @@ struct Stage {
   Color wallColor{0.6, 0.62, 0.58};
   double wallDistance = 2.5;           // back wall at z = -wallDistance
   std::vector<Prop> props;             // the counter, the check on it, ...
-  Camera camera;
+  Camera camera;                       // fixed, or directed by idioms (scene/camera.h)
   std::vector<Light> lights;           // empty: the default key, fill and rim
 };
 

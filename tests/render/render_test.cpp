@@ -31,6 +31,7 @@ RenderJob smallJob(const scene::Scene& scene, const std::filesystem::path& dir, 
   RenderJob job;
   job.scene = &scene;
   job.animation = dir / "animation.glb";
+  job.shots = dir / "shots.json";
   job.framesDir = dir / "frames";
   job.width = 96;
   job.height = 54;

@@ -28,9 +28,7 @@ TEST_CASE("the set layer's tile test skips only rays that no figure box can meet
   RenderScene& world = synthetic.world;
   FrameSettings s;
   s.width = 160, s.height = 90, s.spp = 4, s.seed = scene.seed;
-  glm::vec3 lo, hi;
-  world.figureBounds(clip.pose(0), lo, hi);
-  const CameraRig camera = cameraFor(scene, hi.y, static_cast<float>(s.width) / static_cast<float>(s.height));
+  const CameraRig camera = synthetic.camera(static_cast<float>(s.width) / static_cast<float>(s.height));
   const LightRig lights = lightsFor(scene);
   const SetLayer layer(world, camera, lights, s, world.figureSpace(clip, 0, clip.frameCount - 1));
   REQUIRE(layer.complete());
@@ -100,7 +98,7 @@ TEST_CASE("a set layer whose records outgrow their budget is not complete", "[re
   FrameSettings s;
   s.width = 64, s.height = 36, s.spp = 1, s.seed = synthetic.scene.seed;
   world.update(synthetic.clip.pose(0));
-  const CameraRig camera = cameraFor(synthetic.scene, 1.8f, static_cast<float>(s.width) / static_cast<float>(s.height));
+  const CameraRig camera = synthetic.camera(static_cast<float>(s.width) / static_cast<float>(s.height));
   const LightRig lights = lightsFor(synthetic.scene);
   const std::vector<Box> space = world.figureSpace(synthetic.clip, 0, synthetic.clip.frameCount - 1);
   const SetLayer whole(world, camera, lights, s, space);

@@ -81,7 +81,7 @@ CentreView centreView(RenderScene& world, const CameraRig& camera, const LightRi
 TEST_CASE("a figure's shadow on the set moves with the figure", "[render]") {
   test::SyntheticWorld synthetic("render-shadow-moves");
   const FrameSettings s = settingsFor(synthetic.scene, 160, 90, 4);
-  ClipFrames frames(synthetic.scene, synthetic.clip, s, 0, synthetic.clip.frameCount - 1);
+  ClipFrames frames(synthetic.scene, synthetic.clip, synthetic.shots, s, 0, synthetic.clip.frameCount - 1);
   const Image first = frames.render(0);  // the set layer is built here, for all six frames
   const CentreView before = centreView(frames.world(), frames.camera(), frames.lights(), s.width, s.height);
   const Image last = frames.render(5);
@@ -107,15 +107,18 @@ TEST_CASE("the set where no figure comes near is unchanged by the figures' motio
   const scene::Scene scene = scene::loadScene("scenes/bank.json");
   const FrameSettings s = settingsFor(scene, 160, 90, 4);
   std::vector<AnimationClip> clips;
+  std::vector<direction::ShotList> shots;  // the still two-shot written beside each clip
   for (const double swing : {60.0, 20.0}) {
     const auto glb = test::scratchDir("render-motion-elsewhere-" + std::to_string(static_cast<int>(swing))) / "animation.glb";
     test::writeSyntheticClip(glb, {6, 30, "synthetic-motion", swing});
     clips.push_back(AnimationClip::load(glb));
+    shots.push_back(direction::readShots(glb.parent_path() / "shots.json"));
   }
   std::vector<Image> images;
   std::vector<bool> near(static_cast<size_t>(s.width * s.height), false);  // some frame's figures come near
-  for (const AnimationClip& clip : clips) {
-    ClipFrames frames(scene, clip, s, 0, clip.frameCount - 1);
+  for (size_t c = 0; c < clips.size(); ++c) {
+    const AnimationClip& clip = clips[c];
+    ClipFrames frames(scene, clip, shots[c], s, 0, clip.frameCount - 1);
     for (const int64_t f : {int64_t{0}, int64_t{5}}) {
       images.push_back(frames.render(f));
       REQUIRE(frames.layer());
@@ -154,10 +157,11 @@ TEST_CASE("layers of any span and renders of any chunks give the same frames", "
   const auto glb = test::scratchDir("render-layer-spans") / "animation.glb";
   test::writeSyntheticClip(glb, {6, 30, "synthetic-step", 60, 0.4});
   synthetic.clip = AnimationClip::load(glb);
+  const direction::ShotList shots = direction::readShots(glb.parent_path() / "shots.json");
   const FrameSettings s = settingsFor(synthetic.scene, 96, 54, 4);
   const int64_t last = synthetic.clip.frameCount - 1;
   // One layer for the whole clip, and layers squeezed by a budget into shorter spans.
-  ClipFrames whole(synthetic.scene, synthetic.clip, s, 0, last);
+  ClipFrames whole(synthetic.scene, synthetic.clip, shots, s, 0, last);
   std::vector<Image> reference;
   for (int64_t f = 0; f <= last; ++f) reference.push_back(whole.render(f));
   REQUIRE(whole.layersBuilt() == 1);
@@ -165,19 +169,20 @@ TEST_CASE("layers of any span and renders of any chunks give the same frames", "
   // A budget that every frame's records fit alone, but not the whole clip's.
   size_t frameRecords = 0;
   for (int64_t f = 0; f <= last; ++f) {
-    ClipFrames one(synthetic.scene, synthetic.clip, s, f, f);
+    ClipFrames one(synthetic.scene, synthetic.clip, shots, s, f, f);
     one.render(f);
     frameRecords = std::max(frameRecords, one.layer()->bytes() - SetLayer::fixedBytesFor(s));
   }
   INFO("records: " << records << " bytes for the clip, at most " << frameRecords << " for a frame");
   REQUIRE(frameRecords < records);
-  ClipFrames squeezed(synthetic.scene, synthetic.clip, s, 0, last, true, SetLayer::fixedBytesFor(s) + frameRecords);
+  ClipFrames squeezed(synthetic.scene, synthetic.clip, shots, s, 0, last, true, SetLayer::fixedBytesFor(s) + frameRecords);
   for (int64_t f = 0; f <= last; ++f) CHECK(squeezed.render(f).rgb == reference[static_cast<size_t>(f)].rgb);
   CHECK(squeezed.layersBuilt() > 2);  // the whole clip did not fit, then shorter spans did
   CHECK(squeezed.layer() != nullptr);
   // Chunks, each with its own layer for its frames only.
   for (const int64_t cut : {int64_t{1}, int64_t{3}}) {
-    ClipFrames head(synthetic.scene, synthetic.clip, s, 0, cut - 1), tail(synthetic.scene, synthetic.clip, s, cut, last);
+    ClipFrames head(synthetic.scene, synthetic.clip, shots, s, 0, cut - 1),
+        tail(synthetic.scene, synthetic.clip, shots, s, cut, last);
     for (int64_t f = 0; f <= last; ++f) {
       const Image image = f < cut ? head.render(f) : tail.render(f);
       CHECK(image.rgb == reference[static_cast<size_t>(f)].rgb);

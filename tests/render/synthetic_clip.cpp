@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "direction/direct.h"
 #include "render/set_builder.h"
 #include "test_support.h"
 
@@ -226,12 +227,15 @@ void writeSyntheticClip(const std::filesystem::path& glb, const SyntheticClipOpt
   tinygltf::TinyGLTF writer;
   if (!writer.WriteGltfSceneToFile(&b.model, glb.string(), true, true, false, true))
     throw std::runtime_error("cannot write " + glb.string());
+  // The still two-shot for it, as `animconv direct` writes it for a fixed camera.
+  direction::writeShots(glb.parent_path() / "shots.json",
+                        direction::fixedShots(scene::loadScene("scenes/bank.json"), direction::FigureTrack::load(glb)));
 }
 
 namespace {
 
-render::AnimationClip writeAndLoad(const std::string& scratchName) {
-  const auto glb = scratchDir(scratchName) / "animation.glb";
+render::AnimationClip writeAndLoad(const std::filesystem::path& dir) {
+  const auto glb = dir / "animation.glb";
   writeSyntheticClip(glb);
   return render::AnimationClip::load(glb);
 }
@@ -239,8 +243,12 @@ render::AnimationClip writeAndLoad(const std::string& scratchName) {
 }  // namespace
 
 SyntheticWorld::SyntheticWorld(const std::string& scratchName)
-    : scene(scene::loadScene("scenes/bank.json")),
-      clip(writeAndLoad(scratchName)),
-      world(clip, render::buildSet(scene.stage)) {}
+    : dir(scratchDir(scratchName)),
+      scene(scene::loadScene("scenes/bank.json")),
+      clip(writeAndLoad(dir)),
+      world(clip, render::buildSet(scene.stage)),
+      shots(direction::readShots(dir / "shots.json")) {}
+
+render::CameraRig SyntheticWorld::camera(float aspect) const { return render::cameraOf(shots.shots.front(), aspect); }
 
 }  // namespace animconv::test

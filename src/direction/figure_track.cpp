@@ -1,0 +1,197 @@
+#include "direction/figure_track.h"
+
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cstring>
+#include <functional>
+#include <map>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/mat4x4.hpp>
+
+#include "core/error.h"
+
+namespace animconv::direction {
+
+void Bounds::add(glm::vec3 p) { lo = glm::min(lo, p), hi = glm::max(hi, p); }
+void Bounds::add(const Bounds& b) {
+  if (!b.empty()) add(b.lo), add(b.hi);
+}
+bool Bounds::contains(glm::vec3 p) const {
+  return p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y && p.z >= lo.z && p.z <= hi.z;
+}
+std::vector<glm::vec3> Bounds::corners() const {
+  std::vector<glm::vec3> c;
+  for (int i = 0; i < 8; ++i) c.push_back({i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z});
+  return c;
+}
+
+namespace {
+
+// The float values of an accessor as motion writes them (tightly packed or strided floats).
+std::vector<float> floats(const tinygltf::Model& m, int index, size_t components, const std::string& src) {
+  if (index < 0 || index >= static_cast<int>(m.accessors.size())) throw InputError(src + ": an accessor index is out of range");
+  const auto& a = m.accessors[static_cast<size_t>(index)];
+  if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || a.sparse.isSparse || a.bufferView < 0)
+    throw InputError(src + ": expected dense float accessors in the animation");
+  const auto& view = m.bufferViews[static_cast<size_t>(a.bufferView)];
+  const auto& buffer = m.buffers[static_cast<size_t>(view.buffer)];
+  const size_t stride = view.byteStride ? view.byteStride : components * sizeof(float);
+  const size_t start = view.byteOffset + a.byteOffset;
+  if (a.count > 0 && start + (a.count - 1) * stride + components * sizeof(float) > buffer.data.size())
+    throw InputError(src + ": an accessor runs past its buffer");
+  std::vector<float> out(a.count * components);
+  for (size_t i = 0; i < a.count; ++i)
+    std::memcpy(&out[i * components], buffer.data.data() + start + i * stride, components * sizeof(float));
+  return out;
+}
+
+double extraNumber(const tinygltf::Value& extras, const char* key, double fallback) {
+  if (!extras.IsObject() || !extras.Has(key)) return fallback;
+  const auto& v = extras.Get(key);
+  return v.IsNumber() ? v.GetNumberAsDouble() : fallback;
+}
+
+std::string extraString(const tinygltf::Value& extras, const char* key) {
+  if (!extras.IsObject() || !extras.Has(key) || !extras.Get(key).IsString()) return "";
+  return extras.Get(key).Get<std::string>();
+}
+
+// A mesh's bounds in its node's frame, from its primitives' POSITION min and max (which
+// glTF requires).
+Bounds meshBounds(const tinygltf::Model& m, int mesh) {
+  Bounds b;
+  for (const auto& p : m.meshes[static_cast<size_t>(mesh)].primitives) {
+    auto it = p.attributes.find("POSITION");
+    if (it == p.attributes.end()) continue;
+    const auto& a = m.accessors[static_cast<size_t>(it->second)];
+    if (a.minValues.size() == 3 && a.maxValues.size() == 3) {
+      b.add(glm::vec3(a.minValues[0], a.minValues[1], a.minValues[2]));
+      b.add(glm::vec3(a.maxValues[0], a.maxValues[1], a.maxValues[2]));
+    }
+  }
+  return b;
+}
+
+}  // namespace
+
+size_t FigureTrack::agentIndex(const std::string& name) const {
+  for (size_t i = 0; i < agents.size(); ++i)
+    if (agents[i] == name) return i;
+  throw InputError("animation.glb has no figure named '" + name + "'; run 'animconv animate' again");
+}
+
+FigureTrack FigureTrack::load(const std::filesystem::path& glb) {
+  const std::string src = glb.string();
+  if (!std::filesystem::exists(glb)) throw InputError(src + ": no such file; run 'animconv animate' first");
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model m;
+  std::string err, warn;
+  if (!loader.LoadBinaryFromFile(&m, &err, &warn, src)) throw InputError(src + ": not a readable glTF binary: " + err);
+
+  FigureTrack track;
+  track.fps = extraNumber(m.asset.extras, "fps", 30);
+  track.frameCount = static_cast<int64_t>(extraNumber(m.asset.extras, "frameCount", 0));
+  track.scene = extraString(m.asset.extras, "scene");
+  track.hash = extraString(m.asset.extras, "hash");
+  if (!(track.fps > 0) || track.frameCount < 1) throw InputError(src + ": asset.extras needs fps and frameCount");
+
+  const size_t n = m.nodes.size();
+  std::vector<int> parent(n, -1);
+  for (size_t i = 0; i < n; ++i)
+    for (int c : m.nodes[i].children) parent[static_cast<size_t>(c)] = static_cast<int>(i);
+  std::vector<int> order;
+  std::function<void(int)> visit = [&](int i) {
+    order.push_back(i);
+    for (int c : m.nodes[static_cast<size_t>(i)].children) visit(c);
+  };
+  for (size_t i = 0; i < n; ++i)
+    if (parent[i] < 0) visit(static_cast<int>(i));
+  if (order.size() != n) throw InputError(src + ": the node hierarchy has a cycle");
+
+  // Which agent, and which part of it, each node belongs to.
+  enum Part { kBody, kHead, kLeftHand, kRightHand };
+  std::vector<int> agentOf(n, -1), partOf(n, kBody);
+  for (int i : order) {
+    const auto& node = m.nodes[static_cast<size_t>(i)];
+    const int p = parent[static_cast<size_t>(i)];
+    if (p < 0) {
+      agentOf[static_cast<size_t>(i)] = static_cast<int>(track.agents.size());
+      track.agents.push_back(node.name);
+      continue;
+    }
+    agentOf[static_cast<size_t>(i)] = agentOf[static_cast<size_t>(p)];
+    partOf[static_cast<size_t>(i)] = partOf[static_cast<size_t>(p)];
+    const std::string joint = node.name.substr(node.name.find('/') + 1);
+    if (joint == "skullbase") partOf[static_cast<size_t>(i)] = kHead;
+    if (joint == "l_radiocarpal") partOf[static_cast<size_t>(i)] = kLeftHand;
+    if (joint == "r_radiocarpal") partOf[static_cast<size_t>(i)] = kRightHand;
+  }
+
+  // Every node's rest TRS, then the conversation's channels at each frame.
+  std::vector<glm::vec3> t0(n, glm::vec3(0.0f)), s0(n, glm::vec3(1.0f));
+  std::vector<glm::quat> r0(n, glm::quat(1, 0, 0, 0));
+  for (size_t i = 0; i < n; ++i) {
+    const auto& node = m.nodes[i];
+    if (!node.matrix.empty()) throw InputError(src + ": node '" + node.name + "' has a matrix; expected TRS");
+    if (node.translation.size() == 3) t0[i] = {node.translation[0], node.translation[1], node.translation[2]};
+    if (node.rotation.size() == 4) r0[i] = glm::quat(static_cast<float>(node.rotation[3]), static_cast<float>(node.rotation[0]),
+                                                     static_cast<float>(node.rotation[1]), static_cast<float>(node.rotation[2]));
+    if (node.scale.size() == 3) s0[i] = {node.scale[0], node.scale[1], node.scale[2]};
+  }
+  struct Channel {
+    size_t node;
+    int path;  // 0 translation, 1 rotation, 2 scale
+    std::vector<float> values;
+  };
+  std::vector<Channel> channels;
+  for (const auto& anim : m.animations)
+    for (const auto& ch : anim.channels) {
+      const int path = ch.target_path == "translation" ? 0 : ch.target_path == "rotation" ? 1 : ch.target_path == "scale" ? 2 : -1;
+      if (path < 0 || ch.target_node < 0) continue;
+      const auto& sampler = anim.samplers[static_cast<size_t>(ch.sampler)];
+      Channel c{static_cast<size_t>(ch.target_node), path, floats(m, sampler.output, path == 1 ? 4 : 3, src)};
+      if (c.values.size() < static_cast<size_t>(track.frameCount) * (path == 1 ? 4u : 3u))
+        throw InputError(src + ": a channel of node '" + m.nodes[c.node].name + "' has fewer keys than frames");
+      channels.push_back(std::move(c));
+    }
+
+  std::vector<Bounds> local(n);
+  for (size_t i = 0; i < n; ++i)
+    if (m.nodes[i].mesh >= 0) local[i] = meshBounds(m, m.nodes[i].mesh);
+
+  track.frames_.assign(track.agents.size(), std::vector<FigureFrame>(static_cast<size_t>(track.frameCount)));
+  std::vector<glm::vec3> t(n), s(n);
+  std::vector<glm::quat> r(n);
+  std::vector<glm::mat4> world(n);
+  for (int64_t f = 0; f < track.frameCount; ++f) {
+    t = t0, r = r0, s = s0;
+    for (const Channel& c : channels) {
+      const float* v = &c.values[static_cast<size_t>(f) * (c.path == 1 ? 4 : 3)];
+      if (c.path == 0) t[c.node] = {v[0], v[1], v[2]};
+      if (c.path == 1) r[c.node] = glm::normalize(glm::quat(v[3], v[0], v[1], v[2]));
+      if (c.path == 2) s[c.node] = {v[0], v[1], v[2]};
+    }
+    for (int idx : order) {
+      const auto i = static_cast<size_t>(idx);
+      const glm::mat4 l = glm::translate(glm::mat4(1.0f), t[i]) * glm::mat4_cast(r[i]) * glm::scale(glm::mat4(1.0f), s[i]);
+      world[i] = parent[i] >= 0 ? world[static_cast<size_t>(parent[i])] * l : l;
+      FigureFrame& ff = track.frames_[static_cast<size_t>(agentOf[i])][static_cast<size_t>(f)];
+      const std::string& name = m.nodes[i].name;
+      if (name.ends_with("/sacroiliac")) ff.pelvis = glm::vec3(world[i][3]);
+      if (name.ends_with("/vt10")) ff.chest = glm::vec3(world[i][3]);
+      if (local[i].empty()) continue;
+      Bounds b;
+      for (const glm::vec3& c : local[i].corners()) b.add(glm::vec3(world[i] * glm::vec4(c, 1.0f)));
+      ff.body.add(b);
+      if (partOf[i] == kHead) ff.head.add(b);
+      if (partOf[i] == kLeftHand) ff.leftHand.add(b);
+      if (partOf[i] == kRightHand) ff.rightHand.add(b);
+    }
+  }
+  return track;
+}
+
+}  // namespace animconv::direction

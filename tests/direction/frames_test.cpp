@@ -1,0 +1,116 @@
+// The shots as Embree renders them: the whole directed bank clip at a small size, where a cut
+// shows as a jump in the mean absolute difference between consecutive frames, and frames
+// around cuts rendered in chunks that cross shots, which must give the same bytes.
+#include <catch2/catch.hpp>
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include <algorithm>
+#include <set>
+
+#include <fmt/core.h>
+
+#include "bank_run.h"
+#include "core/atomic_file.h"
+#include "render/render_animation.h"
+
+using namespace animconv;
+
+namespace {
+
+// The frame's pixels averaged over 4x4 blocks, 0..255: the per-frame sampling noise averages
+// out, a change of camera does not.
+std::vector<float> blocks(const std::filesystem::path& png) {
+  OIIO::ImageBuf image(png.string());
+  const OIIO::ImageBuf small = OIIO::ImageBufAlgo::resample(image, false, OIIO::ROI(0, image.spec().width / 4, 0, image.spec().height / 4, 0, 1, 0, 3));
+  std::vector<float> px(static_cast<size_t>(small.spec().width * small.spec().height * 3));
+  small.get_pixels(OIIO::ROI(0, small.spec().width, 0, small.spec().height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT, px.data());
+  for (float& v : px) v *= 255.0f;
+  return px;
+}
+
+double meanAbsoluteDifference(const std::vector<float>& a, const std::vector<float>& b) {
+  double sum = 0;
+  for (size_t i = 0; i < a.size(); ++i) sum += std::abs(a[i] - b[i]);
+  return sum / static_cast<double>(a.size());
+}
+
+}  // namespace
+
+TEST_CASE("cuts detected in the rendered frames fall exactly on shots.json's boundaries", "[direction][render]") {
+  const auto& run = test::bankRun();
+  const auto dir = test::copyOfBankRun("direction-cuts");
+  std::filesystem::copy_file(run.dir / "shots.json", dir / "shots.json");
+  const auto r = test::animconvIn("render scenes/bank.json --quiet --resolution 96x54 --spp 2", dir);
+  INFO(r.output);
+  REQUIRE(r.exitCode == 0);
+  std::vector<double> mad;
+  std::vector<float> previous = blocks(render::framePath(dir / "frames", 0));
+  for (int64_t f = 1; f < run.shots.frameCount; ++f) {
+    std::vector<float> current = blocks(render::framePath(dir / "frames", f));
+    mad.push_back(meanAbsoluteDifference(previous, current));
+    previous = std::move(current);
+  }
+  std::vector<double> sorted = mad;
+  std::sort(sorted.begin(), sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  // A cut: a jump well above what motion and noise give from one frame to the next.
+  const double threshold = std::max(8.0 * median, 4.0);
+  std::set<int64_t> detected, boundaries;
+  for (size_t i = 0; i < mad.size(); ++i)
+    if (mad[i] > threshold) detected.insert(static_cast<int64_t>(i) + 1);
+  for (size_t i = 1; i < run.shots.shots.size(); ++i) boundaries.insert(run.shots.shots[i].first);
+  double quietest = 1e9;
+  for (int64_t b : boundaries) quietest = std::min(quietest, mad[static_cast<size_t>(b - 1)]);
+  INFO("median difference " << median << ", threshold " << threshold << ", smallest at a cut " << quietest);
+  CHECK(detected == boundaries);
+  CHECK(boundaries.size() >= 6);
+}
+
+TEST_CASE("frames rendered in chunks that cross shots are the bytes of one render", "[direction][render]") {
+  const auto& run = test::bankRun();
+  REQUIRE(run.shots.shots.size() >= 3);
+  const int64_t cut1 = run.shots.shots[1].first, cut2 = run.shots.shots[2].first;
+  const int64_t first = cut1 - 2, last = cut1 + 2;
+  const std::string one = fmt::format("{}:{}", first, last);
+  std::vector<std::filesystem::path> dirs;
+  // One render; chunks split at the cut; chunks split inside a shot; one chunk over two cuts.
+  const std::vector<std::vector<std::string>> chunkings = {
+      {one}, {fmt::format("{}:{}", first, cut1 - 1), fmt::format("{}:{}", cut1, last)},
+      {fmt::format("{}:{}", first, cut1), fmt::format("{}:{}", cut1 + 1, last)},
+      {fmt::format("{}:{}", first, cut2 + 1)}};
+  for (size_t c = 0; c < chunkings.size(); ++c) {
+    const auto dir = test::copyOfBankRun("direction-chunks-" + std::to_string(c));
+    std::filesystem::copy_file(run.dir / "shots.json", dir / "shots.json");
+    for (const auto& chunk : chunkings[c]) {
+      const auto r = test::animconvIn("render scenes/bank.json --quiet --resolution 96x54 --spp 2 --frames " + chunk +
+                                          (c == 2 ? " --threads 1" : ""),
+                                      dir);
+      INFO(r.output);
+      REQUIRE(r.exitCode == 0);
+    }
+    dirs.push_back(dir);
+  }
+  for (int64_t f = first; f <= last; ++f)
+    for (size_t c = 1; c < dirs.size(); ++c) {
+      INFO("frame " << f << ", chunking " << c);
+      CHECK(readFile(render::framePath(dirs[c] / "frames", f)) == readFile(render::framePath(dirs[0] / "frames", f)));
+    }
+}
+
+TEST_CASE("a frame is rendered again when its shot's camera changes", "[direction][render]") {
+  const auto& run = test::bankRun();
+  const auto dir = test::copyOfBankRun("direction-reshoot");
+  std::filesystem::copy_file(run.dir / "shots.json", dir / "shots.json");
+  const int64_t f = run.shots.shots[1].first;
+  const std::string frames = fmt::format(" --frames {}:{}", f, f + 1);
+  REQUIRE(test::animconvIn("render scenes/bank.json --quiet --resolution 64x36 --spp 1" + frames, dir).exitCode == 0);
+  const std::string before = readFile(render::framePath(dir / "frames", f));
+  // The fixed two-shot for the same animation: frame f changes camera, so it is drawn again.
+  REQUIRE(test::animconvIn("direct scenes/bank.json --quiet --camera fixed", dir).exitCode == 0);
+  const auto r = test::animconvIn("render scenes/bank.json --resolution 64x36 --spp 1" + frames, dir);
+  INFO(r.output);
+  CHECK(r.output.find("2 frames rendered, 0 already done") != std::string::npos);
+  CHECK(readFile(render::framePath(dir / "frames", f)) != before);
+}
