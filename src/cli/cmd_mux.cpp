@@ -72,7 +72,10 @@ void stageMux(const StageContext& ctx) {
   writeFileAtomic(ctx.outDir / (ctx.scene.name + ".srt"),
                   video::srtText(video::subtitleCues(timeline), clip.start(), clip.end()));
   const behavior::Score score = behavior::readScore(ctx.outDir / "score.json");
-  video::writeScorePicture(ctx.outDir / "score.png", video::layoutScore(score, timeline));
+  // The camera's row when the clip was directed (a run folder from before has no shots.json).
+  std::optional<direction::ShotList> shots;
+  if (fs::exists(ctx.outDir / "shots.json")) shots = direction::readShots(ctx.outDir / "shots.json");
+  video::writeScorePicture(ctx.outDir / "score.png", video::layoutScore(score, timeline, shots ? &*shots : nullptr));
 
   // Only after the MP4 is complete: until then the frames are what a resumed run starts from.
   if (ctx.discardFrames) {

@@ -20,6 +20,13 @@ constexpr Rgb kGazeAtOther{0.20f, 0.60f, 0.30f};
 constexpr Rgb kGazeAway{0.82f, 0.90f, 0.80f};
 constexpr Rgb kNod{0.90f, 0.60f, 0.15f};
 
+Rgb shotColor(const std::string& kind) {
+  if (kind == "establishing" || kind == "fixed") return {0.70f, 0.70f, 0.62f};
+  if (kind == "over-the-shoulder") return {0.55f, 0.72f, 0.88f};
+  if (kind == "closer") return {0.30f, 0.50f, 0.80f};
+  return {0.92f, 0.70f, 0.40f};  // reaction
+}
+
 Rgb faceColor(const std::string& group) {
   if (group == "conversational-signal") return {0.95f, 0.55f, 0.55f};
   if (group == "punctuator") return {0.60f, 0.80f, 0.95f};
@@ -130,13 +137,25 @@ ScoreRow headRow(const behavior::AgentScore& agent) {
   return row;
 }
 
-ScoreLayout layoutScore(const behavior::Score& score, const speech::Timeline& timeline) {
+ScoreRow cameraRow(const direction::ShotList& shots) {
+  ScoreRow row{"shots", {}, 1};
+  for (const auto& shot : shots.shots) {
+    const std::string kind = shot.kind == "over-the-shoulder" ? "OTS" : shot.kind == "establishing" ? "wide" : shot.kind;
+    addSpan(row.marks, static_cast<double>(shot.first) / shots.fps, static_cast<double>(shot.last + 1) / shots.fps,
+            shot.subject.empty() ? kind : kind + " " + shot.subject, shotColor(shot.kind), 0);
+  }
+  return row;
+}
+
+ScoreLayout layoutScore(const behavior::Score& score, const speech::Timeline& timeline,
+                        const direction::ShotList* shots) {
   ScoreLayout layout{timeline.scene.empty() ? score.scene : timeline.scene,
                      std::max(score.duration, timeline.duration), {}};
   for (const auto& a : score.agents)
     layout.bands.push_back({a.agent,
                             {speechRow(a.agent, timeline), gestureRow(a), faceRow(a),
                              gazeRow(a, layout.duration), headRow(a)}});
+  if (shots) layout.bands.push_back({"camera", {cameraRow(*shots)}});
   return layout;
 }
 

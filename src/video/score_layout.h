@@ -6,12 +6,14 @@
 //   face     facial actions as FACS action units, by function (§4.6)
 //   gaze     where the eyes are, from each shift to the next (§4.7-4.8)
 //   head     nods and other head moves (§4.8)
+// and, when the clip is directed, a last band "camera" with one row of its shots (shots.json).
 // Marks that overlap in time go to separate lanes of their row.
 #include <array>
 #include <string>
 #include <vector>
 
 #include "behavior/score.h"
+#include "direction/shots.h"
 #include "speech/timeline.h"
 
 namespace animconv::video {
@@ -43,8 +45,9 @@ struct ScoreLayout {
   std::vector<AgentBand> bands;
 };
 
-// One band per agent of the score, in the score's order.
-ScoreLayout layoutScore(const behavior::Score& score, const speech::Timeline& timeline);
+// One band per agent of the score, in the score's order, then the camera's when `shots` is given.
+ScoreLayout layoutScore(const behavior::Score& score, const speech::Timeline& timeline,
+                        const direction::ShotList* shots = nullptr);
 
 // Rows of a band, each a named rule of what a channel shows.
 ScoreRow speechRow(const std::string& agent, const speech::Timeline& timeline);
@@ -52,6 +55,8 @@ ScoreRow gestureRow(const behavior::AgentScore& agent);
 ScoreRow faceRow(const behavior::AgentScore& agent);
 ScoreRow gazeRow(const behavior::AgentScore& agent, double duration);
 ScoreRow headRow(const behavior::AgentScore& agent);
+// Each shot from its first frame to the end of its last, labelled with its kind and subject.
+ScoreRow cameraRow(const direction::ShotList& shots);
 
 // Puts each mark in the first lane where it overlaps no earlier mark; returns the lanes used.
 int assignLanes(std::vector<ScoreMark>& marks);

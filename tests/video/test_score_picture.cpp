@@ -98,3 +98,33 @@ TEST_CASE("score.png draws the stroke where the timeline puts it") {
   CHECK_FALSE(columnHasStroke(0.6));
   CHECK_FALSE(columnHasStroke(2.5));
 }
+
+TEST_CASE("a directed clip's score has a camera band with a mark per shot") {
+  direction::ShotList shots;
+  shots.fps = 30;
+  shots.frameCount = 90;
+  direction::Shot wide, closer;
+  wide.first = 0, wide.last = 44, wide.kind = "establishing";
+  closer.first = 45, closer.last = 89, closer.kind = "closer", closer.subject = "Gilbert";
+  shots.shots = {wide, closer};
+  const auto layout = video::layoutScore(test::handMadeScore(), test::handMadeTimeline(), &shots);
+  REQUIRE(layout.bands.size() == 3);
+  CHECK(layout.bands[2].agent == "camera");
+  const auto& r = row(layout.bands[2], "shots");
+  REQUIRE(r.marks.size() == 2);
+  CHECK(r.marks[0].label == "wide");
+  CHECK(r.marks[1].label == "closer Gilbert");
+  CHECK(r.marks[1].start == Approx(1.5));  // the cut at frame 45
+  CHECK(r.marks[1].end == Approx(3.0));
+  // Without shots (a run folder from before direction) the picture has the agents' bands only.
+  CHECK(video::layoutScore(test::handMadeScore(), test::handMadeTimeline()).bands.size() == 2);
+  const auto dir = test::scratchDir("score-picture-camera");
+  video::writeScorePicture(dir / "score.png", layout);
+  OIIO::ImageBuf png((dir / "score.png").string());
+  const auto withoutCamera = test::scratchDir("score-picture-no-camera");
+  video::writeScorePicture(withoutCamera / "score.png", video::layoutScore(test::handMadeScore(), test::handMadeTimeline()));
+  OIIO::ImageBuf plain((withoutCamera / "score.png").string());
+  REQUIRE(png.init_spec(png.name(), 0, 0));
+  REQUIRE(plain.init_spec(plain.name(), 0, 0));
+  CHECK(png.spec().height > plain.spec().height);  // the camera's band is drawn
+}
