@@ -17,13 +17,17 @@ include(AnimconvHelpers)
 
 # One library per pipeline stage, in pipeline order (README.md). A stage links only
 # core and the contracts of the stages before it.
-set(ANIMCONV_STAGES core scene dialogue language speech patnet behavior figure motion direction render video
+set(ANIMCONV_STAGES core scene dialogue language speech patnet behavior figure motion direction render video export
     CACHE STRING "The stage libraries to build, in pipeline order (a developer may build a prefix)")
-# A build folder configured before the direction stage existed keeps the old list in its cache:
-# the full pipeline of then is the full pipeline of now.
+# A build folder configured before the direction and export stages existed keeps the old list
+# in its cache: the full pipeline of then is the full pipeline of now.
 if("video" IN_LIST ANIMCONV_STAGES AND NOT "direction" IN_LIST ANIMCONV_STAGES)
   list(FIND ANIMCONV_STAGES render _render_at)
   list(INSERT ANIMCONV_STAGES ${_render_at} direction)
+  set(ANIMCONV_STAGES "${ANIMCONV_STAGES}" CACHE STRING "The stage libraries to build, in pipeline order" FORCE)
+endif()
+if("video" IN_LIST ANIMCONV_STAGES AND NOT "export" IN_LIST ANIMCONV_STAGES)
+  list(APPEND ANIMCONV_STAGES export)
   set(ANIMCONV_STAGES "${ANIMCONV_STAGES}" CACHE STRING "The stage libraries to build, in pipeline order" FORCE)
 endif()
 foreach(stage IN LISTS ANIMCONV_STAGES)

@@ -271,6 +271,13 @@ int main(int argc, char** argv) {
     cmd->callback([&o, &exitCode, info] { exitCode = runStage(*info, o); });
   }
 
+  // The whole scene as glTF, for Blender or three.js: on demand, not part of run.
+  static const StageInfo exportStage{"export", "Write the figures, set, lights and cameras as one glTF file",
+                                     "scene.glb", stageExport};
+  auto* exportCmd = app.add_subcommand("export", std::string(exportStage.summary) + "; writes scene.glb");
+  addCommonOptions(exportCmd, o);
+  exportCmd->callback([&] { exitCode = runStage(exportStage, o); });
+
   std::string checkPath;
   auto* check = app.add_subcommand("check", "Validate a scene file and exit (2 when it is malformed)");
   check->add_option("scene", checkPath, "Scene file")->required();

@@ -65,5 +65,6 @@ void stageAnimate(const StageContext&);
 void stageDirect(const StageContext&);
 void stageRender(const StageContext&);
 void stageMux(const StageContext&);
+void stageExport(const StageContext&);  // not part of run: the scene as one glTF file
 
 }  // namespace animconv::cli
