@@ -37,6 +37,7 @@ void writeRenderReport(const std::filesystem::path& path, const render::RenderRe
                              {"clipLoadSeconds", r.clipLoadSeconds},
                              {"sceneBuildSeconds", r.sceneBuildSeconds},
                              {"setLayerSeconds", r.setLayerSeconds},
+                             {"setLayers", r.layerBuilds},
                              {"updateSeconds", r.updateSeconds},
                              {"segmentEncoderSeconds", encoderWait}});
 }
