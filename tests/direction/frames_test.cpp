@@ -1,6 +1,7 @@
 // The shots as Embree renders them: the whole directed bank clip at a small size, where a cut
 // shows as a jump in the mean absolute difference between consecutive frames, and frames
-// around cuts rendered in chunks that cross shots, which must give the same bytes.
+// around cuts rendered in chunks that cross shots or cut through one, which must give the
+// same bytes.
 #include <catch2/catch.hpp>
 
 #include <OpenImageIO/imagebuf.h>
@@ -8,12 +9,18 @@
 
 #include <algorithm>
 #include <set>
+#include <vector>
 
 #include <fmt/core.h>
 
 #include "bank_run.h"
 #include "core/atomic_file.h"
+#include "render/animation_clip.h"
+#include "render/clip_frames.h"
+#include "render/frame_key.h"
 #include "render/render_animation.h"
+#include "render/set_layer.h"
+#include "scene/scene.h"
 
 using namespace animconv;
 
@@ -97,6 +104,60 @@ TEST_CASE("frames rendered in chunks that cross shots are the bytes of one rende
       INFO("frame " << f << ", chunking " << c);
       CHECK(readFile(render::framePath(dirs[c] / "frames", f)) == readFile(render::framePath(dirs[0] / "frames", f)));
     }
+}
+
+TEST_CASE("a chunk that cuts through a shot gives the bytes of the shot drawn whole, whatever the layers' budget",
+          "[direction][render]") {
+  const auto& run = test::bankRun();
+  // The longest shot, and three frames in its middle.
+  const direction::Shot& shot = *std::max_element(run.shots.shots.begin(), run.shots.shots.end(),
+                                                  [](const auto& x, const auto& y) { return x.frames() < y.frames(); });
+  REQUIRE(shot.frames() >= 30);
+  const int64_t a = (shot.first + shot.last) / 2 - 1, b = a + 2;
+  const scene::Scene scene = scene::loadScene("scenes/bank.json");
+  const render::AnimationClip clip = render::AnimationClip::load(run.dir / "animation.glb");
+  const render::FrameSettings s = render::frameSettingsFor(scene, 96, 54, 2);
+  const size_t fixedBytes = render::SetLayer::fixedBytesFor(s);
+  // The shot drawn whole, through one layer for all its frames.
+  std::vector<std::vector<float>> reference;  // frames a..b
+  size_t shotRecords = 0;
+  {
+    render::ClipFrames whole(scene, clip, run.shots, s, shot.first, shot.last);
+    for (int64_t f = shot.first; f <= shot.last; ++f) {
+      render::Image image = whole.render(f);
+      if (f >= a && f <= b) reference.push_back(std::move(image.rgb));
+    }
+    REQUIRE(whole.layersBuilt() == 1);
+    shotRecords = whole.layer()->bytes() - fixedBytes;
+  }
+  size_t chunkRecords = 0;
+  {
+    render::ClipFrames alone(scene, clip, run.shots, s, a, b);
+    alone.render(a);
+    REQUIRE(alone.layer());
+    chunkRecords = alone.layer()->bytes() - fixedBytes;
+  }
+  INFO("records: " << shotRecords << " bytes for the shot, " << chunkRecords << " for the three frames");
+  REQUIRE(chunkRecords < shotRecords);
+  // A budget that the three frames' records fit and the whole shot's do not: the shot's
+  // layers are halved into shorter spans, which must not change a byte of these frames,
+  // whether the shot is drawn whole, as a farm task draws a chunk (its layers made for the
+  // frames up to the clip's end), or as the chunk alone.
+  const size_t budget = fixedBytes + (chunkRecords + shotRecords) / 2;
+  render::ClipFrames squeezed(scene, clip, run.shots, s, shot.first, shot.last, true, budget);
+  render::ClipFrames task(scene, clip, run.shots, s, a, run.shots.frameCount - 1, true, budget);
+  render::ClipFrames chunk(scene, clip, run.shots, s, a, b, true, budget);
+  for (int64_t f = shot.first; f <= shot.last; ++f) {
+    const render::Image image = squeezed.render(f);
+    if (f < a || f > b) continue;
+    INFO("frame " << f);
+    const auto& expected = reference[static_cast<size_t>(f - a)];
+    CHECK(image.rgb == expected);
+    CHECK(task.render(f).rgb == expected);
+    CHECK(chunk.render(f).rgb == expected);
+  }
+  CHECK(squeezed.layersBuilt() > 1);  // the whole shot did not fit, shorter spans did
+  CHECK(chunk.layer() != nullptr);
 }
 
 TEST_CASE("a frame is rendered again when its shot's camera changes", "[direction][render]") {
