@@ -1,6 +1,9 @@
 #include "behavior/behave.h"
 
+#include "behavior/dyad.h"
 #include "behavior/face_and_gaze.h"
+#include "behavior/face_signals.h"
+#include "behavior/visemes.h"
 #include "behavior/gesture_generator.h"
 #include "core/model_files.h"
 #include "patnet/trace.h"
@@ -35,6 +38,14 @@ Score behave(const scene::Scene& scene, const speech::Timeline& timeline, const 
   generateFaceAndGaze(scene, timeline, score, options.traceDir ? &gazeTrace : nullptr);
   if (options.traceDir) patnet::writeTrace(*options.traceDir / "gaze.tsv", gazeTrace);
   return score;
+}
+
+void checkInputs(const scene::Scene& scene) {
+  loadGestureDictionary(findModelFile(scene.file, "gestures.json"));
+  loadGestureLimits(findModelFile(scene.file, "motion-limits.json"));
+  VisemeTable::load(findModelFile(scene.file, "visemes.json"));
+  DyadModel::load(scene, findModelFile(scene.file, "gaze-defaults.json"));
+  for (const auto& agent : scene.agents) checkEmblems(agent);
 }
 
 }  // namespace animconv::behavior

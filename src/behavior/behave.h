@@ -20,4 +20,9 @@ struct BehaveOptions {
 
 Score behave(const scene::Scene& scene, const speech::Timeline& timeline, const BehaveOptions& options);
 
+// Reads what behave will read besides speech.json (the gesture dictionary, the motion limits,
+// the visemes, the gaze tables against the agents' roles and own tables, the emblems' action
+// units), for `animconv check`: each problem is the error behave would give.
+void checkInputs(const scene::Scene& scene);
+
 }  // namespace animconv::behavior

@@ -1,21 +1,22 @@
 #include "behavior/dyad.h"
 
 #include "core/json_document.h"
+#include "scene/gaze_table.h"
 
 namespace animconv::behavior {
 
 namespace {
 
-const char* kActivities[] = {"talking", "bothTalking", "pausing"};
-const char* kGazes[] = {"mutual", "holderOnly", "otherOnly", "neither"};
-
 double ratio(double a, double b) { return b > 0 ? a / b : 0; }
 
-std::optional<JsonNode> agentNode(const scene::Scene& scene, const std::string& name) {
-  if (!scene.document) return std::nullopt;
-  for (const auto& a : scene.document->root()["agents"].items())
-    if (a["name"].asString() == name) return a;
-  return std::nullopt;
+// `own` over `base`: what the table gives replaces the base's.
+FloorTable merged(const scene::GazeTable& own, const FloorTable& base) {
+  FloorTable t = base;
+  if (own.floorShare) t.floorShare = *own.floorShare;
+  if (own.backChannelNod) t.backChannelNod = *own.backChannelNod;
+  for (size_t a = 0; a < own.states.size(); ++a)
+    if (own.states[a]) t.weights[a] = *own.states[a];
+  return t;
 }
 
 }  // namespace
@@ -36,50 +37,35 @@ double FloorTable::holderGazesGiven(Activity a, bool other) const {
   return ratio(weight(a, DyadGaze::HolderOnly), weight(a, DyadGaze::HolderOnly) + weight(a, DyadGaze::Neither));
 }
 
-FloorTable parseFloorTable(const JsonNode& node, const FloorTable* base) {
-  node.allowOnly({"description", "floorShare", "backChannelNod", "states"});
-  FloorTable t = base ? *base : FloorTable{};
-  t.floorShare = node.get("floorShare", t.floorShare, 0.0, 1.0);
-  t.backChannelNod = node.get("backChannelNod", t.backChannelNod, 0.0, 1.0);
-  if (auto states = node.find("states")) {
-    states->allowOnly({kActivities[0], kActivities[1], kActivities[2]});
-    for (int a = 0; a < 3; ++a) {
-      auto row = states->find(kActivities[a]);
-      if (!row) {
-        if (!base) states->fail(std::string("missing activity '") + kActivities[a] + "'");
-        continue;
-      }
-      row->allowOnly({kGazes[0], kGazes[1], kGazes[2], kGazes[3]});
-      double sum = 0;
-      for (int g = 0; g < 4; ++g) sum += t.weights[a][g] = (*row)[kGazes[g]].asNumber(0, 1e6);
-      if (sum <= 0) row->fail("expected at least one state with a positive probability");
-    }
+std::map<std::string, FloorTable> parseGazeDefaults(const JsonNode& root) {
+  root.allowOnly({"description", "roles"});
+  std::map<std::string, FloorTable> roles;
+  for (const auto& [role, node] : root["roles"].members()) {
+    const scene::GazeTable table = scene::parseGazeTable(node);
+    for (size_t a = 0; a < table.states.size(); ++a)
+      if (!table.states[a]) table.place.fail("missing the states of activity '" + scene::kGazeActivities[a] + "'");
+    roles[role] = merged(table, FloorTable{});
   }
-  return t;
+  return roles;
 }
 
 DyadModel DyadModel::load(const scene::Scene& scene, const std::filesystem::path& defaults) {
   auto doc = JsonDocument::parseFile(defaults);
-  JsonNode root = doc->root();
-  root.allowOnly({"description", "roles"});
-  std::map<std::string, FloorTable> roles;
-  for (const auto& [role, table] : root["roles"].members()) roles[role] = parseFloorTable(table, nullptr);
+  const std::map<std::string, FloorTable> roles = parseGazeDefaults(doc->root());
   DyadModel m;
-  for (const auto& agent : scene.agents) {
+  for (size_t i = 0; i < scene.agents.size(); ++i) {
+    const scene::Agent& agent = scene.agents[i];
     auto it = roles.find(agent.role);
-    const FloorTable* base = it == roles.end() ? nullptr : &it->second;
-    auto node = agentNode(scene, agent.name);
-    auto own = node ? node->find("gaze") : std::nullopt;
-    if (own) {
-      m.agents_[agent.name] = parseFloorTable(*own, base);
-    } else if (base) {
-      m.agents_[agent.name] = *base;
+    if (it != roles.end()) {
+      m.agents_[agent.name] = agent.gaze ? merged(*agent.gaze, it->second) : it->second;
+    } else if (agent.gaze && agent.gaze->complete()) {
+      m.agents_[agent.name] = merged(*agent.gaze, FloorTable{});
     } else {
       std::string list;
       for (const auto& [r, t] : roles) list += (list.empty() ? "" : ", ") + r;
-      if (node) (*node)["role"].fail("no gaze table for the role '" + agent.role + "' in " + defaults.string() +
-                                     " (roles: " + list + "); give the agent a \"gaze\" table");
-      throw Error(defaults.string() + ": no gaze table for the role '" + agent.role + "'");
+      scene.fail("/agents/" + std::to_string(i) + "/role",
+                 "no gaze table for the role '" + agent.role + "' in " + defaults.string() + " (roles: " + list +
+                     "); give the agent a \"gaze\" table with the states of every activity");
     }
   }
   return m;

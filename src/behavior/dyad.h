@@ -72,6 +72,7 @@ class DyadModel {
   std::map<std::string, FloorTable> agents_;
 };
 
-FloorTable parseFloorTable(const JsonNode& node, const FloorTable* base);
+// models/gaze-defaults.json: a complete table (scene/gaze_table.h) for each role.
+std::map<std::string, FloorTable> parseGazeDefaults(const JsonNode& root);
 
 }  // namespace animconv::behavior

@@ -1,14 +1,9 @@
-// Emblems (§4.6, §4.9): facial expressions "performed consciously" that "must be specified by
-// the user". An agent's "emblems" list in the scene gives each one at a word or a time:
-//   {"au": "AU12", "word": "fifty", "turn": 4, "amount": 0.6, "duration": 0.8, "meaning": "smile"}
-//   {"au": "AU15", "at": 3.2, "duration": 1.0}
-// "word" matches the agent's own words (case-insensitive), in every turn or in "turn" only;
-// the emblem spans the word unless "duration" is given.
+// Emblems (§4.6, §4.9) on the speech: an agent's emblems as the scene gives them
+// (scene/emblem.h), at their time or on every matching word the agent speaks.
 #include <algorithm>
 #include <cctype>
 
 #include "behavior/face_signals.h"
-#include "core/json_document.h"
 
 namespace animconv::behavior {
 
@@ -17,14 +12,6 @@ namespace {
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return s;
-}
-
-std::optional<JsonNode> agentNode(const scene::Scene& scene, const std::string& name) {
-  if (!scene.document) return std::nullopt;
-  JsonNode agents = scene.document->root()["agents"];
-  for (const auto& a : agents.items())
-    if (a["name"].asString() == name) return a;
-  return std::nullopt;
 }
 
 FacialAction emblemSpan(const std::string& au, double start, double end, double amount, std::string reason) {
@@ -42,39 +29,37 @@ FacialAction emblemSpan(const std::string& au, double start, double end, double 
 
 }  // namespace
 
-std::vector<FacialAction> emblems(const scene::Scene& scene, const speech::Timeline& t, const scene::Agent& agent) {
+void checkEmblems(const scene::Agent& agent) {
+  std::string list;
+  for (const auto& au : kActionUnits) list += (list.empty() ? "" : ", ") + au;
+  for (const auto& e : agent.emblems)
+    if (std::find(kActionUnits.begin(), kActionUnits.end(), e.au) == kActionUnits.end())
+      e.auPlace.fail("expected one of the face's action units " + list + ", found '" + e.au + "'");
+}
+
+std::vector<FacialAction> emblems(const scene::Scene&, const speech::Timeline& t, const scene::Agent& agent) {
+  checkEmblems(agent);
   std::vector<FacialAction> out;
-  auto node = agentNode(scene, agent.name);
-  if (!node) return out;
-  auto list = node->find("emblems");
-  if (!list) return out;
-  for (const auto& e : list->items()) {
-    e.allowOnly({"au", "word", "turn", "at", "duration", "amount", "meaning"});
-    const std::string au = e["au"].asEnum(kActionUnits);
-    const double amount = e.get("amount", 1.0, 0.0, 1.0);
-    const std::string meaning = e.get("meaning", std::string("emblem"));
-    std::optional<double> duration;
-    if (auto d = e.find("duration")) duration = d->asNumber(0.05, 60);
-    if (e.has("at") == e.has("word")) e.fail("expected exactly one of 'at' (seconds) or 'word'");
-    if (auto at = e.find("at")) {
-      const double start = at->asNumber(0, 1e5);
-      out.push_back(emblemSpan(au, start, start + duration.value_or(1.0), amount, meaning + " at " + std::to_string(start) + " s"));
+  for (const auto& e : agent.emblems) {
+    if (e.at) {
+      const double start = *e.at;
+      out.push_back(emblemSpan(e.au, start, start + e.duration.value_or(1.0), e.amount,
+                               e.meaning + " at " + std::to_string(start) + " s"));
       continue;
     }
-    const std::string word = lower(e["word"].asNonEmptyString());
-    const int64_t turnOnly = e.getInt("turn", -1, -1, 100000);
+    const std::string word = lower(*e.word);
     size_t found = 0;
     for (const auto& turn : t.turns) {
-      if (turn.speaker != agent.name || (turnOnly >= 0 && turn.index != turnOnly)) continue;
+      if (turn.speaker != agent.name || (e.turn && turn.index != *e.turn)) continue;
       for (const auto& phrase : turn.phrases)
         for (const auto& w : phrase.words)
           if (lower(w.text) == word) {
-            out.push_back(emblemSpan(au, w.start, duration ? w.start + *duration : w.end, amount,
-                                     meaning + " on '" + w.text + "' (turn " + std::to_string(turn.index) + ")"));
+            out.push_back(emblemSpan(e.au, w.start, e.duration ? w.start + *e.duration : w.end, e.amount,
+                                     e.meaning + " on '" + w.text + "' (turn " + std::to_string(turn.index) + ")"));
             ++found;
           }
     }
-    if (!found) e["word"].fail("no word '" + word + "' spoken by " + agent.name + (turnOnly >= 0 ? " in that turn" : ""));
+    if (!found) e.wordPlace.fail("no word '" + word + "' spoken by " + agent.name + (e.turn ? " in that turn" : ""));
   }
   return out;
 }

@@ -31,7 +31,10 @@ std::vector<FacialAction> manipulators(const speech::Timeline& t, const scene::A
                                        const std::vector<FacialAction>& punctuatorBlinks, uint64_t seed);
 
 // Emblems (§4.6): given by hand in the scene, the agent's "emblems" list (face_emblems.cpp).
+// A word no one speaks, or an action unit the face lacks, is an error at the emblem's place.
 std::vector<FacialAction> emblems(const scene::Scene& scene, const speech::Timeline& t, const scene::Agent& agent);
+// The emblems' action units against the face's (kActionUnits), for `animconv check`.
+void checkEmblems(const scene::Agent& agent);
 
 // All groups for one agent, in time order.
 std::vector<FacialAction> facialExpression(const scene::Scene& scene, const speech::Timeline& t,

@@ -8,10 +8,13 @@ namespace animconv::behavior {
 
 VisemeTable VisemeTable::load(const std::filesystem::path& file) {
   auto doc = JsonDocument::parseFile(file);
-  JsonNode root = doc->root();
+  return parse(doc->root());
+}
+
+VisemeTable VisemeTable::parse(const JsonNode& root) {
   root.allowOnly({"description", "visemes", "phonemes"});
   VisemeTable t;
-  t.file_ = file.string();
+  t.file_ = root.loc().file;
   for (const auto& [name, v] : root["visemes"].members()) {
     if (std::find(kVisemes.begin(), kVisemes.end(), name) == kVisemes.end())
       v.fail("unknown viseme '" + name + "'; expected one of A, B, C, D, E, F, G, H, X");

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "behavior/face_vocabulary.h"
+#include "core/json_document.h"
 
 namespace animconv::behavior {
 
@@ -25,6 +26,7 @@ struct PhonemeShape {
 class VisemeTable {
  public:
   static VisemeTable load(const std::filesystem::path& file);  // located errors
+  static VisemeTable parse(const JsonNode& root);
   // The shape of a Festival phoneme; an unknown symbol is an Error naming it.
   const PhonemeShape& shapeOf(const std::string& phoneme) const;
   const VisemeInfo& viseme(const std::string& name) const;

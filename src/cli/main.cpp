@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "cli/child_stage.h"
+#include "cli/preflight.h"
 #include "cli/run_report.h"
 #include "video/frame_stream.h"
 #include "cli/stage_context.h"
@@ -161,6 +162,7 @@ std::vector<std::string> muxArguments(const Options& o, const StageContext& ctx)
 int runPipeline(const Options& o) {
   const auto wallStart = std::chrono::steady_clock::now();
   StageContext ctx = makeContext(o);
+  preflight(ctx.scene);  // what a later stage would find wrong, before the first one runs
   const RunFolderLock lock(ctx.outDir, RunFolderLock::Mode::Exclusive, "animconv run");
   const auto& stages = pipelineStages();
   std::vector<StageTiming> timings;
@@ -201,8 +203,9 @@ int runPipeline(const Options& o) {
 
 int checkScene(const std::string& path) {
   scene::Scene s = scene::loadScene(path);
-  fmt::print("{}: valid scene '{}' with agents {} and {}\n", path, s.name, s.agents[0].name,
-             s.agents[1].name);
+  const std::string checked = preflight(s);
+  fmt::print("{}: valid scene '{}' with agents {} and {}; {}\n", path, s.name, s.agents[0].name, s.agents[1].name,
+             checked);
   return kExitOk;
 }
 
@@ -279,7 +282,7 @@ int main(int argc, char** argv) {
   exportCmd->callback([&] { exitCode = runStage(exportStage, o); });
 
   std::string checkPath;
-  auto* check = app.add_subcommand("check", "Validate a scene file and exit (2 when it is malformed)");
+  auto* check = app.add_subcommand("check", "Validate a scene and what its run needs (voices, figures, models/); exit 2 when something is wrong");
   check->add_option("scene", checkPath, "Scene file")->required();
   check->callback([&] { exitCode = checkScene(checkPath); });
 

@@ -54,8 +54,8 @@ std::string escapePointerToken(const std::string& key) {
 // Walks valid JSON text and records where each value starts, keyed by JSON pointer.
 class Locator {
  public:
-  Locator(const std::string& text, std::map<std::string, std::pair<int, int>>& out)
-      : text_(text), out_(out) {}
+  Locator(const std::string& text, const std::string& fileName, std::map<std::string, std::pair<int, int>>& out)
+      : text_(text), fileName_(fileName), out_(out) {}
 
   void run() {
     skipSpace();
@@ -105,7 +105,10 @@ class Locator {
     advance();  // closing quote
     return s;
   }
-  void value(const std::string& pointer) {
+  void value(const std::string& pointer, int depth = 0) {
+    if (depth > JsonDocument::kMaxDepth)
+      throw Error(FileLoc{fileName_, line_, col_}, "",
+                  "values nested more than " + std::to_string(JsonDocument::kMaxDepth) + " deep");
     out_[pointer] = {line_, col_};
     char c = text_[pos_];
     if (c == '{') {
@@ -121,7 +124,7 @@ class Locator {
         skipSpace();
         advance();  // ':'
         skipSpace();
-        value(pointer + "/" + escapePointerToken(key));
+        value(pointer + "/" + escapePointerToken(key), depth + 1);
         skipSpace();
         if (text_[pos_] == ',') {
           advance();
@@ -139,7 +142,7 @@ class Locator {
       }
       for (size_t i = 0;; ++i) {
         skipSpace();
-        value(pointer + "/" + std::to_string(i));
+        value(pointer + "/" + std::to_string(i), depth + 1);
         skipSpace();
         if (text_[pos_] == ',') {
           advance();
@@ -158,6 +161,7 @@ class Locator {
   }
 
   const std::string& text_;
+  const std::string& fileName_;
   std::map<std::string, std::pair<int, int>>& out_;
   size_t pos_ = 0;
   int line_ = 1, col_ = 1;
@@ -204,11 +208,32 @@ std::shared_ptr<const JsonDocument> JsonDocument::parseText(std::string text, st
     if (colon != std::string::npos) what = what.substr(colon);
     throw Error(FileLoc{doc->fileName_, line, col}, "", "invalid JSON: " + what);
   }
-  Locator(text, doc->locations_).run();
+  Locator(text, doc->fileName_, doc->locations_).run();
   return doc;
 }
 
 JsonNode JsonDocument::root() const { return JsonNode(this, &json_, "", ""); }
+
+JsonNode JsonDocument::nodeAt(const std::string& pointer) const {
+  JsonNode node = root();
+  size_t at = 0;
+  while (at < pointer.size() && pointer[at] == '/') {
+    const size_t end = std::min(pointer.find('/', at + 1), pointer.size());
+    std::string token = pointer.substr(at + 1, end - at - 1);
+    for (size_t i; (i = token.find("~1")) != std::string::npos;) token.replace(i, 2, "/");
+    for (size_t i; (i = token.find("~0")) != std::string::npos;) token.replace(i, 2, "~");
+    if (node.isObject() && node.has(token)) {
+      node = node[token];
+    } else if (node.isArray() && !token.empty() && token.find_first_not_of("0123456789") == std::string::npos &&
+               token.size() < 10 && std::stoul(token) < node.size()) {
+      node = node.at(std::stoul(token));
+    } else {
+      break;
+    }
+    at = end;
+  }
+  return node;
+}
 
 FileLoc JsonDocument::locate(const std::string& pointer) const {
   auto it = locations_.find(pointer);
@@ -220,6 +245,8 @@ JsonNode::JsonNode(const JsonDocument* doc, const Json* value, std::string point
     : doc_(doc), value_(value), pointer_(std::move(pointer)), path_(std::move(path)) {}
 
 void JsonNode::fail(const std::string& message) const { throw Error(loc(), path_, message); }
+
+void JsonPlace::fail(const std::string& message) const { throw Error(loc, path, message); }
 
 static std::string childPath(const std::string& parent, const std::string& key) {
   return parent.empty() ? key : parent + "." + key;

@@ -19,15 +19,28 @@ using Json = nlohmann::json;
 
 class JsonNode;
 
+// Where a value was read, kept beyond its document: a later stage that finds the value wrong
+// (an emblem's word no one speaks) reports it at the place the user wrote it.
+struct JsonPlace {
+  FileLoc loc;
+  std::string path;  // "agents[1].emblems[0].word"
+  [[noreturn]] void fail(const std::string& message) const;
+};
+
 class JsonDocument {
  public:
-  // Throws Error at the syntax error's line and column.
+  // Throws Error at the syntax error's line and column, or for values nested deeper than
+  // kMaxDepth (no file of the pipeline comes near it).
+  static constexpr int kMaxDepth = 256;
   static std::shared_ptr<const JsonDocument> parseFile(const std::filesystem::path& path);
   static std::shared_ptr<const JsonDocument> parseText(std::string text, std::string fileName);
 
   const Json& json() const { return json_; }
   const std::string& fileName() const { return fileName_; }
   JsonNode root() const;
+  // The value at a JSON pointer ("/agents/1/voice"); the deepest value on its way when the
+  // pointer goes further than the document does.
+  JsonNode nodeAt(const std::string& pointer) const;
   // Location of the value at a JSON pointer ("/agents/1/voice"); the file alone if unknown.
   FileLoc locate(const std::string& pointer) const;
 
@@ -47,6 +60,7 @@ class JsonNode {
   const std::string& path() const { return path_; }        // "agents[1].voice"; "" at the root
   const std::string& pointer() const { return pointer_; }  // "/agents/1/voice"
   FileLoc loc() const { return doc_->locate(pointer_); }
+  JsonPlace place() const { return {loc(), path_}; }
 
   bool isNull() const { return value_->is_null(); }
   bool isObject() const { return value_->is_object(); }

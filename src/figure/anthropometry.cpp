@@ -9,7 +9,10 @@ namespace animconv::figure {
 
 std::vector<FigureParams> loadFigureParams(const std::filesystem::path& path) {
   const auto doc = JsonDocument::parseFile(path);
-  const JsonNode root = doc->root();
+  return parseFigureParams(doc->root());
+}
+
+std::vector<FigureParams> parseFigureParams(const JsonNode& root) {
   root.allowOnly({"$comment", "figures"});
   const JsonNode figures = root["figures"];
   if (!figures.isObject()) figures.fail("expected an object of figures by model name");

@@ -2,6 +2,7 @@
 // A figure's anthropometric parameters (models/figures.json) and the body landmarks derived
 // from them. Segment proportions are fractions of stature after Drillis and Contini's
 // table, as Jack's anthropometric figures were scaled from stature (Badler et al. 1993).
+#include "core/json_document.h"
 #include <filesystem>
 #include <map>
 #include <string>
@@ -26,6 +27,7 @@ struct FigureParams {
 
 // Every figure in a figures file, in name order; located errors for a malformed file.
 std::vector<FigureParams> loadFigureParams(const std::filesystem::path& path);
+std::vector<FigureParams> parseFigureParams(const JsonNode& root);
 
 // Where the joints and surfaces of a figure are, in metres, in the rest pose
 // (standing, arms down, facing +Z, y up, feet on y = 0; the figure's left is +X).

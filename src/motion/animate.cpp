@@ -22,6 +22,27 @@ struct AgentParts {
 
 }  // namespace
 
+std::vector<figure::FigureModel> loadFigures(const scene::Scene& scene) {
+  std::vector<figure::FigureModel> figures;
+  for (size_t i = 0; i < scene.agents.size(); ++i) {
+    const std::string& model = scene.agents[i].figure.model;
+    std::filesystem::path file;
+    try {
+      file = findModelFile(scene.file, model + ".glb");
+    } catch (const InputError& e) {
+      scene.fail("/agents/" + std::to_string(i) + "/figure/model", "no figure model '" + model + "': " + e.what());
+    }
+    figures.push_back(figure::loadFigureModel(file));
+  }
+  return figures;
+}
+
+void checkInputs(const scene::Scene& scene) {
+  HandshapeLibrary::load(findModelFile(scene.file, "handshapes.json"));
+  loadMotionLimits(findModelFile(scene.file, "motion-limits.json"));
+  jawDegreesFromVisemes(findModelFile(scene.file, "visemes.json"));
+}
+
 AnimateResult animate(const scene::Scene& scene, const behavior::Score& score, const AnimateOptions& options) {
   if (!(score.duration > 0)) throw InputError("score.json: duration must be positive, found " + std::to_string(score.duration));
   const double fps = scene.render.fps;
@@ -33,10 +54,12 @@ AnimateResult animate(const scene::Scene& scene, const behavior::Score& score, c
   const behavior::GestureSpace gestureSpace = behavior::loadGestureSpace(limitsFile);
   const auto visemeJaw = jawDegreesFromVisemes(findModelFile(scene.file, "visemes.json"));
 
+  std::vector<figure::FigureModel> figures = loadFigures(scene);
   std::vector<std::unique_ptr<AgentParts>> parts;
-  for (const auto& a : scene.agents) {
+  for (size_t i = 0; i < scene.agents.size(); ++i) {
+    const auto& a = scene.agents[i];
     auto p = std::make_unique<AgentParts>();
-    p->figure = figure::loadFigureModel(findModelFile(scene.file, a.figure.model + ".glb"));
+    p->figure = std::move(figures[i]);
     p->skeleton = p->figure.skeleton();
     p->placement.position = Vec3(a.position[0], a.position[1], a.position[2]);
     const auto& other = scene.other(a.name);

@@ -4,7 +4,10 @@
 #include <filesystem>
 #include <string>
 
+#include <vector>
+
 #include "behavior/score.h"
+#include "figure/figure_model.h"
 #include "scene/scene.h"
 
 namespace animconv::motion {
@@ -21,5 +24,13 @@ struct AnimateResult {
 };
 
 AnimateResult animate(const scene::Scene& scene, const behavior::Score& score, const AnimateOptions& options = {});
+
+// Every agent's figure model, models/<figure.model>.glb, in the scene's order; a model that is
+// not there is an error at the agent's figure.model, one that cannot be read names what in it.
+std::vector<figure::FigureModel> loadFigures(const scene::Scene& scene);
+
+// Reads what animate will read besides score.json and the figures (handshapes, motion limits,
+// visemes), for `animconv check`.
+void checkInputs(const scene::Scene& scene);
 
 }  // namespace animconv::motion

@@ -63,7 +63,10 @@ double largestDifference(const HandAngles& a, const HandAngles& b) {
 
 HandshapeLibrary HandshapeLibrary::load(const std::filesystem::path& path) {
   auto doc = JsonDocument::parseFile(path);
-  JsonNode root = doc->root();
+  return parse(doc->root());
+}
+
+HandshapeLibrary HandshapeLibrary::parse(const JsonNode& root) {
   root.allowOnly({"description", "neutral", "relaxation", "shapes"});
   HandshapeLibrary lib;
   lib.neutral_ = root.get("neutral", std::string("relaxed"));

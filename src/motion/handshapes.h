@@ -4,6 +4,7 @@
 // Angles are anatomical: flexion curls a finger toward the palm, spread turns it toward the
 // thumb side (negative: toward the little finger), the thumb's abduction lifts it away from
 // the palm.
+#include "core/json_document.h"
 #include <array>
 #include <filesystem>
 #include <map>
@@ -34,6 +35,7 @@ struct Relaxation {
 class HandshapeLibrary {
  public:
   static HandshapeLibrary load(const std::filesystem::path& path);  // located errors
+  static HandshapeLibrary parse(const JsonNode& root);
 
   const HandAngles& shape(const std::string& name) const;  // throws Error when unknown
   bool has(const std::string& name) const { return shapes_.count(name) > 0; }

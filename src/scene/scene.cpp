@@ -28,7 +28,6 @@ FigureSpec parseFigure(const JsonNode& n) {
 }
 
 Agent parseAgent(const JsonNode& n) {
-  // "emblems" and "gaze" are read, with their locations, by the face and gaze generators.
   n.allowOnly({"name", "role", "voice", "figure", "personality", "gestureSpace", "position", "facing", "emblems",
                "gaze"});
   Agent a;
@@ -40,6 +39,8 @@ Agent parseAgent(const JsonNode& n) {
   a.gestureSpace = n.get("gestureSpace", 1.0, 0.25, 3.0);
   if (auto p = n.find("position")) a.position = parseVec3(*p, -50, 50);
   if (auto f = n.find("facing")) a.facingDegrees = f->asNumber(-360, 360);
+  if (auto e = n.find("emblems")) a.emblems = parseEmblems(*e);
+  if (auto g = n.find("gaze")) a.gaze = parseGazeTable(*g);
   return a;
 }
 
@@ -153,6 +154,11 @@ const Agent& Scene::agent(const std::string& n) const {
 const Agent& Scene::other(const std::string& n) const {
   const Agent& a = agent(n);
   return &a == &agents[0] ? agents[1] : agents[0];
+}
+
+void Scene::fail(const std::string& pointer, const std::string& message) const {
+  if (document) document->nodeAt(pointer).fail(message);
+  throw InputError(name + ": " + pointer + ": " + message);
 }
 
 Scene loadScene(const std::filesystem::path& path) {

@@ -12,6 +12,8 @@
 
 #include "core/json_document.h"
 #include "scene/camera.h"
+#include "scene/emblem.h"
+#include "scene/gaze_table.h"
 #include "scene/personality.h"
 #include "scene/world.h"
 
@@ -33,6 +35,8 @@ struct Agent {
   double gestureSpace = 1.0;           // scale of the symbolic gesture space (§4.5)
   Vec3 position{0, 0, 0};              // on the floor, metres; y is up
   std::optional<double> facingDegrees; // about y; default: facing the other agent
+  std::vector<Emblem> emblems;         // facial emblems given by hand (§4.6)
+  std::optional<GazeTable> gaze;       // replaces parts of the role's dyad table (§4.8)
 };
 
 struct Light {
@@ -86,6 +90,9 @@ struct Scene {
   const Agent& agent(const std::string& name) const;  // throws Error when unknown
   const Agent* findAgent(const std::string& name) const;
   const Agent& other(const std::string& name) const;  // the agent that is not `name`
+  // An Error at the value a JSON pointer names ("/agents/1/voice"), located when the scene
+  // came from a file; for the checks of later stages (an uninstalled voice).
+  [[noreturn]] void fail(const std::string& pointer, const std::string& message) const;
 };
 
 // Loads and validates; every problem is an Error naming file:line:column and JSON path.

@@ -1,5 +1,6 @@
 #include "speech/synthesize.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -89,7 +90,24 @@ void shiftTurn(Turn& turn, double dt) {
   }
 }
 
+void checkVoicesLocked(FestivalEngine& festival, const scene::Scene& scene) {
+  const std::vector<std::string> installed = festival.installedVoices();
+  std::string list;
+  for (const auto& v : installed) list += (list.empty() ? "" : ", ") + v;
+  for (size_t i = 0; i < scene.agents.size(); ++i)
+    if (std::find(installed.begin(), installed.end(), scene.agents[i].voice) == installed.end())
+      scene.fail("/agents/" + std::to_string(i) + "/voice",
+                 "no Festival voice '" + scene.agents[i].voice + "' is installed; installed voices: " +
+                     (list.empty() ? "none" : list));
+}
+
 }  // namespace
+
+void checkVoices(const scene::Scene& scene) {
+  FestivalEngine& festival = FestivalEngine::instance();
+  auto lock = festival.lock();
+  checkVoicesLocked(festival, scene);
+}
 
 Timeline synthesize(const scene::Scene& scene, const language::Utterances& utterances,
                     const std::filesystem::path& outDir) {
@@ -97,6 +115,7 @@ Timeline synthesize(const scene::Scene& scene, const language::Utterances& utter
   FestivalEngine& festival = FestivalEngine::instance();
   auto lock = festival.lock();
   // Every voice is checked before any turn is spoken.
+  checkVoicesLocked(festival, scene);
   for (const auto& a : scene.agents) festival.useVoice(a.voice);
 
   Timeline timeline;

@@ -16,6 +16,10 @@ namespace animconv::speech {
 Timeline synthesize(const scene::Scene& scene, const language::Utterances& utterances,
                     const std::filesystem::path& outDir);
 
+// Every agent's voice is one Festival has installed; otherwise an error at the agent's
+// "voice" naming the installed voices (for `animconv check`; synthesize checks the same).
+void checkVoices(const scene::Scene& scene);
+
 // The timeline's sample rate: both diphone voices speak at 16 kHz; any other voice is
 // resampled to it.
 constexpr int kSpeechSampleRate = 16000;

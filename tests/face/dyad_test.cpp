@@ -63,11 +63,11 @@ TEST_CASE("an agent's gaze table in the scene replaces its role's") {
 }
 
 TEST_CASE("a bad gaze table is one located error") {
-  const auto s = test::bankScene([](nlohmann::json& j) {
-    j["agents"][0]["gaze"] = {{"states", {{"talking", {{"mutual", -1}, {"holderOnly", 0}, {"otherOnly", 0}, {"neither", 0}}}}}};
-  });
+  // The scene's gaze table is parsed with the scene (scene/gaze_table.h): loading it fails.
   try {
-    DyadModel::load(s, "models/gaze-defaults.json");
+    test::bankScene([](nlohmann::json& j) {
+      j["agents"][0]["gaze"] = {{"states", {{"talking", {{"mutual", -1}, {"holderOnly", 0}, {"otherOnly", 0}, {"neither", 0}}}}}};
+    });
     FAIL("no error");
   } catch (const Error& e) {
     CHECK(e.jsonPath() == "agents[0].gaze.states.talking.mutual");

@@ -43,6 +43,23 @@ TEST_CASE("at least ten malformed scenes, each with its expected message") {
   }
 }
 
+// What check finds beyond the scene file (a voice, a figure model, the figures' and props'
+// places, emblems, gaze tables), run finds before its first stage: the same line, exit 2, and
+// no run folder.
+TEST_CASE("run on each malformed scene stops before its first stage with check's message") {
+  const fs::path base = test::scratchDir("bad-scene-run-all");
+  for (const auto& scene : badScenes()) {
+    INFO(scene.string());
+    const fs::path out = base / scene.stem();
+    auto r = test::runCommand(test::animconvBinary() + " run " + scene.string() + " --quiet --out " + out.string());
+    INFO(r.output);
+    CHECK(r.exitCode == 2);
+    CHECK(r.output.rfind("animconv: " + firstLine(fs::path(scene).replace_extension(".expected")), 0) == 0);
+    CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
+    CHECK_FALSE(fs::exists(out));
+  }
+}
+
 TEST_CASE("a stage run on a malformed scene writes nothing") {
   fs::path out = test::scratchDir("bad-scene-run") / "out";
   for (const char* stage : {"plan", "run"}) {

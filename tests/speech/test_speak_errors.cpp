@@ -31,7 +31,8 @@ language::Utterances oneTurn(std::vector<language::Word> words) {
 std::string errorOf(const scene::Scene& s, const language::Utterances& u, const std::filesystem::path& dir) {
   try {
     speech::synthesize(s, u, dir);
-  } catch (const InputError& e) {
+  } catch (const Error& e) {  // an InputError, or an Error located in the scene
+    if (!e.isInputError()) throw;
     return e.what();
   }
   return "";
