@@ -12,7 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "core/json_document.h"
 #include "core/json_fields.h"
+#include "scene/scene.h"
 
 namespace animconv::behavior {
 
@@ -22,6 +24,11 @@ inline const std::vector<std::string> kDistances = {"touching", "close", "slight
 inline const std::vector<std::string> kLaterals = {"far-left", "left", "center", "right", "far-right"};
 // Wrist directions: one or two of these joined by '-' ("forward-up").
 inline const std::vector<std::string> kDirections = {"forward", "back", "up", "down", "left", "right", "in", "out"};
+// The other words of the contract.
+inline const std::vector<std::string> kGestureTypes = {"iconic", "metaphoric", "deictic", "beat"};
+inline const std::vector<std::string> kHands = {"left", "right", "both"};
+inline const std::vector<std::string> kFaceGroups = {"conversational-signal", "punctuator", "manipulator", "emblem"};
+inline const std::vector<std::string> kHeadLexemes = {"NOD", "SHAKE", "TILT"};
 
 struct HandPose {
   std::string height = "abdomen";
@@ -170,6 +177,14 @@ constexpr auto jsonFields(const Score*) {
 }
 
 void writeScore(const std::filesystem::path& path, const Score& s);
-Score readScore(const std::filesystem::path& path);  // error names 'animconv behave'
+// Reads score.json strictly (core/json_strict.h): besides the fields and their types, the
+// vocabularies above, the face's action units and the visemes, gesture phases in their order,
+// amounts and weights from 0 to 1, lip keys in time order, a superimposed beat on a gesture of
+// its agent, one score per agent, the agents those of `scene` and the handshapes those of
+// `handshapes` (when given). A missing file names 'animconv behave'.
+Score readScore(const std::filesystem::path& path, const scene::Scene* scene = nullptr,
+                const std::vector<std::string>* handshapes = nullptr);
+Score parseScore(const JsonNode& root, const scene::Scene* scene = nullptr,
+                 const std::vector<std::string>* handshapes = nullptr);
 
 }  // namespace animconv::behavior

@@ -7,7 +7,7 @@ namespace animconv::cli {
 
 // Reads speech.json, writes score.json and bml/turn-NN.xml (and trace/ with --trace).
 void stageBehave(const StageContext& ctx) {
-  const speech::Timeline timeline = speech::readTimeline(ctx.outDir / "speech.json");
+  const speech::Timeline timeline = speech::readTimeline(ctx.outDir / "speech.json", &ctx.scene);
   behavior::BehaveOptions options;
   if (ctx.trace) options.traceDir = ctx.outDir / "trace";
   const behavior::Score score = behavior::behave(ctx.scene, timeline, options);

@@ -20,7 +20,8 @@ namespace animconv::cli {
 namespace fs = std::filesystem;
 
 void stageMux(const StageContext& ctx) {
-  const speech::Timeline timeline = speech::readTimeline(ctx.outDir / "speech.json");
+  const speech::Timeline timeline = speech::readTimeline(ctx.outDir / "speech.json", &ctx.scene);
+  const behavior::Score score = behavior::readScore(ctx.outDir / "score.json", &ctx.scene);
   const video::ClipRange clip = video::clipRange(timeline.duration, ctx.scene.render.fps, ctx.frames);
 
   // What the frames show at the render size, each with its shot's camera: the key of the
@@ -71,7 +72,6 @@ void stageMux(const StageContext& ctx) {
 
   writeFileAtomic(ctx.outDir / (ctx.scene.name + ".srt"),
                   video::srtText(video::subtitleCues(timeline), clip.start(), clip.end()));
-  const behavior::Score score = behavior::readScore(ctx.outDir / "score.json");
   // The camera's row when the clip was directed (a run folder from before has no shots.json).
   std::optional<direction::ShotList> shots;
   if (fs::exists(ctx.outDir / "shots.json")) shots = direction::readShots(ctx.outDir / "shots.json");

@@ -10,13 +10,17 @@ void writeJsonAtomic(const std::filesystem::path& target, const Json& value) {
   writeFileAtomic(target, value.dump(2) + "\n");
 }
 
-Json readJsonFile(const std::filesystem::path& path, const char* madeByStage) {
+std::shared_ptr<const JsonDocument> readJsonDocument(const std::filesystem::path& path, const char* madeByStage) {
   if (!std::filesystem::exists(path)) {
     std::string msg = path.string() + ": no such file";
     if (madeByStage) msg += std::string("; run 'animconv ") + madeByStage + "' first";
     throw InputError(msg);
   }
-  return JsonDocument::parseFile(path)->json();
+  return JsonDocument::parseFile(path);
+}
+
+Json readJsonFile(const std::filesystem::path& path, const char* madeByStage) {
+  return readJsonDocument(path, madeByStage)->json();
 }
 
 }  // namespace animconv

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/json_document.h"
 
 namespace animconv {
 
@@ -16,6 +17,9 @@ void writeJsonAtomic(const std::filesystem::path& target, const Json& value);
 
 // Reads a stage's input file; a missing file gets an error saying which stage makes it.
 Json readJsonFile(const std::filesystem::path& path, const char* madeByStage = nullptr);
+
+// The same file as a located document (core/json_document.h), for a strict reader.
+std::shared_ptr<const JsonDocument> readJsonDocument(const std::filesystem::path& path, const char* madeByStage);
 
 // A stage's data contract read from its file: a missing file names the stage that makes it,
 // and a file that is not a `what` (its from_json throws) is one error naming the file.

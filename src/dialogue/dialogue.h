@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "core/json_document.h"
 #include "core/json_fields.h"
+#include "scene/scene.h"
 #include "scene/world.h"
 
 namespace animconv::dialogue {
@@ -50,6 +52,13 @@ struct Event {
   std::map<std::string, std::string> arguments;
   std::string helping;
 };
+
+// The contract's words, read back strictly (readDialogue).
+inline const std::vector<std::string> kDialogueActs = {"ask", "answer", "request", "propose", "accept", "inform"};
+inline const std::vector<std::string> kContentKinds = {"query", "answer", "achieve", "do",       "help",
+                                                       "can",   "wait-for", "sequence", "cannot", "accept"};
+inline const std::vector<std::string> kEventTypes = {"adopt-goal", "achieve-goal", "drop-goal", "perform", "believe"};
+inline const std::vector<std::string> kOutcomes = {"goals-achieved", "goal-abandoned"};
 
 // Dialogue acts (§4.1): ask, answer, request, propose, accept, inform.
 struct Turn {
@@ -99,6 +108,12 @@ constexpr auto jsonFields(const Dialogue*) {
 }
 
 void writeDialogue(const std::filesystem::path& path, const Dialogue& d);
-Dialogue readDialogue(const std::filesystem::path& path);  // error names 'animconv plan'
+
+// Reads dialogue.json strictly (core/json_strict.h): a missing or unknown field, a value of
+// the wrong type, a word outside the vocabularies above, a turn out of order, an event after
+// no turn or a speaker who is not an agent of `scene` (when given) is a located Error. A
+// missing file names 'animconv plan'.
+Dialogue readDialogue(const std::filesystem::path& path, const scene::Scene* scene = nullptr);
+Dialogue parseDialogue(const JsonNode& root, const scene::Scene* scene = nullptr);
 
 }  // namespace animconv::dialogue

@@ -6,9 +6,21 @@
 #include <string>
 #include <vector>
 
+#include "core/json_document.h"
 #include "core/json_fields.h"
+#include "scene/scene.h"
 
 namespace animconv::language {
+
+// The contract's vocabularies: ToBI pitch accents and phrase accent + boundary tone pairs
+// (what speak realizes, speech/f0_contour.h), information structure after Steedman, discourse
+// status after Prince, the semantic classes of the gesture rules, the moods of the grammar.
+inline const std::vector<std::string> kPitchAccents = {"H*", "!H*", "L*", "L+H*", "L+!H*", "L*+H", "L*+!H", "H+!H*"};
+inline const std::vector<std::string> kBoundaryTones = {"L-L%", "H-H%", "L-H%", "H-L%"};
+inline const std::vector<std::string> kInformation = {"theme", "rheme"};
+inline const std::vector<std::string> kDiscourseStatus = {"hearer-new", "discourse-new-hearer-old", "old"};
+inline const std::vector<std::string> kSemanticClasses = {"concrete", "abstract", "spatializeable", "none"};
+inline const std::vector<std::string> kMoods = {"question", "statement", "command"};
 
 struct Word {
   std::string text;                      // as spoken, with its capital if sentence-initial
@@ -68,6 +80,18 @@ constexpr auto jsonFields(const Utterances*) {
 }
 
 void writeUtterances(const std::filesystem::path& path, const Utterances& u);
-Utterances readUtterances(const std::filesystem::path& path);  // error names 'animconv say'
+
+// Reads utterances.json strictly (core/json_strict.h): besides the fields and their types,
+// every word's accent, information, status and class from the vocabularies above, a phrase
+// with words and its nucleus among them, a boundary tone, a turn in its place with something
+// to say, and speakers who are agents of `scene` (when given). A missing file names 'animconv say'.
+Utterances readUtterances(const std::filesystem::path& path, const scene::Scene* scene = nullptr);
+Utterances parseUtterances(const JsonNode& root, const scene::Scene* scene = nullptr);
+
+// The checks of a word's information fields (accent, info, status, semanticClass) on its
+// node, shared with speech.json, whose words carry the same.
+void checkWordInformation(const JsonNode& word);
+// A turn's act, mood, speaker and addressee on its node (utterances.json and speech.json).
+void checkTurnHeader(const JsonNode& turn, const scene::Scene* scene);
 
 }  // namespace animconv::language

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "language/utterances.h"
 
 namespace animconv::speech {
 
@@ -233,13 +234,11 @@ PitchRange voicePitchRange(const VoiceInfo& voice, double pitchRange) {
 }
 
 bool isKnownAccent(const std::string& a) {
-  for (const char* k : {"H*", "!H*", "L*", "L+H*", "L+!H*", "L*+H", "L*+!H", "H+!H*"})
-    if (a == k) return true;
-  return false;
+  return std::find(language::kPitchAccents.begin(), language::kPitchAccents.end(), a) != language::kPitchAccents.end();
 }
 
 bool isKnownBoundary(const std::string& b) {
-  return b == "H-H%" || b == "L-L%" || b == "L-H%" || b == "H-L%";
+  return std::find(language::kBoundaryTones.begin(), language::kBoundaryTones.end(), b) != language::kBoundaryTones.end();
 }
 
 Contour tobiContour(const ContourPhrase& phrase, const PitchRange& range) {

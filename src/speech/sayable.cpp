@@ -32,8 +32,9 @@ std::string turnName(const language::Utterance& turn) {
   return "turn " + std::to_string(turn.index) + (turn.speaker.empty() ? "" : " (" + turn.speaker + ")");
 }
 
-void checkSayable(const language::Utterances& utterances) {
-  for (const auto& turn : utterances.turns) {
+void checkSayable(const language::Utterances& utterances, const JsonDocument* source) {
+  for (size_t t = 0; t < utterances.turns.size(); ++t) {
+    const auto& turn = utterances.turns[t];
     std::string name = "utterances.json: " + turnName(turn);
     bool anyWord = false;
     for (size_t p = 0; p < turn.phrases.size(); ++p) {
@@ -41,11 +42,15 @@ void checkSayable(const language::Utterances& utterances) {
       if (phrase.words.empty()) throw InputError(name + ": intonational phrase " + std::to_string(p) + " has no words");
       if (!isKnownBoundary(phrase.boundary))
         throw InputError(name + ": unknown boundary tone '" + phrase.boundary + "'; expected L-L%, H-H%, L-H% or H-L%");
-      for (const auto& w : phrase.words) {
+      for (size_t i = 0; i < phrase.words.size(); ++i) {
+        const auto& w = phrase.words[i];
         anyWord = true;
-        if (!isSayableWord(w.text))
-          throw InputError(name + ": Festival cannot say the word '" + w.text +
-                           "' (expected letters, digits and ' - . $ %)");
+        const std::string cannot = "Festival cannot say the word '" + w.text + "' (expected letters, digits and ' - . $ %)";
+        if (!isSayableWord(w.text) && source)
+          source->nodeAt("/turns/" + std::to_string(t) + "/phrases/" + std::to_string(p) + "/words/" + std::to_string(i) +
+                         "/text")
+              .fail(cannot);
+        if (!isSayableWord(w.text)) throw InputError(name + ": " + cannot);
         if (w.accent && !isKnownAccent(*w.accent))
           throw InputError(name + ": word '" + w.text + "' has an unknown pitch accent '" + *w.accent + "'");
       }

@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "core/json_document.h"
 #include "core/json_fields.h"
+#include "scene/scene.h"
 
 namespace animconv::speech {
 
@@ -111,8 +113,18 @@ constexpr auto jsonFields(const Timeline*) {
                     jsonField("turns", &Timeline::turns), jsonField("pauses", &Timeline::pauses)};
 }
 
+inline const std::vector<std::string> kPauseKinds = {"phrase", "turn"};
+
 void writeTimeline(const std::filesystem::path& path, const Timeline& t);
-Timeline readTimeline(const std::filesystem::path& path);  // error names 'animconv speak'
+
+// Reads speech.json strictly (core/json_strict.h): besides the fields and their types, the
+// words' information as in utterances.json, every span from its start to its end inside the
+// clip, turns in their place with phrases, words, syllables and phonemes, indices (nucleus,
+// stressed syllable, a pause's turn) that point at something, WAV names that stay in the run
+// folder, and speakers who are agents of `scene` (when given). A missing file names
+// 'animconv speak'.
+Timeline readTimeline(const std::filesystem::path& path, const scene::Scene* scene = nullptr);
+Timeline parseTimeline(const JsonNode& root, const scene::Scene* scene = nullptr);
 
 // A phoneme with where it sits, for consumers that walk the speech phoneme by phoneme
 // (the gaze net is entered at every phoneme, §4.10).

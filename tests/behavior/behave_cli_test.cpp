@@ -11,7 +11,7 @@ using namespace animconv;
 
 TEST_CASE("animconv behave writes the gesture score, the BML blocks and the trace") {
   const auto dir = test::scratchDir("behave-cli");
-  speech::writeTimeline(dir / "speech.json", test::makeTimeline(test::bankDialogue()));
+  speech::writeTimeline(dir / "speech.json", test::asSpeakWritesIt(test::makeTimeline(test::bankDialogue())));
   auto r = test::runCommand(test::animconvBinary() + " behave scenes/bank.json --quiet --trace --out " + dir.string());
   INFO(r.output);
   REQUIRE(r.exitCode == 0);
@@ -40,7 +40,7 @@ TEST_CASE("animconv behave without speech.json says which stage makes it") {
 
 TEST_CASE("animconv behave on a speech.json naming an unknown speaker fails cleanly") {
   const auto dir = test::scratchDir("behave-cli-bad");
-  auto t = test::makeTimeline(test::bankDialogue());
+  auto t = test::asSpeakWritesIt(test::makeTimeline(test::bankDialogue()));
   t.turns[1].speaker = "Gandalf";
   speech::writeTimeline(dir / "speech.json", t);
   auto r = test::runCommand(test::animconvBinary() + " behave scenes/bank.json --quiet --out " + dir.string());

@@ -71,6 +71,16 @@ speech::Timeline makeTimeline(const std::vector<SynTurn>& turns, double start) {
   return t;
 }
 
+speech::Timeline asSpeakWritesIt(speech::Timeline t) {
+  for (auto& turn : t.turns) {
+    const bool question = !turn.phrases.empty() && turn.phrases.back().boundary == "H-H%";
+    turn.act = question ? "ask" : "inform";
+    turn.mood = question ? "question" : "statement";
+    turn.wav = (turn.index < 10 ? "turn-0" : "turn-") + std::to_string(turn.index) + ".wav";
+  }
+  return t;
+}
+
 WordAt findWord(const speech::Timeline& t, int turn, const std::string& text) {
   const auto& tr = t.turns.at(turn);
   for (size_t p = 0; p < tr.phrases.size(); ++p)

@@ -37,6 +37,10 @@ inline constexpr double kVowelOffset = 0.35;
 
 speech::Timeline makeTimeline(const std::vector<SynTurn>& turns, double start = 0);
 
+// The timeline with what speak writes besides the words (each turn's act, mood and WAV name),
+// for a test that hands it to `animconv behave` through speech.json, which is read strictly.
+speech::Timeline asSpeakWritesIt(speech::Timeline t);
+
 // The paper's bank dialogue (§2.1) annotated as the say stage annotates it.
 std::vector<SynTurn> bankDialogue();
 

@@ -24,6 +24,7 @@ behavior::Score bankScore(double duration) {
   gilbert.gestures = {g};
   behavior::FacialAction brow;
   brow.au = "AU1", brow.start = 0.6, brow.attackPeak = 0.7, brow.relax = 0.9, brow.end = 1.0, brow.amount = 0.8;
+  brow.group = "conversational-signal";
   gilbert.face = {brow};
   for (int i = 0; i < 20; ++i) {
     behavior::LipKey k;
@@ -40,6 +41,7 @@ behavior::Score bankScore(double duration) {
   george.head = {nod};
   behavior::FacialAction blink;
   blink.au = "AU45", blink.start = 0.4, blink.attackPeak = 0.45, blink.relax = 0.5, blink.end = 0.6;
+  blink.group = "manipulator";
   george.face = {blink};
   s.agents = {gilbert, george};
   return s;
