@@ -81,7 +81,10 @@ std::vector<int> FigureModel::morphJoints() const {
 
 FigureModel loadFigureModel(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path)) throw InputError(path.string() + ": figure model not found");
-  const std::string bytes = readFile(path);
+  return parseFigureModel(readFile(path), path);
+}
+
+FigureModel parseFigureModel(const std::string& bytes, const std::filesystem::path& path) {
   FigureModel fig;
   fig.file = path;
   tinygltf::TinyGLTF loader;
@@ -149,10 +152,16 @@ FigureModel loadFigureModel(const std::filesystem::path& path) {
   fig.model = rootExtras.Has("model") && rootExtras.Get("model").IsString() ? rootExtras.Get("model").Get<std::string>()
                                                                             : path.stem().string();
   Measures& m = fig.measures;
-  m.height = number(path, member(path, rootExtras, "height", rw), rw + ".height");
-  m.armLength = number(path, member(path, rootExtras, "armLength", rw), rw + ".armLength");
-  m.shoulderWidth = number(path, member(path, rootExtras, "shoulderWidth", rw), rw + ".shoulderWidth");
-  m.eyeHeight = number(path, member(path, rootExtras, "eyeHeight", rw), rw + ".eyeHeight");
+  // Metres, within what a standing adult figure measures (placement and gaze rely on them).
+  auto metres = [&](const char* key, double lo, double hi) {
+    const double v = number(path, member(path, rootExtras, key, rw), rw + "." + key);
+    if (!(v >= lo && v <= hi)) fail(path, rw + "." + key, "expected " + std::to_string(lo) + " to " + std::to_string(hi) + " m");
+    return v;
+  };
+  m.height = metres("height", 0.5, 3.0);
+  m.armLength = metres("armLength", 0.1, 1.5);
+  m.shoulderWidth = metres("shoulderWidth", 0.1, 1.0);
+  m.eyeHeight = metres("eyeHeight", 0.3, 3.0);
   const ModelJoint& jaw = fig.joint("temporomandibular");
   const tinygltf::Value& jx = g.nodes[size_t(jaw.node)].extras;
   if (jx.Has("jawOpeningDegrees")) {

@@ -46,6 +46,8 @@ struct FigureModel {
 // Reads and checks a figure model; a missing file, a glTF error or a missing joint, limit
 // or extra is an InputError / Error naming the file and the glTF path ("nodes[12].extras.limits").
 FigureModel loadFigureModel(const std::filesystem::path& path);
+// The same from the file's bytes (`path` names it in errors).
+FigureModel parseFigureModel(const std::string& bytes, const std::filesystem::path& path);
 
 // The H-Anim joints every figure model has.
 const std::vector<std::string>& requiredJointNames();

@@ -17,6 +17,11 @@ namespace animconv::render {
 
 namespace {
 
+// Bounds no clip comes near (a million frames: nine hours at 30 fps), so a damaged file is
+// refused before its frames are allocated.
+constexpr double kMaxFps = 1000;
+constexpr double kMaxFrames = 1e6;
+
 std::string partName(const std::string& materialName) {
   auto slash = materialName.rfind('/');
   return slash == std::string::npos ? materialName : materialName.substr(slash + 1);
@@ -114,30 +119,43 @@ void readAnimation(const tinygltf::Model& model, AnimationClip& clip, const std:
   const tinygltf::Animation* anim = &model.animations[0];
   for (const auto& a : model.animations)
     if (a.name == "conversation") anim = &a;
-  for (const auto& ch : anim->channels) {
-    if (ch.target_node < 0 || ch.target_node >= static_cast<int>(clip.nodes.size())) continue;
+  for (size_t c = 0; c < anim->channels.size(); ++c) {
+    const auto& ch = anim->channels[c];
+    const std::string channel = src + ": animation '" + anim->name + "' channel " + std::to_string(c);
+    if (ch.target_node < 0 || ch.target_node >= static_cast<int>(clip.nodes.size()))
+      throw InputError(channel + ": target node " + std::to_string(ch.target_node) + " does not exist (the file has " +
+                       std::to_string(clip.nodes.size()) + " nodes)");
     if (ch.sampler < 0 || ch.sampler >= static_cast<int>(anim->samplers.size()))
-      throw InputError(src + ": animation channel names no valid sampler");
+      throw InputError(channel + ": sampler " + std::to_string(ch.sampler) + " does not exist");
     const auto& s = anim->samplers[static_cast<size_t>(ch.sampler)];
+    if (s.interpolation != "LINEAR" && s.interpolation != "STEP" && s.interpolation != "CUBICSPLINE")
+      throw InputError(channel + ": interpolation '" + s.interpolation + "'; expected LINEAR, STEP or CUBICSPLINE");
     FrameChannel fc;
     fc.node = ch.target_node;
     const ClipNode& node = clip.nodes[static_cast<size_t>(fc.node)];
-    const std::string what = src + ": channel " + ch.target_path + " of node '" + node.name + "'";
+    const std::string what = channel + " (" + ch.target_path + " of node " + std::to_string(fc.node) + " '" + node.name + "')";
     if (ch.target_path == "translation") fc.path = FrameChannel::Path::Translation, fc.width = 3;
     else if (ch.target_path == "rotation") fc.path = FrameChannel::Path::Rotation, fc.width = 4;
     else if (ch.target_path == "scale") fc.path = FrameChannel::Path::Scale, fc.width = 3;
     else if (ch.target_path == "weights") {
       fc.path = FrameChannel::Path::Weights;
       fc.width = node.mesh >= 0 ? clip.meshes[static_cast<size_t>(node.mesh)].targetCount : 0;
-      if (fc.width == 0) continue;
-    } else continue;
+      if (fc.width == 0) throw InputError(what + ": the node has no morph targets to weigh");
+    } else {
+      throw InputError(what + ": expected a path of translation, rotation, scale or weights");
+    }
     const auto times = readFloatAccessor(model, s.input, 1, what + " input");
+    for (size_t k = 0; k < times.size(); ++k)
+      if (!std::isfinite(times[k]) || (k > 0 && times[k] < times[k - 1]))
+        throw InputError(what + " input: key time " + std::to_string(k) + " is not a finite time at or after the one before");
     const auto values = fc.path == FrameChannel::Path::Weights
                             ? readFloatAccessor(model, s.output, 1, what + " output")
                             : readFloatAccessor(model, s.output, static_cast<int>(fc.width), what + " output");
     const size_t perKey = fc.width * (s.interpolation == "CUBICSPLINE" ? 3 : 1);
     if (times.empty() || values.size() != times.size() * perKey)
       throw InputError(what + ": expected " + std::to_string(perKey) + " values per key time");
+    for (float v : values)
+      if (!std::isfinite(v)) throw InputError(what + " output: a value that is not a finite number");
     fc.perFrame = resample(times, values, fc.width, s.interpolation,
                            fc.path == FrameChannel::Path::Rotation, clip.frameCount, clip.fps);
     clip.channels.push_back(std::move(fc));
@@ -178,7 +196,10 @@ AnimationClip AnimationClip::fromModel(const tinygltf::Model& model, const std::
     const auto& gn = model.nodes[i];
     ClipNode& n = clip.nodes[i];
     n.name = gn.name;
-    n.mesh = gn.mesh >= 0 && gn.mesh < static_cast<int>(clip.meshes.size()) ? gn.mesh : -1;
+    if (gn.mesh < -1 || gn.mesh >= static_cast<int>(clip.meshes.size()))
+      throw InputError(src + ": node " + std::to_string(i) + " '" + gn.name + "' names mesh " + std::to_string(gn.mesh) +
+                       ", which does not exist (the file has " + std::to_string(clip.meshes.size()) + ")");
+    n.mesh = gn.mesh;
     if (gn.translation.size() == 3) n.translation = {gn.translation[0], gn.translation[1], gn.translation[2]};
     if (gn.rotation.size() == 4)
       n.rotation = glm::normalize(glm::quat(static_cast<float>(gn.rotation[3]), static_cast<float>(gn.rotation[0]),
@@ -193,7 +214,8 @@ AnimationClip AnimationClip::fromModel(const tinygltf::Model& model, const std::
     if (n.mesh >= 0) n.weights.resize(clip.meshes[static_cast<size_t>(n.mesh)].targetCount, 0.0f);
     for (int c : gn.children) {
       if (c < 0 || c >= static_cast<int>(model.nodes.size()) || clip.nodes[static_cast<size_t>(c)].parent >= 0)
-        throw InputError(src + ": node '" + gn.name + "' has an invalid or shared child");
+        throw InputError(src + ": node " + std::to_string(i) + " '" + gn.name + "': child " + std::to_string(c) +
+                         " does not exist or has another parent");
       clip.nodes[static_cast<size_t>(c)].parent = static_cast<int>(i);
     }
   }
@@ -208,15 +230,18 @@ AnimationClip AnimationClip::fromModel(const tinygltf::Model& model, const std::
 
   const auto& extras = model.asset.extras;
   clip.fps = extraNumber(extras, "fps", 30.0);
-  if (!(clip.fps > 0)) throw InputError(src + ": asset.extras.fps must be positive");
+  if (!(clip.fps > 0 && clip.fps <= kMaxFps)) throw InputError(src + ": asset.extras.fps: expected a number above 0 up to 1000");
   double lastKey = 0;
   for (const auto& a : model.animations)
     for (const auto& s : a.samplers)
       if (s.input >= 0 && s.input < static_cast<int>(model.accessors.size()) &&
           !model.accessors[static_cast<size_t>(s.input)].maxValues.empty())
         lastKey = std::max(lastKey, model.accessors[static_cast<size_t>(s.input)].maxValues[0]);
-  clip.frameCount = static_cast<int64_t>(extraNumber(extras, "frameCount", std::floor(lastKey * clip.fps + 1e-6) + 1));
-  if (clip.frameCount < 1) throw InputError(src + ": asset.extras.frameCount must be at least 1");
+  const double frameCount = extraNumber(extras, "frameCount", std::floor(lastKey * clip.fps + 1e-6) + 1);
+  if (!(frameCount >= 1 && frameCount <= kMaxFrames) || frameCount != std::floor(frameCount))
+    throw InputError(src + ": asset.extras.frameCount: expected a whole number from 1 to " +
+                     std::to_string(static_cast<int64_t>(kMaxFrames)));
+  clip.frameCount = static_cast<int64_t>(frameCount);
   clip.sceneName = extraString(extras, "scene");
   clip.hash = extraString(extras, "hash");
   if (clip.hash.empty()) clip.hash = fallbackHash;
@@ -227,15 +252,20 @@ AnimationClip AnimationClip::fromModel(const tinygltf::Model& model, const std::
 AnimationClip AnimationClip::load(const std::filesystem::path& glb) {
   if (!std::filesystem::exists(glb))
     throw InputError(glb.string() + ": no such file (run `animconv animate` first)");
+  return fromBytes(readFile(glb), glb.string());
+}
+
+AnimationClip AnimationClip::fromBytes(const std::string& bytes, const std::string& sourceName) {
   tinygltf::TinyGLTF loader;
   tinygltf::Model model;
   std::string err, warn;
-  if (!loader.LoadBinaryFromFile(&model, &err, &warn, glb.string()))
-    throw InputError(glb.string() + ": not a readable glTF binary: " + err);
+  if (!loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                   static_cast<unsigned>(bytes.size())))
+    throw InputError(sourceName + ": not a readable glTF binary: " + err);
   // Without asset.extras.hash the file's own bytes identify the animation.
   char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hashName(readFile(glb))));
-  return fromModel(model, glb.string(), hex);
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hashName(bytes)));
+  return fromModel(model, sourceName, hex);
 }
 
 FramePose AnimationClip::pose(int64_t frame) const {

@@ -59,6 +59,8 @@ struct FramePose {
 class AnimationClip {
  public:
   static AnimationClip load(const std::filesystem::path& glb);
+  // The same from a glTF binary's bytes (`sourceName` names it in errors).
+  static AnimationClip fromBytes(const std::string& bytes, const std::string& sourceName);
   static AnimationClip fromModel(const tinygltf::Model& model, const std::string& sourceName,
                                  const std::string& fallbackHash);
 
