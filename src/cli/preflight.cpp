@@ -13,7 +13,7 @@ std::string preflight(const scene::Scene& scene) {
   speech::checkVoices(scene);
   const std::vector<figure::FigureModel> figures = motion::loadFigures(scene);
   std::vector<scene::FigurePlace> places;
-  for (const auto& f : figures) places.push_back({f.shoulderWidth / 2, f.height});
+  for (const auto& f : figures) places.push_back({f.measures.shoulderWidth / 2, f.measures.height});
   scene::checkPlacement(scene, places);
   behavior::checkInputs(scene);
   motion::checkInputs(scene);
