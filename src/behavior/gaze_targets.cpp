@@ -14,10 +14,12 @@ std::array<double, 3> gazePoint(const scene::Scene& scene, const std::string& ag
   const std::array<double, 3> otherEye{other.position[0], other.position[1] + kEyeHeight, other.position[2]};
   if (target == "other") return otherEye;
   if (target == "up") return {otherEye[0], otherEye[1] + 0.3, otherEye[2]};
-  // The facing direction on the floor: the scene's, or toward the other agent.
+  // The facing direction on the floor: the scene's, or toward the group's centre (for two
+  // agents, the other agent's eyes).
+  const std::array<double, 3> centre = scene.facingPoint(agent);
   double heading;
   if (me.facingDegrees) heading = *me.facingDegrees * std::numbers::pi / 180;
-  else heading = std::atan2(otherEye[0] - eye[0], otherEye[2] - eye[2]);
+  else heading = std::atan2(centre[0] - eye[0], centre[2] - eye[2]);
   auto aside = [&](double degrees, double distance, double drop) -> std::array<double, 3> {
     // Positive degrees turn to the looker's left (counter-clockwise seen from above, y up).
     const double h = heading + degrees * std::numbers::pi / 180;

@@ -116,6 +116,7 @@ void runInBatch(const StageInfo& stage, StageContext& ctx) {
 
 int runStage(const StageInfo& stage, const Options& o) {
   StageContext ctx = makeContext(o);
+  requireStageHandles(stage, ctx.scene);
   const RunFolderLock lock(ctx.outDir, lockModeOf(stage, ctx), std::string("animconv ") + stage.name);
   runInBatch(stage, ctx);
   return kExitOk;
@@ -162,9 +163,14 @@ std::vector<std::string> muxArguments(const Options& o, const StageContext& ctx)
 int runPipeline(const Options& o) {
   const auto wallStart = std::chrono::steady_clock::now();
   StageContext ctx = makeContext(o);
+  const auto& stages = pipelineStages();
+  // A scene some stage cannot take yet is refused before the first stage writes anything.
+  for (const StageInfo& stage : stages) {
+    if (stage.name == o.stopBefore) break;
+    requireStageHandles(stage, ctx.scene);
+  }
   preflight(ctx.scene);  // what a later stage would find wrong, before the first one runs
   const RunFolderLock lock(ctx.outDir, RunFolderLock::Mode::Exclusive, "animconv run");
-  const auto& stages = pipelineStages();
   std::vector<StageTiming> timings;
   std::unique_ptr<ChildStage> mux;
   for (const StageInfo& stage : stages) {
@@ -203,9 +209,11 @@ int runPipeline(const Options& o) {
 
 int checkScene(const std::string& path) {
   scene::Scene s = scene::loadScene(path);
+  std::string names = s.agents.front().name;
+  for (size_t i = 1; i < s.agents.size(); ++i)
+    names += (i + 1 == s.agents.size() ? " and " : ", ") + s.agents[i].name;
   const std::string checked = preflight(s);
-  fmt::print("{}: valid scene '{}' with agents {} and {}; {}\n", path, s.name, s.agents[0].name, s.agents[1].name,
-             checked);
+  fmt::print("{}: valid scene '{}' with agents {}; {}\n", path, s.name, names, checked);
   return kExitOk;
 }
 
@@ -219,7 +227,7 @@ int main(int argc, char** argv) {
   // stage reports it, instead of the process being killed with nothing said.
   ::signal(SIGXFSZ, SIG_IGN);
 
-  CLI::App app{"animconv: animated conversation between two agents, from a scene file to an MP4\n"
+  CLI::App app{"animconv: animated conversation among two to four agents, from a scene file to an MP4\n"
                "(after Cassell, Pelachaud, Badler, Steedman et al., SIGGRAPH '94)"};
   app.set_version_flag("--version", std::string("animconv ") + ANIMCONV_VERSION);
   app.require_subcommand(1);

@@ -62,11 +62,10 @@ AnimateResult animate(const scene::Scene& scene, const behavior::Score& score, c
     p->figure = std::move(figures[i]);
     p->skeleton = p->figure.skeleton();
     p->placement.position = Vec3(a.position[0], a.position[1], a.position[2]);
-    const auto& other = scene.other(a.name);
-    // Facing the other agent unless the scene says otherwise.
+    const auto facing = scene.facingPoint(a.name);
+    // Facing the group's centre (for two agents, the other agent) unless the scene says otherwise.
     p->placement.yawDegrees = a.facingDegrees ? *a.facingDegrees
-                                              : facingYawDegrees(p->placement.position,
-                                                                 Vec3(other.position[0], other.position[1], other.position[2]));
+                                              : facingYawDegrees(p->placement.position, Vec3(facing[0], facing[1], facing[2]));
     parts.push_back(std::move(p));
   }
 

@@ -1,6 +1,10 @@
 #include "scene/scene.h"
 
+#include <cmath>
+#include <numbers>
 #include <set>
+
+#include <fmt/core.h>
 
 #include "core/json_document.h"
 
@@ -106,6 +110,22 @@ SpeechSettings parseSpeech(const JsonNode& n) {
   return s;
 }
 
+// Two agents may not stand in the same place; the error names the later one's position (or
+// the agent, when its place is the default arc's).
+void requireSeparatePlaces(const JsonNode& list, const std::vector<Agent>& agents) {
+  for (size_t j = 1; j < agents.size(); ++j)
+    for (size_t i = 0; i < j; ++i) {
+      const double dx = agents[j].position[0] - agents[i].position[0];
+      const double dz = agents[j].position[2] - agents[i].position[2];
+      const double d = std::hypot(dx, dz);
+      if (d >= kMinAgentSeparation) continue;
+      JsonNode at = list.at(j);
+      if (auto p = at.find("position")) at = *p;
+      at.fail(fmt::format("expected a place at least {} m from agent '{}' on the floor; '{}' stands {:.2f} m from it",
+                          kMinAgentSeparation, agents[i].name, agents[j].name, d));
+    }
+}
+
 Scene parse(std::shared_ptr<const JsonDocument> doc, std::filesystem::path file) {
   JsonNode root = doc->root();
   if (!root.isObject()) root.fail("expected a scene object");
@@ -120,14 +140,19 @@ Scene parse(std::shared_ptr<const JsonDocument> doc, std::filesystem::path file)
   s.seed = static_cast<uint64_t>(root.getInt("seed", 1, 0, INT64_MAX));
 
   JsonNode agents = root["agents"];
-  if (!agents.isArray() || agents.size() != 2) agents.fail("expected an array of exactly two agents");
+  if (!agents.isArray() || agents.size() < kMinAgents || agents.size() > kMaxAgents)
+    agents.fail("expected an array of two to four agents");
   std::vector<std::string> names;
-  for (const auto& a : agents.items()) {
+  for (size_t i = 0; i < agents.size(); ++i) {
+    JsonNode a = agents.at(i);
     s.agents.push_back(parseAgent(a));
-    if (std::find(names.begin(), names.end(), s.agents.back().name) != names.end())
-      a["name"].fail("duplicate agent name '" + s.agents.back().name + "'");
-    names.push_back(s.agents.back().name);
+    Agent& agent = s.agents.back();
+    if (std::find(names.begin(), names.end(), agent.name) != names.end())
+      a["name"].fail("duplicate agent name '" + agent.name + "'");
+    names.push_back(agent.name);
+    if (!a.has("position")) agent.position = arcPosition(i, agents.size());
   }
+  requireSeparatePlaces(agents, s.agents);
   if (auto st = root.find("stage")) s.stage = parseStage(*st);
   if (auto r = root.find("render")) s.render = parseRender(*r);
   // After the render settings: the shortest shot is at least one frame.
@@ -153,12 +178,50 @@ const Agent& Scene::agent(const std::string& n) const {
 
 const Agent& Scene::other(const std::string& n) const {
   const Agent& a = agent(n);
+  if (agents.size() != 2)
+    throw Error(file.string() + ": the agent other than '" + n + "' is ambiguous among " +
+                std::to_string(agents.size()) + " agents");
   return &a == &agents[0] ? agents[1] : agents[0];
 }
 
 void Scene::fail(const std::string& pointer, const std::string& message) const {
   if (document) document->nodeAt(pointer).fail(message);
   throw InputError(name + ": " + pointer + ": " + message);
+}
+
+std::vector<const Agent*> Scene::others(const std::string& n) const {
+  agent(n);  // throws when unknown
+  std::vector<const Agent*> out;
+  for (const auto& a : agents)
+    if (a.name != n) out.push_back(&a);
+  return out;
+}
+
+Vec3 Scene::facingPoint(const std::string& n) const {
+  const std::vector<const Agent*> group = others(n);
+  if (group.size() == 1) return group.front()->position;
+  Vec3 centre{0, 0, 0};
+  for (const Agent* a : group)
+    for (int k = 0; k < 3; ++k) centre[k] += a->position[k] / static_cast<double>(group.size());
+  return centre;
+}
+
+Vec3 arcPosition(size_t index, size_t count) {
+  if (count < 2) return {0, 0, 0};
+  const double step = std::numbers::pi / static_cast<double>(count - 1);  // the half circle's share
+  const double radius = 0.6 / std::sin(step / 2);                          // neighbours 1.2 m apart
+  auto onArc = [&](size_t i) {
+    const double angle = std::numbers::pi - step * static_cast<double>(i);  // from -x over -z to +x
+    return Vec3{radius * std::cos(angle), 0, -radius * std::sin(angle)};
+  };
+  double meanZ = 0;
+  for (size_t i = 0; i < count; ++i) meanZ += onArc(i)[2] / static_cast<double>(count);
+  Vec3 p = onArc(index);
+  p[2] -= meanZ;
+  // sin(pi) and cos(pi/2) are not exactly 0 in floating point: keep the floor's grid clean.
+  for (double& v : p)
+    if (std::abs(v) < 1e-9) v = 0;
+  return p;
 }
 
 Scene loadScene(const std::filesystem::path& path) {

@@ -1,6 +1,6 @@
 #pragma once
-// The scene: two agents, their world (what they know and want), the set they stand in and
-// how to render it. Loaded and validated from scenes/*.json (scenes/README.md documents the
+// The scene: two to four agents, their world (what they know and want), the set they stand in
+// and how to render it. Loaded and validated from scenes/*.json (scenes/README.md documents the
 // format, scenes/scene.schema.json describes it). Every later stage reads only this.
 #include <array>
 #include <filesystem>
@@ -33,11 +33,22 @@ struct Agent {
   FigureSpec figure;
   Personality personality;
   double gestureSpace = 1.0;           // scale of the symbolic gesture space (§4.5)
-  Vec3 position{0, 0, 0};              // on the floor, metres; y is up
-  std::optional<double> facingDegrees; // about y; default: facing the other agent
+  Vec3 position{0, 0, 0};              // on the floor, metres; y is up; default: on the group's arc
+  std::optional<double> facingDegrees; // about y; default: facing the group's centre (facingPoint)
   std::vector<Emblem> emblems;         // facial emblems given by hand (§4.6)
   std::optional<GazeTable> gaze;       // replaces parts of the role's dyad table (§4.8)
 };
+
+// How many agents a scene holds, and how far apart two of them must stand on the floor: two
+// figures closer than that would stand inside each other.
+inline constexpr size_t kMinAgents = 2;
+inline constexpr size_t kMaxAgents = 4;
+inline constexpr double kMinAgentSeparation = 0.5;  // metres, on the floor (x, z)
+
+// Where agent `index` of `count` stands when the scene gives no position: on a half circle
+// open toward the default camera (+z), neighbours 1.2 m apart (the bank scene's spacing), the
+// group's centre at the origin. Two agents stand at x = -0.6 and x = 0.6.
+Vec3 arcPosition(size_t index, size_t count);
 
 struct Light {
   std::string kind;                    // "key", "fill", "rim"
@@ -80,7 +91,7 @@ struct Scene {
   std::string name;                    // "bank": names render/<name>/
   std::filesystem::path file;          // where it was loaded from
   uint64_t seed = 1;                   // every random stream derives from it (core/rng.h)
-  std::vector<Agent> agents;           // exactly two
+  std::vector<Agent> agents;           // two to four (kMinAgents..kMaxAgents), names unique
   World world;
   Stage stage;
   RenderSettings render;
@@ -89,7 +100,14 @@ struct Scene {
 
   const Agent& agent(const std::string& name) const;  // throws Error when unknown
   const Agent* findAgent(const std::string& name) const;
-  const Agent& other(const std::string& name) const;  // the agent that is not `name`
+  // The agent that is not `name`, in a scene of two; throws Error in a larger group, where a
+  // stage must say whom it means.
+  const Agent& other(const std::string& name) const;
+  std::vector<const Agent*> others(const std::string& name) const;  // in scene order
+  // The point an agent faces unless `facing` says otherwise: the group's centre, taken as the
+  // centre of the other agents (the same direction from the agent as the centre of all, and
+  // for two agents exactly the other's position).
+  Vec3 facingPoint(const std::string& name) const;
   // An Error at the value a JSON pointer names ("/agents/1/voice"), located when the scene
   // came from a file; for the checks of later stages (an uninstalled voice).
   [[noreturn]] void fail(const std::string& pointer, const std::string& message) const;

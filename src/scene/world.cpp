@@ -247,7 +247,8 @@ World parseWorld(const JsonNode& node, const std::vector<std::string>& agentName
     m.beliefs = parseAtoms(mindNode, "beliefs", names);
     if (auto about = mindNode.find("beliefsAbout")) {
       for (const auto& [other, list] : about->members()) {
-        if (!names.agents.count(other) || other == name) list.fail("expected the other agent's name, found '" + other + "'");
+        if (other == name) list.fail("expected another agent's name: '" + name + "' holds its own beliefs in 'beliefs'");
+        if (!names.agents.count(other)) list.fail("expected the name of another agent in the scene, found '" + other + "'");
         std::vector<Atom> atoms;
         for (const auto& item : list.items()) atoms.push_back(parseAtom(item, names, nullptr));
         m.beliefsAbout[other] = std::move(atoms);

@@ -76,13 +76,13 @@ struct Mind {
   std::string agent;
   std::vector<Atom> goals;
   std::vector<Atom> beliefs;                               // about the world
-  std::map<std::string, std::vector<Atom>> beliefsAbout;   // what it believes the other believes
+  std::map<std::string, std::vector<Atom>> beliefsAbout;   // per other agent: what it believes they believe
 };
 
 struct World {
   std::vector<Entity> entities;
   std::vector<Atom> facts;                   // what is true (agents may not know it)
-  std::vector<Atom> common;                  // what every agent believes, and believes the other believes
+  std::vector<Atom> common;                  // what every agent believes, and believes every other believes
   std::map<std::string, Predicate> predicates;
   std::vector<ActionSchema> actions;         // the plan library
   std::vector<Mind> minds;                   // one per agent

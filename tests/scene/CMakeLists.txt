@@ -1,5 +1,5 @@
 animconv_test(scene
-  SOURCES scene_test.cpp bad_scenes_test.cpp
+  SOURCES scene_test.cpp bad_scenes_test.cpp group_scene_test.cpp
   DEPS animconv::scene)
 
 # Every scene in scenes/ against scenes/scene.schema.json, so the two cannot drift. Debian's
