@@ -8,7 +8,7 @@ namespace animconv::cli {
 
 const std::vector<StageInfo>& pipelineStages() {
   static const std::vector<StageInfo> stages = {
-      {"plan", "Plan the dialogue from the scene's world (§4.1)", "dialogue.json", stagePlan, 2},
+      {"plan", "Plan the dialogue from the scene's world (§4.1)", "dialogue.json", stagePlan, 4},
       {"say", "Realize the dialogue as words with information structure and intonation (§4.1)",
        "utterances.json", stageSay, 2},
       {"speak", "Synthesize the speech with Festival and time every phoneme (§4.1)",

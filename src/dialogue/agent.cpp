@@ -1,6 +1,7 @@
 #include "dialogue/agent.h"
 
 #include <algorithm>
+#include <set>
 
 #include "core/error.h"
 
@@ -45,10 +46,10 @@ Content wrap(const std::string& kind, Content inner, const std::string& agent = 
   return c;
 }
 
-Turn makeTurn(const Mind& m, const std::string& act, Content content) {
+Turn makeTurn(const Mind& m, const std::string& act, Content content, const std::string& addressee) {
   Turn t;
   t.speaker = m.self;
-  t.addressee = m.other;
+  t.addressee = addressee;
   t.act = act;
   t.content = std::move(content);
   return t;
@@ -58,6 +59,29 @@ bool mentions(const std::vector<Atom>& atoms, const std::string& name) {
   for (const auto& a : atoms)
     if (std::find(a.begin() + 1, a.end(), name) != a.end()) return true;
   return false;
+}
+
+// The agent a goal's exchange is with: the one it helps, or the one asked to help with it.
+std::string partnerOf(const Goal& g) { return g.helping.empty() ? g.helper : g.helping; }
+
+// Whom an agent speaks to about a goal: its partner in it; without one, the last agent who
+// spoke to it; without that, the first other agent of the scene. In a dyad, the other.
+std::string addresseeFor(const Mind& m, const Goal* g) {
+  if (g && !partnerOf(*g).empty()) return partnerOf(*g);
+  for (auto it = m.heard.rbegin(); it != m.heard.rend(); ++it)
+    if (it->addressee == m.self) return it->speaker;
+  return m.others.front();
+}
+
+// The agents outside a goal's exchange, whose steps are theirs to plan (planner.h): none
+// without a partner, and none in a dyad, where the partner is the only other agent.
+std::set<std::string> delegatedFor(const Mind& m, const Goal& g) {
+  std::set<std::string> out;
+  const std::string partner = partnerOf(g);
+  if (partner.empty()) return out;
+  for (const auto& o : m.others)
+    if (o != partner) out.insert(o);
+  return out;
 }
 
 // The effect of the other's step that a later step needs: what the proposal asks them to
@@ -71,6 +95,23 @@ Atom effectNeededLater(const Plan& p, size_t i) {
         if (substitute(pre, p.steps[j].binding) == g) return g;
   }
   return substitute(s.action->effects.front(), s.binding);
+}
+
+// The addressee of a question about another agent present, who does not know the answer,
+// leaves it to them rather than say "I do not know": they heard it too.
+bool leavesAnswerTo(const Mind& m, const Turn& q) {
+  Query query{q.content.atoms, q.content.types};
+  if (m.beliefs.ask(query).truth != Truth::Unknown || mentions(query.atoms, m.self)) return false;
+  for (const auto& o : m.others)
+    if (o != q.speaker && mentions(query.atoms, o)) return true;
+  return false;
+}
+
+// A question about oneself put to another, who left it unanswered (the addressee had the first
+// turn, plan_dialogue.h): the overhearer answers the one who asked. Never in a dyad.
+bool answerOverheard(const Mind& m, const Turn& q) {
+  return q.act == "ask" && q.addressee != m.self && q.speaker != m.self && m.respondedTo < q.index &&
+         mentions(q.content.atoms, m.self);
 }
 
 Turn answerQuestion(Mind& m, const Turn& q) {
@@ -90,12 +131,12 @@ Turn answerQuestion(Mind& m, const Turn& q) {
   } else {
     a.known = false;
   }
-  return makeTurn(m, "answer", a);
+  return makeTurn(m, "answer", a, q.speaker);
 }
 
 void adoptRequestedGoal(Mind& m, const Turn& request, Decision& d) {
   const Content& achieve = request.content.parts.at(0);
-  Goal g{achieve.atoms.at(0), request.speaker};
+  Goal g{achieve.atoms.at(0), request.speaker, ""};
   m.goals.push_back(g);
   d.events.push_back(Event{-1, "adopt-goal", m.self, g.state, "", {}, g.helping});
 }
@@ -107,15 +148,15 @@ Turn respondToProposal(Mind& m, const scene::World& w, const Turn& proposal, Dec
   for (const Content& step : plan.parts) {
     if (step.kind != "achieve" || step.agent != m.self) continue;
     if (planFor(w, m.beliefs, step.atoms.at(0)).status == Plan::Status::Impossible)
-      return makeTurn(m, "inform", wrap("cannot", step));
+      return makeTurn(m, "inform", wrap("cannot", step), proposal.speaker);
     accept.parts.push_back(step);
   }
   for (const Content& step : accept.parts) {
-    m.goals.push_back(Goal{step.atoms.at(0), ""});
+    m.goals.push_back(Goal{step.atoms.at(0), "", ""});
     d.events.push_back(Event{-1, "adopt-goal", m.self, step.atoms.at(0), "", {}, ""});
   }
-  m.agreed = plan.parts;
-  return makeTurn(m, "accept", accept);
+  m.agreed[proposal.speaker] = plan.parts;
+  return makeTurn(m, "accept", accept, proposal.speaker);
 }
 
 void dropGoal(Mind& m, Decision& d, const std::string& type) {
@@ -139,21 +180,23 @@ void pursueGoals(Mind& m, const scene::World& w, Decision& d) {
       continue;
     }
     // Whoever does the step that brings the goal about plans the rest: ask them for help (§2.1).
-    if (!helping && m.agreed.empty()) {
+    if (!helping && !g.helper.empty() && m.agreedWith(g.helper).empty()) return;  // the helper is planning
+    if (!helping) {
       std::optional<Step> top = achievingStep(w, m.beliefs, g.state);
-      if (top && top->actor() == m.other) {
+      if (top && top->actor() != m.self && m.agreedWith(top->actor()).empty()) {
+        m.goals.back().helper = top->actor();
         if (m.stated.insert(keyOf("request", g.state)).second)
-          d.turn = makeTurn(m, "request", wrap("help", achieveContent(m.self, g.state), m.other));
+          d.turn = makeTurn(m, "request", wrap("help", achieveContent(m.self, g.state), top->actor()), top->actor());
         return;  // the helper is planning
       }
     }
-    Plan p = planFor(w, m.beliefs, g.state);
+    Plan p = planFor(w, m.beliefs, g.state, delegatedFor(m, g));
     if (p.status == Plan::Status::NeedsInfo &&
         std::find(m.asked.begin(), m.asked.end(), p.missing) != m.asked.end())
       p.status = Plan::Status::Impossible;  // asked already and still not known
     if (p.status == Plan::Status::Impossible) {
       Content goal = achieveContent(helping ? g.helping : m.self, g.state);
-      d.turn = makeTurn(m, "inform", wrap("cannot", helping ? wrap("help", goal, m.self) : goal));
+      d.turn = makeTurn(m, "inform", wrap("cannot", helping ? wrap("help", goal, m.self) : goal), addresseeFor(m, &g));
       dropGoal(m, d, "drop-goal");
       return;
     }
@@ -163,26 +206,39 @@ void pursueGoals(Mind& m, const scene::World& w, Decision& d) {
       q.kind = "query";
       q.atoms = p.missing.atoms;
       q.types = p.missing.types;
-      d.turn = makeTurn(m, "ask", q);
+      d.turn = makeTurn(m, "ask", q, addresseeFor(m, &g));
       return;
     }
     if (p.steps.empty()) continue;
+    // A step of an agent outside the exchange is asked of them as a goal of one's own: the
+    // teller asks the manager for the approval the withdrawal needs.
+    const std::set<std::string> delegated = delegatedFor(m, g);
+    for (size_t i = 0; i < p.steps.size(); ++i) {
+      const std::string actor = p.steps[i].actor();
+      if (!delegated.count(actor)) continue;
+      Goal sub{effectNeededLater(p, i), "", actor};
+      m.goals.push_back(sub);
+      d.events.push_back(Event{-1, "adopt-goal", m.self, sub.state, "", {}, ""});
+      if (m.stated.insert(keyOf("request", sub.state)).second)
+        d.turn = makeTurn(m, "request", wrap("help", achieveContent(m.self, sub.state), actor), actor);
+      return;
+    }
     const Step& first = p.steps.front();
     if (helping && m.stated.insert(keyOf("propose", g.state)).second) {
       Content seq;
       seq.kind = "sequence";
       for (size_t i = 0; i < p.steps.size(); ++i)
-        seq.parts.push_back(p.steps[i].actor() == m.other ? achieveContent(m.other, effectNeededLater(p, i))
-                                                          : wrap("can", doContent(p.steps[i])));
-      d.turn = makeTurn(m, "propose", seq);
+        seq.parts.push_back(p.steps[i].actor() != m.self ? achieveContent(p.steps[i].actor(), effectNeededLater(p, i))
+                                                         : wrap("can", doContent(p.steps[i])));
+      d.turn = makeTurn(m, "propose", seq, g.helping);
       return;
     }
-    if (helping && m.agreed.empty()) return;  // waiting for the answer to the proposal
+    if (helping && m.agreedWith(g.helping).empty()) return;  // waiting for the answer to the proposal
     // State each step the other is to do once their goal is agreed (§2.1: every step explicit).
     if (helping)
       for (const Step& s : p.steps)
-        if (s.actor() == m.other && m.stated.insert(keyOf("explain", s)).second) {
-          d.turn = makeTurn(m, "inform", wrap("can", doContent(s)));
+        if (s.actor() != m.self && m.stated.insert(keyOf("explain", s)).second) {
+          d.turn = makeTurn(m, "inform", wrap("can", doContent(s)), s.actor());
           return;
         }
     if (first.actor() == m.self) {
@@ -190,7 +246,7 @@ void pursueGoals(Mind& m, const scene::World& w, Decision& d) {
       continue;
     }
     if (!helping && m.stated.insert(keyOf("wait", first)).second) {
-      d.turn = makeTurn(m, "inform", wrap("wait-for", doContent(first), m.self));
+      d.turn = makeTurn(m, "inform", wrap("wait-for", doContent(first), m.self), first.actor());
       return;
     }
     return;  // the other's step comes next
@@ -216,6 +272,7 @@ Decision decide(Mind& m, const scene::World& w) {
     if (last.addressee == m.self && m.respondedTo < last.index) {
       m.respondedTo = last.index;
       const std::string& kind = last.content.kind;
+      if (last.act == "ask" && leavesAnswerTo(m, last)) return d;
       if (last.act == "ask") {
         d.turn = answerQuestion(m, last);
         return d;
@@ -228,7 +285,7 @@ Decision decide(Mind& m, const scene::World& w) {
       if (last.act == "inform" && kind == "wait-for" && last.content.parts.at(0).agent == m.self) {
         Content allRight;
         allRight.kind = "accept";
-        d.turn = makeTurn(m, "accept", allRight);
+        d.turn = makeTurn(m, "accept", allRight, last.speaker);
         return d;
       }
       if (last.act == "inform" && kind == "cannot") {
@@ -236,6 +293,11 @@ Decision decide(Mind& m, const scene::World& w) {
         while (!m.goals.empty() && m.goals.back().helping.empty()) dropGoal(m, d, "drop-goal");
         return d;
       }
+    }
+    if (answerOverheard(m, last)) {
+      m.respondedTo = last.index;
+      d.turn = answerQuestion(m, last);
+      return d;
     }
   }
   pursueGoals(m, w, d);
@@ -274,16 +336,15 @@ void hear(Mind& m, const scene::World& w, const Turn& t) {
     } else if (!c.atoms.empty()) {
       for (const Atom& a : c.atoms) m.learn(a);
     } else {
-      m.beliefs.refute(q);
-      m.aboutOther.refute(q);
+      m.refute(q);
     }
   }
-  if (t.act == "accept" && !c.parts.empty()) {
-    for (auto it = m.heard.rbegin(); it != m.heard.rend(); ++it)
-      if (it->act == "propose") {
-        m.agreed = it->content.parts;
-        break;
-      }
+  // An acceptance right after a proposal between the same two agents makes that plan theirs;
+  // the others heard it but are not party to it.
+  if (t.act == "accept" && m.heard.size() >= 2 && (m.self == t.speaker || m.self == t.addressee)) {
+    const Turn& before = m.heard[m.heard.size() - 2];
+    if (before.act == "propose" && before.speaker == t.addressee && before.addressee == t.speaker)
+      m.agreed[m.self == t.speaker ? t.addressee : t.speaker] = before.content.parts;
   }
 }
 

@@ -1,5 +1,7 @@
 #include "dialogue/plan_dialogue.h"
 
+#include <algorithm>
+
 #include "core/error.h"
 #include "dialogue/agent.h"
 
@@ -11,18 +13,33 @@ std::vector<Mind> makeMinds(const scene::Scene& s, const std::vector<std::string
   std::vector<Mind> minds;
   for (size_t i = 0; i < names.size(); ++i) {
     const scene::Mind& spec = s.world.mind(names[i]);
-    Mind m(s.world, names, names[i], names[1 - i]);
+    Mind m(s.world, names, names[i]);
     for (const auto& a : s.world.common) m.learn(a);
     for (const auto& a : spec.beliefs) m.beliefs.believe(a);
-    if (auto it = spec.beliefsAbout.find(m.other); it != spec.beliefsAbout.end())
-      for (const auto& a : it->second) m.aboutOther.believe(a);
-    for (const auto& g : spec.goals) m.goals.push_back(Goal{g, ""});
+    for (const auto& [other, atoms] : spec.beliefsAbout)
+      for (const auto& a : atoms) m.about.at(other).believe(a);
+    for (const auto& g : spec.goals) m.goals.push_back(Goal{g, "", ""});
     minds.push_back(std::move(m));
   }
   return minds;
 }
 
 }  // namespace
+
+std::vector<size_t> turnOrder(const std::vector<std::string>& agents, const Turn* last) {
+  std::vector<size_t> order;
+  auto indexOf = [&](const std::string& name) {
+    return static_cast<size_t>(std::find(agents.begin(), agents.end(), name) - agents.begin());
+  };
+  auto add = [&](size_t i) {
+    if (i < agents.size() && std::find(order.begin(), order.end(), i) == order.end()) order.push_back(i);
+  };
+  if (last) add(indexOf(last->addressee));
+  for (size_t i = 0; i < agents.size(); ++i)
+    if (!last || agents[i] != last->speaker) add(i);
+  if (last) add(indexOf(last->speaker));
+  return order;
+}
 
 Dialogue planDialogue(const scene::Scene& s) {
   std::vector<std::string> names;
@@ -48,9 +65,7 @@ Dialogue planDialogue(const scene::Scene& s) {
     if (static_cast<int>(d.turns.size()) >= kMaxTurns || round > 4 * kMaxTurns)
       throw Error(s.file.string() + ": world: the agents did not finish their dialogue within " +
                   std::to_string(kMaxTurns) + " turns; check the plan library for actions that undo each other");
-    // The one addressed speaks first; then the last speaker may go on (§4.8: turns).
-    std::vector<size_t> order = {0, 1};
-    if (!d.turns.empty() && d.turns.back().addressee == names[1]) order = {1, 0};
+    const std::vector<size_t> order = turnOrder(names, d.turns.empty() ? nullptr : &d.turns.back());
     bool anything = false;
     for (size_t who : order) {
       Decision dec = decide(minds[who], truth);
@@ -59,7 +74,8 @@ Dialogue planDialogue(const scene::Scene& s) {
         if (e.type == "perform")
           for (const Atom& a : effectsOf(truth, e)) {
             truth.facts.push_back(a);
-            minds[1 - who].learn(a);  // the other sees it done
+            for (size_t other = 0; other < minds.size(); ++other)
+              if (other != who) minds[other].learn(a);  // the others see it done
           }
         if (e.type == "drop-goal") abandoned = true;
         d.events.push_back(e);

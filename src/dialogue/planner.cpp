@@ -48,7 +48,8 @@ bool achievable(const scene::World& w, const std::string& predicate,
 
 class Search {
  public:
-  Search(const scene::World& w, const Beliefs& b) : world_(w), beliefs_(b) {}
+  Search(const scene::World& w, const Beliefs& b, const std::set<std::string>& delegated)
+      : world_(w), beliefs_(b), delegated_(delegated) {}
 
   Plan goal(const Atom& g, int depth) {
     Plan impossible;
@@ -84,7 +85,9 @@ class Search {
   Plan precondition(const scene::ActionSchema& action, const Binding& b, size_t i, std::vector<Step> steps,
                     int depth) {
     if (++nodes_ > kMaxPlanNodes || !typed(world_, action, b)) return Plan{};
-    if (i == action.preconditions.size()) {
+    auto actor = b.find(action.actor);
+    const bool theirs = actor != b.end() && delegated_.count(actor->second) > 0;
+    if (i == action.preconditions.size() || theirs) {
       Plan done;
       done.status = Plan::Status::Complete;
       steps.push_back(Step{&action, b});
@@ -126,6 +129,7 @@ class Search {
 
   const scene::World& world_;
   const Beliefs& beliefs_;
+  const std::set<std::string>& delegated_;
   std::vector<const scene::ActionSchema*> active_;
   int nodes_ = 0;
 };
@@ -169,8 +173,9 @@ std::optional<Step> achievingStep(const scene::World& world, const Beliefs& beli
   return std::nullopt;
 }
 
-Plan planFor(const scene::World& world, const Beliefs& beliefs, const Atom& goal) {
-  Search s(world, beliefs);
+Plan planFor(const scene::World& world, const Beliefs& beliefs, const Atom& goal,
+             const std::set<std::string>& delegated) {
+  Search s(world, beliefs, delegated);
   return s.goal(goal, 0);
 }
 

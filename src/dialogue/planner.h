@@ -4,6 +4,7 @@
 // one it cannot establish and no action achieves is what it needs to find out (a question);
 // one it holds false closes that way. The search is bounded in depth and in nodes.
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,11 @@ struct Plan {
 inline constexpr int kMaxPlanDepth = 6;
 inline constexpr int kMaxPlanNodes = 4000;
 
-Plan planFor(const scene::World& world, const Beliefs& beliefs, const Atom& goal);
+// `delegated`: agents whose steps are theirs to plan (a third party to the exchange the goal
+// belongs to): once such a step's actor is found, its other preconditions are left to them,
+// and the step goes into the plan to be asked of them (plan_dialogue.h). In a dyad it is empty.
+Plan planFor(const scene::World& world, const Beliefs& beliefs, const Atom& goal,
+             const std::set<std::string>& delegated = {});
 
 // The action that would bring the goal about and who would do it, found from the
 // preconditions on its actor alone ("teller ?teller"): what an agent knows of a plan whose

@@ -1,3 +1,3 @@
 animconv_test(dialogue
-  SOURCES test_dialogue.cpp test_second_world.cpp test_cli.cpp
+  SOURCES test_dialogue.cpp test_second_world.cpp test_cli.cpp test_group.cpp
   DEPS animconv::dialogue animconv::language animconv::scene)
