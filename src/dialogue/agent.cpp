@@ -325,7 +325,13 @@ void hear(Mind& m, const scene::World& w, const Turn& t) {
     std::vector<Atom> broughtAbout;
     for (const Content& part : c.parts) {
       if (part.kind == "achieve") broughtAbout.push_back(part.atoms.at(0));
-      if (part.kind == "can") learnWhatCanMeans(m, w, part, broughtAbout);
+      if (part.kind == "can") {
+        learnWhatCanMeans(m, w, part, broughtAbout);
+        // A step of the speaker's own brings about what the steps after it need.
+        const Content& step = part.parts.at(0);
+        Event done{-1, "perform", step.agent, {}, step.action, step.arguments, ""};
+        for (const Atom& a : effectsOf(w, done)) broughtAbout.push_back(a);
+      }
     }
   }
   if (t.act == "answer" && c.known) {
