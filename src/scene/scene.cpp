@@ -110,22 +110,6 @@ SpeechSettings parseSpeech(const JsonNode& n) {
   return s;
 }
 
-// Two agents may not stand in the same place; the error names the later one's position (or
-// the agent, when its place is the default arc's).
-void requireSeparatePlaces(const JsonNode& list, const std::vector<Agent>& agents) {
-  for (size_t j = 1; j < agents.size(); ++j)
-    for (size_t i = 0; i < j; ++i) {
-      const double dx = agents[j].position[0] - agents[i].position[0];
-      const double dz = agents[j].position[2] - agents[i].position[2];
-      const double d = std::hypot(dx, dz);
-      if (d >= kMinAgentSeparation) continue;
-      JsonNode at = list.at(j);
-      if (auto p = at.find("position")) at = *p;
-      at.fail(fmt::format("expected a place at least {} m from agent '{}' on the floor; '{}' stands {:.2f} m from it",
-                          kMinAgentSeparation, agents[i].name, agents[j].name, d));
-    }
-}
-
 Scene parse(std::shared_ptr<const JsonDocument> doc, std::filesystem::path file) {
   JsonNode root = doc->root();
   if (!root.isObject()) root.fail("expected a scene object");
@@ -152,7 +136,6 @@ Scene parse(std::shared_ptr<const JsonDocument> doc, std::filesystem::path file)
     names.push_back(agent.name);
     if (!a.has("position")) agent.position = arcPosition(i, agents.size());
   }
-  requireSeparatePlaces(agents, s.agents);
   if (auto st = root.find("stage")) s.stage = parseStage(*st);
   if (auto r = root.find("render")) s.render = parseRender(*r);
   // After the render settings: the shortest shot is at least one frame.

@@ -39,11 +39,10 @@ struct Agent {
   std::optional<GazeTable> gaze;       // replaces parts of the role's dyad table (§4.8)
 };
 
-// How many agents a scene holds, and how far apart two of them must stand on the floor: two
-// figures closer than that would stand inside each other.
+// How many agents a scene holds. How far apart they must stand depends on their figures'
+// builds, so that is checked with the figures (scene/placement.h, `animconv check` and `run`).
 inline constexpr size_t kMinAgents = 2;
 inline constexpr size_t kMaxAgents = 4;
-inline constexpr double kMinAgentSeparation = 0.5;  // metres, on the floor (x, z)
 
 // Where agent `index` of `count` stands when the scene gives no position: on a half circle
 // open toward the default camera (+z), neighbours 1.2 m apart (the bank scene's spacing), the
