@@ -164,12 +164,12 @@ int runPipeline(const Options& o) {
   const auto wallStart = std::chrono::steady_clock::now();
   StageContext ctx = makeContext(o);
   const auto& stages = pipelineStages();
+  preflight(ctx.scene);  // what a later stage would find wrong, before the first one runs
   // A scene some stage cannot take yet is refused before the first stage writes anything.
   for (const StageInfo& stage : stages) {
     if (stage.name == o.stopBefore) break;
     requireStageHandles(stage, ctx.scene);
   }
-  preflight(ctx.scene);  // what a later stage would find wrong, before the first one runs
   const RunFolderLock lock(ctx.outDir, RunFolderLock::Mode::Exclusive, "animconv run");
   std::vector<StageTiming> timings;
   std::unique_ptr<ChildStage> mux;
@@ -284,7 +284,7 @@ int main(int argc, char** argv) {
 
   // The whole scene as glTF, for Blender or three.js: on demand, not part of run.
   static const StageInfo exportStage{"export", "Write the figures, set, lights and cameras as one glTF file",
-                                     "scene.glb", stageExport};
+                                     "scene.glb", stageExport, 2};
   auto* exportCmd = app.add_subcommand("export", std::string(exportStage.summary) + "; writes scene.glb");
   addCommonOptions(exportCmd, o);
   exportCmd->callback([&] { exitCode = runStage(exportStage, o); });
