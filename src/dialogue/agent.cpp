@@ -170,6 +170,14 @@ Event perform(Mind& m, const scene::World& w, const Step& s) {
   return e;
 }
 
+// The goal cannot be met: say so to the one it is pursued with, and give it up.
+void sayCannot(Mind& m, Decision& d, const Goal& g) {
+  const bool helping = !g.helping.empty();
+  Content goal = achieveContent(helping ? g.helping : m.self, g.state);
+  d.turn = makeTurn(m, "inform", wrap("cannot", helping ? wrap("help", goal, m.self) : goal), addresseeFor(m, &g));
+  dropGoal(m, d, "drop-goal");
+}
+
 // One goal after another, the most recent first, until one gives a dialogue act or waits.
 void pursueGoals(Mind& m, const scene::World& w, Decision& d) {
   for (int guard = 0; guard < 32 && !m.goals.empty(); ++guard) {
@@ -195,9 +203,7 @@ void pursueGoals(Mind& m, const scene::World& w, Decision& d) {
         std::find(m.asked.begin(), m.asked.end(), p.missing) != m.asked.end())
       p.status = Plan::Status::Impossible;  // asked already and still not known
     if (p.status == Plan::Status::Impossible) {
-      Content goal = achieveContent(helping ? g.helping : m.self, g.state);
-      d.turn = makeTurn(m, "inform", wrap("cannot", helping ? wrap("help", goal, m.self) : goal), addresseeFor(m, &g));
-      dropGoal(m, d, "drop-goal");
+      sayCannot(m, d, g);
       return;
     }
     if (p.status == Plan::Status::NeedsInfo) {
@@ -217,6 +223,10 @@ void pursueGoals(Mind& m, const scene::World& w, Decision& d) {
       const std::string actor = p.steps[i].actor();
       if (!delegated.count(actor)) continue;
       Goal sub{effectNeededLater(p, i), "", actor};
+      if (std::find(m.refused.begin(), m.refused.end(), sub.state) != m.refused.end()) {
+        sayCannot(m, d, g);  // the one whose step it is said they cannot
+        return;
+      }
       m.goals.push_back(sub);
       d.events.push_back(Event{-1, "adopt-goal", m.self, sub.state, "", {}, ""});
       if (m.stated.insert(keyOf("request", sub.state)).second)
@@ -289,8 +299,12 @@ Decision decide(Mind& m, const scene::World& w) {
         return d;
       }
       if (last.act == "inform" && kind == "cannot") {
-        // The helper cannot help: the goals it was to help with are given up.
-        while (!m.goals.empty() && m.goals.back().helping.empty()) dropGoal(m, d, "drop-goal");
+        // The helper cannot help: the goals it was to help with are given up, and a plan that
+        // needs them of that helper is no longer one (a goal of another's it served fails too).
+        while (!m.goals.empty() && m.goals.back().helping.empty()) {
+          m.refused.push_back(m.goals.back().state);
+          dropGoal(m, d, "drop-goal");
+        }
         return d;
       }
     }

@@ -31,6 +31,7 @@ struct Mind {
   std::vector<Turn> heard;                               // the dialogue so far, as this agent remembers it
   std::vector<Query> asked;                              // questions it has put
   std::set<std::string> stated;                          // goals and steps it has already put into words
+  std::vector<Atom> refused;                             // states a helper said it cannot bring about
   int respondedTo = -1;                                  // the last turn it has responded to
 
   Mind(const scene::World& w, const std::vector<std::string>& agents, std::string me)
