@@ -43,6 +43,50 @@ bool Grammar::hearerKnows(const std::string& entity) const {
 
 bool Grammar::isThirdPerson(const std::string& term) const { return term != speaker_ && term != addressee_; }
 
+// An agent spoken of is named at first, and again whenever the hearers could not tell whom a
+// pronoun means; it is referred back to by its pronoun while it is in the centre of attention:
+// the previous turn or this one spoke of it in the third person, and spoke of no other agent
+// the same pronoun would fit (after Grosz, Joshi and Weinstein's centering). Empty: the name.
+std::string Grammar::pronounFor(const std::string& agent) const {
+  const scene::Agent* a = scene_.findAgent(agent);
+  if (!a || a->pronoun.empty() || !isThirdPerson(agent)) return "";
+  auto spokenOf = [&](const std::string& name) {
+    return model_.previousThirdPersons.count(name) > 0 || model_.currentThirdPersons.count(name) > 0;
+  };
+  if (!spokenOf(agent)) return "";
+  for (const auto& other : scene_.agents)
+    if (other.name != agent && isThirdPerson(other.name) && other.pronoun == a->pronoun && spokenOf(other.name))
+      return "";
+  return a->pronoun;
+}
+
+// "does", "is" and a verb's third-person form go with a singular third person: a name, "he",
+// "she", an entity, an amount; "they" takes the plural forms, as "I" and "you" do.
+bool Grammar::singularAgreement(const std::string& term) const {
+  return isThirdPerson(term) && pronounFor(term) != "they";
+}
+
+Token Grammar::thirdPerson(const std::string& agent, bool objectCase) {
+  static const std::map<std::string, std::string> kObjectCase{{"he", "him"}, {"she", "her"}, {"they", "them"}};
+  const std::string pronoun = pronounFor(agent);
+  Token t = pronoun.empty() ? word(agent, TokenKind::Content, agent)
+                            : word(objectCase ? kObjectCase.at(pronoun) : pronoun, TokenKind::Pronoun, pronoun);
+  t.word.referent = agent;
+  t.word.status = "old";
+  t.given = true;
+  model_.currentThirdPersons.insert(agent);
+  return t;
+}
+
+// A name said to call the addressee: its own phrase, accented (intonation.cpp).
+Token Grammar::vocative() {
+  Token t = word(addressee_, TokenKind::Vocative, addressee_);
+  t.word.referent = addressee_;
+  t.word.status = "old";
+  t.given = true;
+  return t;
+}
+
 namespace {
 bool startsWithVowel(const std::string& s) {
   return !s.empty() && std::string("aeiouAEIOU").find(s[0]) != std::string::npos;
@@ -61,11 +105,14 @@ void append(Tokens& out, const Tokens& more) { out.insert(out.end(), more.begin(
 Tokens Grammar::nounPhrase(const std::string& term, bool objectCase, const std::vector<Atom>& description,
                            const std::map<std::string, std::string>& types, const std::string& unit) {
   Tokens out;
-  // The speaker and the hearer: pronouns, always old.
+  // The speaker and the hearer: pronouns, always old; an agent spoken of: thirdPerson.
   if (scene_.findAgent(term)) {
-    std::string text = term == speaker_ ? (objectCase ? "me" : "I") : term == addressee_ ? "you" : term;
-    Token t = word(text, term == speaker_ || term == addressee_ ? TokenKind::Pronoun : TokenKind::Content,
-                   term == speaker_ ? "I" : term == addressee_ ? "you" : term);
+    if (isThirdPerson(term)) {
+      out.push_back(thirdPerson(term, objectCase));
+      return out;
+    }
+    std::string text = term == speaker_ ? (objectCase ? "me" : "I") : "you";
+    Token t = word(text, TokenKind::Pronoun, term == speaker_ ? "I" : "you");
     t.word.referent = term;
     t.word.status = "old";
     t.given = true;
@@ -173,9 +220,9 @@ Tokens Grammar::verbWords(const std::string& conceptName, const std::string& for
 
 Tokens Grammar::subject(const std::string& term, Mood mood, const std::string& modal, const std::string& verbConcept,
                         Tokens& verbGroup, const std::vector<Atom>& description,
-                        const std::map<std::string, std::string>& types) {
+                        const std::map<std::string, std::string>& types, const std::string& unit) {
   Tokens out;
-  bool third = isThirdPerson(term);
+  bool third = singularAgreement(term);
   bool be = verbConcept.empty();
   auto beForm = [&] { return term == speaker_ ? "am" : third ? "is" : "are"; };
   auto doForm = [&] { return third ? "does" : "do"; };
@@ -183,24 +230,24 @@ Tokens Grammar::subject(const std::string& term, Mood mood, const std::string& m
   switch (mood) {
     case Mood::Question: {
       out.push_back(word(be ? beForm() : doForm(), TokenKind::Function, be ? "be" : "do"));
-      append(out, nounPhrase(term, false, description, types));
+      append(out, nounPhrase(term, false, description, types, unit));
       if (!be) verbGroup = verbWords(verbConcept, "verb", false);
       return out;
     }
     case Mood::Negative:
-      append(out, nounPhrase(term, false, description, types));
+      append(out, nounPhrase(term, false, description, types, unit));
       out.push_back(word(be ? beForm() : doForm(), TokenKind::Function, be ? "be" : "do"));
       out.push_back(word("not"));
       if (!be) verbGroup = verbWords(verbConcept, "verb", false);
       return out;
     case Mood::Modal:
-      append(out, nounPhrase(term, false, description, types));
+      append(out, nounPhrase(term, false, description, types, unit));
       out.push_back(word(modal));
       if (be) out.push_back(word("be"));
       else verbGroup = verbWords(verbConcept, "verb", false);
       return out;
     default:
-      append(out, nounPhrase(term, false, description, types));
+      append(out, nounPhrase(term, false, description, types, unit));
       if (be) out.push_back(word(finite, TokenKind::Function, "be"));
       else verbGroup = verbWords(verbConcept, finite, false);
       return out;

@@ -16,7 +16,7 @@ namespace animconv::language {
 
 using scene::Atom;
 
-enum class TokenKind { Function, Content, Pronoun, Particle, Connective, Number };
+enum class TokenKind { Function, Content, Pronoun, Particle, Connective, Number, Vocative };
 
 struct Token {
   Word word;
@@ -38,9 +38,13 @@ struct DiscourseModel {
   std::set<std::string> amounts;         // "50 dollar"
   std::set<std::string> previousReferents;  // entities the previous turn mentioned
   std::set<std::string> currentReferents;
+  std::set<std::string> previousThirdPersons;  // agents the previous turn spoke of in the third person
+  std::set<std::string> currentThirdPersons;
   void endTurn() {
     previousReferents = currentReferents;
     currentReferents.clear();
+    previousThirdPersons = currentThirdPersons;
+    currentThirdPersons.clear();
   }
 };
 
@@ -60,16 +64,23 @@ class Grammar {
   // ("withdraw fifty dollars for you"), help ("help me get ..."), with the mood's verb form.
   Tokens verbPhrase(const dialogue::Content& c, Mood mood, const std::string& modal = "");
 
+  // The addressee named at the head of a turn ("Alice, ...").
+  Token vocative();
+
   Token word(const std::string& text, TokenKind kind = TokenKind::Function, const std::string& lemma = "");
   const scene::World& world() const { return world_; }
 
  private:
   Tokens subject(const std::string& term, Mood mood, const std::string& modal, const std::string& verbConcept,
-                 Tokens& verbGroup, const std::vector<Atom>& description, const std::map<std::string, std::string>& types);
+                 Tokens& verbGroup, const std::vector<Atom>& description, const std::map<std::string, std::string>& types,
+                 const std::string& unit);
   Tokens verbWords(const std::string& conceptName, const std::string& form, bool particleTakesObject);
   Token contentWord(const std::string& text, const std::string& conceptName, const std::string& lemma);
   bool hearerKnows(const std::string& entity) const;
   bool isThirdPerson(const std::string& term) const;
+  std::string pronounFor(const std::string& agent) const;
+  bool singularAgreement(const std::string& term) const;
+  Token thirdPerson(const std::string& agent, bool objectCase);
 
   const scene::Scene& scene_;
   const scene::World& world_;

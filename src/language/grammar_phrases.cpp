@@ -37,7 +37,7 @@ Tokens Grammar::clause(const Atom& atom, Mood mood, const std::vector<Atom>& des
   auto np = [&](const std::string& term) { return nounPhrase(term, true, description, types, p.unit); };
   Tokens out, verbGroup;
   if (!p.verb.empty() && !p.passive) {
-    out = subject(arg("subject"), mood, modal, p.verb, verbGroup, description, types);
+    out = subject(arg("subject"), mood, modal, p.verb, verbGroup, description, types, p.unit);
     size_t verb = out.size();
     append(out, verbGroup);
     size_t objectBegin = out.size();
@@ -52,10 +52,10 @@ Tokens Grammar::clause(const Atom& atom, Mood mood, const std::vector<Atom>& des
     if (!arg("object").empty()) append(out, np(arg("object")));
     markObject(out, verb, objectBegin, out.size());
   } else if (p.passive) {
-    out = subject(arg("object"), mood, modal, "", verbGroup, description, types);
+    out = subject(arg("object"), mood, modal, "", verbGroup, description, types, p.unit);
     append(out, verbWords(p.verb, "participle", false));
   } else {
-    out = subject(arg("subject"), mood, modal, "", verbGroup, description, types);
+    out = subject(arg("subject"), mood, modal, "", verbGroup, description, types, p.unit);
     if (!p.adjective.empty()) {
       const auto& e = world_.entry(p.adjective);
       out.push_back(contentWord(e.form("adjective"), p.adjective, e.form("adjective")));

@@ -16,7 +16,8 @@ void themeIsGivenMaterial(TurnPlan& plan, const std::string& act) {
   bool allRheme = act == "ask" || act == "request";
   for (auto& p : plan.phrases)
     for (auto& t : p.tokens) {
-      if (t.kind == TokenKind::Particle || t.kind == TokenKind::Connective || allRheme) t.word.info = "rheme";
+      if (t.kind == TokenKind::Particle || t.kind == TokenKind::Connective || t.kind == TokenKind::Vocative || allRheme)
+        t.word.info = "rheme";
       else if (isWordOfContent(t)) t.word.info = t.given ? "theme" : "rheme";
     }
 }
@@ -35,13 +36,15 @@ void functionWordsJoinTheirHead(TurnPlan& plan) {
   }
 }
 
-// New information in the rheme is in focus; so are the answer and acceptance particles and
-// the "then" that orders the plan's steps. Speaker and hearer never are.
+// New information in the rheme is in focus; so are the answer and acceptance particles, the
+// "then" that orders the plan's steps and the name that calls the addressee. Speaker and hearer,
+// said as pronouns, never are.
 void rhemeFocusIsNewInformation(TurnPlan& plan) {
   for (auto& p : plan.phrases)
     for (auto& t : p.tokens) {
       if (t.word.info != "rheme") continue;
-      if (t.kind == TokenKind::Particle || t.kind == TokenKind::Connective) t.word.focus = true;
+      if (t.kind == TokenKind::Particle || t.kind == TokenKind::Connective || t.kind == TokenKind::Vocative)
+        t.word.focus = true;
       else if ((t.kind == TokenKind::Content || t.kind == TokenKind::Number) && !t.given && t.bearer)
         t.word.focus = true;
     }
@@ -71,7 +74,9 @@ void contrastiveThemeFocus(TurnPlan& plan, const DiscourseModel& model) {
   std::set<std::string> seen;  // the contrast is drawn once, at the turn's first mention
   for (auto& p : plan.phrases)
     for (auto& t : p.tokens) {
-      if (t.kind != TokenKind::Content || !t.word.referent || !seen.insert(*t.word.referent).second) continue;
+      // The words of things (with a concept), not an agent's name: agents are no alternatives to them.
+      if (t.kind != TokenKind::Content || !t.word.referent || !t.word.conceptName) continue;
+      if (!seen.insert(*t.word.referent).second) continue;
       if (t.word.info != "theme" || t.newReferent || (t.word.status && *t.word.status != "old")) continue;
       if (previousHadEntities && !model.previousReferents.count(*t.word.referent)) t.word.focus = true;
     }

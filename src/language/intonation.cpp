@@ -1,6 +1,6 @@
 // Pitch accents, nuclear stress, boundary tones and pauses (§4.1, §4.8), after Prevost &
 // Steedman [31]: H* on rheme focus, L+H* on theme focus; L-L% ends statements, H-H% yes/no
-// questions, L-H% marks a phrase the turn continues from.
+// questions, L-H% marks a phrase the turn continues from (a vocative too: "ALICE, will you ...").
 #include "language/turn_plan.h"
 
 namespace animconv::language {
@@ -8,7 +8,7 @@ namespace animconv::language {
 namespace {
 
 constexpr double kContinuationPause = 0.25;  // "<pause> And thEn <pause>" (§4.8)
-constexpr double kParticlePause = 0.1;       // after "Yes," and "All right,"
+constexpr double kParticlePause = 0.1;       // after "Yes," and "All right," and "Alice,"
 
 void pitchAccentOnFocus(PhrasePlan& p) {
   for (auto& t : p.tokens)
@@ -17,7 +17,7 @@ void pitchAccentOnFocus(PhrasePlan& p) {
 
 bool accentable(const Token& t) {
   return (t.kind == TokenKind::Content || t.kind == TokenKind::Number || t.kind == TokenKind::Particle ||
-          t.kind == TokenKind::Connective) && t.bearer;
+          t.kind == TokenKind::Connective || t.kind == TokenKind::Vocative) && t.bearer;
 }
 
 // The nucleus is the phrase's last pitch accent. A phrase with no focus still has one: on
@@ -36,6 +36,7 @@ int nuclearStress(PhrasePlan& p) {
 std::string boundaryTone(const PhrasePlan& p, const std::string& mood) {
   switch (p.role) {
     case PhraseRole::Particle: return "L-L%";
+    case PhraseRole::Vocative:
     case PhraseRole::Continuation:
     case PhraseRole::Connective: return "L-H%";
     case PhraseRole::Final: return mood == "question" ? "H-H%" : "L-L%";
@@ -45,7 +46,7 @@ std::string boundaryTone(const PhrasePlan& p, const std::string& mood) {
 
 double pauseAfter(const PhrasePlan& p, bool last) {
   if (last) return 0;
-  if (p.role == PhraseRole::Particle) return kParticlePause;
+  if (p.role == PhraseRole::Particle || p.role == PhraseRole::Vocative) return kParticlePause;
   return kContinuationPause;
 }
 

@@ -8,7 +8,8 @@ namespace animconv::language {
 
 namespace {
 
-// Sentence-initial capital; the comma after a particle, the final stop or question mark.
+// Sentence-initial capital; the comma after a particle or a vocative, the final stop or
+// question mark.
 void punctuate(std::vector<IntonationalPhrase>& phrases, const TurnPlan& plan) {
   if (phrases.empty() || phrases.front().words.empty()) return;
   std::string& first = phrases.front().words.front().text;
@@ -18,7 +19,7 @@ void punctuate(std::vector<IntonationalPhrase>& phrases, const TurnPlan& plan) {
     bool last = i + 1 == phrases.size();
     std::string& mark = phrases[i].words.back().punctuation;
     if (last) mark = plan.mood == "question" ? "?" : ".";
-    else if (plan.phrases[i].role == PhraseRole::Particle) mark = ",";
+    else if (plan.phrases[i].role == PhraseRole::Particle || plan.phrases[i].role == PhraseRole::Vocative) mark = ",";
   }
 }
 
@@ -35,9 +36,10 @@ Utterances realize(const scene::Scene& scene, const dialogue::Dialogue& d) {
   Utterances u;
   u.scene = scene.name;
   DiscourseModel model;
-  for (const auto& turn : d.turns) {
+  for (size_t i = 0; i < d.turns.size(); ++i) {
+    const dialogue::Turn& turn = d.turns[i];
     Grammar g(scene, model, turn.speaker, turn.addressee);
-    TurnPlan plan = sayTurn(g, turn);
+    TurnPlan plan = sayTurn(g, turn, i == 0 ? nullptr : &d.turns[i - 1]);
     assignInformationStructure(plan, turn.act, model);
     Utterance utt;
     utt.index = turn.index;

@@ -67,9 +67,7 @@ void sayProposal(Grammar& g, const dialogue::Turn& t, TurnPlan& plan) {
   }
 }
 
-}  // namespace
-
-TurnPlan sayTurn(Grammar& g, const dialogue::Turn& t) {
+TurnPlan sayAct(Grammar& g, const dialogue::Turn& t) {
   TurnPlan plan;
   plan.mood = "statement";
   const dialogue::Content& c = t.content;
@@ -106,6 +104,22 @@ TurnPlan sayTurn(Grammar& g, const dialogue::Turn& t) {
   } else {
     throw Error("turn " + std::to_string(t.index) + ": the grammar cannot say a '" + t.act + "' of '" + c.kind + "'");
   }
+  return plan;
+}
+
+// A turn names its addressee when the hearers could not otherwise tell whom it is for: when the
+// speaker turns to an agent who had no part in the previous turn, neither saying it nor being
+// spoken to ("Alice, will you help me ..." after George spoke to Gilbert). A reply needs none, nor
+// does the opening turn, nor any turn of a dyad, where both agents have a part in every turn.
+bool callsTheAddressee(const dialogue::Turn& t, const dialogue::Turn* previous) {
+  return previous && t.addressee != previous->speaker && t.addressee != previous->addressee;
+}
+
+}  // namespace
+
+TurnPlan sayTurn(Grammar& g, const dialogue::Turn& t, const dialogue::Turn* previous) {
+  TurnPlan plan = sayAct(g, t);
+  if (callsTheAddressee(t, previous)) plan.phrases.insert(plan.phrases.begin(), phrase({g.vocative()}, PhraseRole::Vocative));
   return plan;
 }
 

@@ -8,6 +8,7 @@
 namespace animconv::language {
 
 enum class PhraseRole {
+  Vocative,      // "Alice,": the addressee called by name at the head of the turn
   Particle,      // "Yes", "No", "All right": a complete response of its own
   Continuation,  // a step the turn goes on from: "Get the check made out to you for fifty dollars"
   Connective,    // "and then" between steps (§4.8)
@@ -24,7 +25,8 @@ struct TurnPlan {
   std::string mood;  // "question", "statement", "command"
 };
 
-TurnPlan sayTurn(Grammar& g, const dialogue::Turn& t);
+// `previous`: the turn before, or null for the first.
+TurnPlan sayTurn(Grammar& g, const dialogue::Turn& t, const dialogue::Turn* previous);
 void assignInformationStructure(TurnPlan& plan, const std::string& act, const DiscourseModel& model);
 std::vector<IntonationalPhrase> placeIntonation(TurnPlan& plan);
 

@@ -32,12 +32,13 @@ FigureSpec parseFigure(const JsonNode& n) {
 }
 
 Agent parseAgent(const JsonNode& n) {
-  n.allowOnly({"name", "role", "voice", "figure", "personality", "gestureSpace", "position", "facing", "emblems",
-               "gaze"});
+  n.allowOnly({"name", "role", "voice", "pronoun", "figure", "personality", "gestureSpace", "position", "facing",
+               "emblems", "gaze"});
   Agent a;
   a.name = n["name"].asNonEmptyString();
   a.role = n["role"].asNonEmptyString();
   a.voice = n["voice"].asNonEmptyString();
+  if (auto p = n.find("pronoun")) a.pronoun = p->asEnum({"he", "she", "they"});
   a.figure = parseFigure(n["figure"]);
   if (auto p = n.find("personality")) a.personality = Personality::parse(*p);
   a.gestureSpace = n.get("gestureSpace", 1.0, 0.25, 3.0);

@@ -30,6 +30,8 @@ struct Agent {
   std::string name;                    // "Gilbert"
   std::string role;                    // "teller", "customer": selects the gaze tables
   std::string voice;                   // a Festival voice, e.g. "kal_diphone"
+  std::string pronoun;                 // "he", "she", "they": how others may refer back to the agent;
+                                       // empty: by name only
   FigureSpec figure;
   Personality personality;
   double gestureSpace = 1.0;           // scale of the symbolic gesture space (§4.5)

@@ -1,3 +1,3 @@
 animconv_test(language
-  SOURCES test_intonation.cpp
+  SOURCES test_intonation.cpp test_third_person.cpp
   DEPS animconv::dialogue animconv::language animconv::scene)
