@@ -10,7 +10,7 @@ const std::vector<StageInfo>& pipelineStages() {
   static const std::vector<StageInfo> stages = {
       {"plan", "Plan the dialogue from the scene's world (§4.1)", "dialogue.json", stagePlan, 4},
       {"say", "Realize the dialogue as words with information structure and intonation (§4.1)",
-       "utterances.json", stageSay, 2},
+       "utterances.json", stageSay, 4},
       {"speak", "Synthesize the speech with Festival and time every phoneme (§4.1)",
        "speech.wav, turn-NN.wav, speech.json", stageSpeak, 2},
       {"behave", "Generate gestures, facial actions, lip shapes, gaze and head moves (§4.2-4.10)",

@@ -9,6 +9,7 @@
 #include "dialogue/plan_dialogue.h"
 #include "language/realize.h"
 #include "scene/scene.h"
+#include "test_support.h"
 
 using namespace animconv;
 using nlohmann::json;
@@ -173,4 +174,34 @@ TEST_CASE("a passive frame whose subject is an amount: is five hundred dollars a
   INFO(Catch::StringMaker<std::vector<std::string>>::convert(u));
   CHECK(has(u, "Gilbert>George: Is five hundred dollars approved for you?"));
   CHECK(has(u, "George>Gilbert: No, five hundred dollars is not approved for me."));
+}
+
+TEST_CASE("animconv say takes three and four agents: the group's turns as they are said") {
+  for (const std::string name : {"bank-manager", "pharmacy"}) {
+    const auto dir = test::scratchDir("say-group-" + name);
+    const std::string scene = "scenes/" + name + ".json";
+    for (const std::string stage : {"plan", "say"}) {
+      auto r = test::runCommand(test::animconvBinary() + " " + stage + " " + scene + " --out " + dir.string() + " -q");
+      INFO(stage << ": " << r.output);
+      REQUIRE(r.exitCode == 0);
+    }
+    const auto u = lines(language::readUtterances(dir / "utterances.json"));
+    INFO(Catch::StringMaker<std::vector<std::string>>::convert(u));
+    if (name == "bank-manager") {
+      CHECK(u.at(7) == "Gilbert>Alice: Alice, will you help me get five hundred dollars approved for George?");
+      CHECK(u.at(8) == "Alice>Gilbert: Does he have a passport?");
+      CHECK(u.at(10) == "Alice>Gilbert: Gilbert, I can approve five hundred dollars for George.");
+    } else {
+      CHECK(u == std::vector<std::string>{
+                     "Pam>Phil: Will you help me get the medicine?",
+                     "Phil>Dora: Dora, will you help me get the medicine prescribed for Pam?",
+                     "Dora>Phil: Does she have a fever?",
+                     "Pam>Dora: Yes, I have a fever.",
+                     "Dora>Phil: Phil, I can prescribe the medicine for Pam.",
+                     "Phil>Dora: All right.",
+                     "Phil>Pam: Pam, I can give the medicine to you.",
+                     "Pam>Phil: All right.",
+                 });
+    }
+  }
 }
