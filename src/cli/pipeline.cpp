@@ -12,7 +12,7 @@ const std::vector<StageInfo>& pipelineStages() {
       {"say", "Realize the dialogue as words with information structure and intonation (§4.1)",
        "utterances.json", stageSay, 4},
       {"speak", "Synthesize the speech with Festival and time every phoneme (§4.1)",
-       "speech.wav, turn-NN.wav, speech.json", stageSpeak, 2},
+       "speech.wav, turn-NN.wav, speech.json", stageSpeak, 4},
       {"behave", "Generate gestures, facial actions, lip shapes, gaze and head moves (§4.2-4.10)",
        "score.json, bml/turn-NN.xml", stageBehave, 2},
       {"animate", "Turn the score into joint rotations and morph weights (§4.5, §4.10)",

@@ -11,6 +11,9 @@ const std::vector<PersonalityParameter>& personalityParameters() {
        "probability of a brow raise (AU1+AU2) on each pitch accent; 1 for a persuasive speaker (§4.9)"},
       {"blinkRate", 15, 0, 60, "manipulator blinks per minute, to wet the eyes (§4.6)"},
       {"pitchRange", 1, 0.2, 3, "scales the speaker's F0 excursions for accents and boundaries"},
+      {"pitch", 1, 0.5, 2,
+       "the speaker's register relative to the voice's own: multiplies its baseline and topline, so two agents "
+       "with one voice sound apart"},
       {"speechRate", 1, 0.5, 2, "speaking rate relative to the voice's own"},
       {"nodAmplitude", 1, 0, 3, "scales head-nod angles"},
       {"gestureRate", 1, 0, 1, "probability that a called-for gesture is performed"},

@@ -226,10 +226,12 @@ std::vector<Tone> orderTones(std::vector<Tone> tones, double earliest) {
 
 }  // namespace
 
-PitchRange voicePitchRange(const VoiceInfo& voice, double pitchRange) {
+PitchRange voicePitchRange(const VoiceInfo& voice, double pitchRange, double pitch) {
   PitchRange r;
   r.baseline = voice.f0Mean - kBaselineDeviations * voice.f0Std;
   r.topline = r.baseline + kRangeDeviations * voice.f0Std * pitchRange;
+  r.baseline *= pitch;
+  r.topline *= pitch;
   return r;
 }
 

@@ -26,8 +26,10 @@ struct PitchRange {
 };
 
 // A voice's range from its own F0 statistics, its excursions scaled by the personality's
-// pitchRange (1 = the voice's own, 0.5 = half as wide).
-PitchRange voicePitchRange(const VoiceInfo& voice, double pitchRange);
+// pitchRange (1 = the voice's own, 0.5 = half as wide), the whole range moved by its `pitch`
+// (1 = the voice's own register, 1.3 = 30 % higher: baseline and topline multiplied, so the
+// excursions keep their size in semitones).
+PitchRange voicePitchRange(const VoiceInfo& voice, double pitchRange, double pitch = 1);
 
 struct ContourSyllable {
   double start = 0, end = 0;

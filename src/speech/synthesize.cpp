@@ -47,7 +47,8 @@ SpokenTurn speakTurn(FestivalEngine& festival, const scene::Scene& scene, const 
   std::string name = turnName(u);
   if (!agent) throw InputError("utterances.json: " + name + ": the scene has no agent '" + u.speaker + "'");
   const VoiceInfo& voice = festival.useVoice(agent->voice);
-  PitchRange range = voicePitchRange(voice, agent->personality.get("pitchRange"));
+  PitchRange range =
+      voicePitchRange(voice, agent->personality.get("pitchRange"), agent->personality.get("pitch"));
   double stretch = voice.durationStretch / agent->personality.get("speechRate");
 
   SpokenTurn out;
