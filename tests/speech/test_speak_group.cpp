@@ -1,12 +1,20 @@
-// A group through the real speak stage (scenes/bank-manager.json, scenes/pharmacy.json): every
-// speaker sounds apart, measured in the audio with the pitch tracker. Two agents share a diphone
-// voice in each scene; their personality's `pitch` sets their registers apart.
+// Every speaker sounds apart: a personality's `pitch` moves its speaker's register and
+// `speechRate` its tempo, and nobody else's; a group through the real speak stage
+// (scenes/bank-manager.json, scenes/pharmacy.json), where two agents share a diphone voice,
+// has every speaker at a register of its own. Measured in the audio with the pitch tracker.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <map>
 
+#include <fstream>
+#include <iterator>
+
+#include "dialogue/plan_dialogue.h"
+#include "language/realize.h"
 #include "pitch_tracker.h"
+#include "scene/scene.h"
+#include "speech/synthesize.h"
 #include "speech/timeline.h"
 #include "test_support.h"
 
@@ -26,7 +34,49 @@ std::map<std::string, double> medianF0PerSpeaker(const speech::Timeline& t, cons
   return out;
 }
 
+std::string bytes(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// The bank dialogue spoken with George's personality changed by `edit`.
+speech::Timeline speakBank(const std::string& name, const std::function<void(nlohmann::json&)>& edit,
+                           std::filesystem::path& dir) {
+  nlohmann::json j = scene::loadScene("scenes/bank.json").document->json();
+  edit(j["agents"][1]["personality"]);
+  const scene::Scene s = scene::loadSceneText(j.dump(2), name + ".json");
+  dir = test::scratchDir("speak-" + name);
+  return speech::synthesize(s, language::realize(s, dialogue::planDialogue(s)), dir);
+}
+
 }  // namespace
+
+TEST_CASE("pitch moves its speaker's register by its factor, speechRate its tempo; the other is unchanged",
+          "[speech]") {
+  std::filesystem::path ownDir, movedDir;
+  const speech::Timeline own = speakBank("bank-own", [](nlohmann::json&) {}, ownDir);
+  const speech::Timeline moved = speakBank("bank-moved", [](nlohmann::json& p) {
+    p["pitch"] = 1.3;
+    p["speechRate"] = 1.25;
+  }, movedDir);
+  REQUIRE(own.turns.size() == moved.turns.size());
+  const auto ownF0 = medianF0PerSpeaker(own, test::trackPitch(test::readWav(ownDir / "speech.wav")));
+  const auto movedF0 = medianF0PerSpeaker(moved, test::trackPitch(test::readWav(movedDir / "speech.wav")));
+  INFO("George " << ownF0.at("George") << " -> " << movedF0.at("George") << " Hz");
+  CHECK(movedF0.at("George") / ownF0.at("George") == Approx(1.3).epsilon(0.05));
+  double ownLength = 0, movedLength = 0;
+  for (size_t i = 0; i < own.turns.size(); ++i) {
+    INFO(own.turns[i].speaker << ": " << own.turns[i].text);
+    if (own.turns[i].speaker == "George") {
+      ownLength += own.turns[i].end - own.turns[i].start;
+      movedLength += moved.turns[i].end - moved.turns[i].start;
+    } else {
+      CHECK(bytes(ownDir / own.turns[i].wav) == bytes(movedDir / moved.turns[i].wav));  // Gilbert, as he was
+    }
+  }
+  INFO("George's turns " << ownLength << " s -> " << movedLength << " s");
+  CHECK(movedLength / ownLength == Approx(1 / 1.25).epsilon(0.08));
+}
 
 TEST_CASE("animconv speak takes three and four agents, and every speaker's register is its own", "[speech]") {
   for (const std::string name : {"bank-manager", "pharmacy"}) {
