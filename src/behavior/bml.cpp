@@ -75,7 +75,7 @@ std::vector<BmlBlock> bmlBlocks(const Score& score, const speech::Timeline& time
       if (agent.agent == turn.speaker) appendGestures(b, agent);
     appendFaceGazeHead(b, score, timeline, turn);
     blocks.push_back(std::move(b));
-    if (auto listener = listenerBlock(score, timeline, turn)) blocks.push_back(std::move(*listener));
+    for (auto& listener : listenerBlocks(score, timeline, turn)) blocks.push_back(std::move(listener));
   }
   return blocks;
 }

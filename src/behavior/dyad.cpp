@@ -37,8 +37,18 @@ double FloorTable::holderGazesGiven(Activity a, bool other) const {
   return ratio(weight(a, DyadGaze::HolderOnly), weight(a, DyadGaze::HolderOnly) + weight(a, DyadGaze::Neither));
 }
 
+BystanderTable parseBystanderTable(const JsonNode& node) {
+  node.allowOnly({"looksAtSpeaker", "backChannel", "backChannelNod", "speakerGlances"});
+  BystanderTable t;
+  t.looksAtSpeaker = node["looksAtSpeaker"].asNumber(0, 1);
+  t.backChannel = node["backChannel"].asNumber(0, 1);
+  t.backChannelNod = node["backChannelNod"].asNumber(0, 1);
+  t.speakerGlances = node["speakerGlances"].asNumber(0, 1);
+  return t;
+}
+
 std::map<std::string, FloorTable> parseGazeDefaults(const JsonNode& root) {
-  root.allowOnly({"description", "roles"});
+  root.allowOnly({"description", "roles", "bystanders"});
   std::map<std::string, FloorTable> roles;
   for (const auto& [role, node] : root["roles"].members()) {
     const scene::GazeTable table = scene::parseGazeTable(node);
@@ -53,6 +63,7 @@ DyadModel DyadModel::load(const scene::Scene& scene, const std::filesystem::path
   auto doc = JsonDocument::parseFile(defaults);
   const std::map<std::string, FloorTable> roles = parseGazeDefaults(doc->root());
   DyadModel m;
+  m.bystanders_ = parseBystanderTable(doc->root()["bystanders"]);
   for (size_t i = 0; i < scene.agents.size(); ++i) {
     const scene::Agent& agent = scene.agents[i];
     auto it = roles.find(agent.role);
@@ -84,11 +95,12 @@ double DyadModel::stateProbability(const std::string& holder, Activity a, DyadGa
 }
 
 // Each node's state set, relative to the state it is entered in (§4.8).
-NodeProbabilities DyadModel::nodeProbabilities(const std::string& holder) const {
+NodeProbabilities DyadModel::nodeProbabilities(const std::string& holder, const std::string& addressee) const {
   const FloorTable& t = tableOf(holder);
-  std::string other;
-  for (const auto& [name, table] : agents_)
-    if (name != holder) other = name;
+  std::string other = addressee;
+  if (other.empty())
+    for (const auto& [name, table] : agents_)
+      if (name != holder) other = name;
   const FloorTable& listener = other.empty() ? t : tableOf(other);
   NodeProbabilities p;
   // Talking, seeking the other's eyes: mutual gaze.

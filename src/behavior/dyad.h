@@ -7,6 +7,12 @@
 // the floor (models/gaze-defaults.json, replaceable per agent in the scene); a node of the
 // gaze net is characterized by a set of states, and its probability is that sub-matrix's
 // probability relative to the particular state it is entered in.
+//
+// A group (three or four agents) is read as a dyad plus bystanders, turn by turn: the speaker
+// and the turn's addressee are the pair, and their nets run the dyad's nodes with the
+// speaker's table exactly as with two agents; every other agent is a bystander of that turn
+// and takes its probabilities from the file's "bystanders" table (BystanderTable). With two
+// agents there are no bystanders and nothing changes.
 #include <array>
 #include <filesystem>
 #include <map>
@@ -39,6 +45,15 @@ struct FloorTable {
   double holderGazesGiven(Activity a, bool otherGazes) const;
 };
 
+// How a bystander of a turn (neither its speaker nor its addressee) takes part, and how the
+// speaker includes the bystanders (models/gaze-defaults.json "bystanders").
+struct BystanderTable {
+  double looksAtSpeaker = 0.8;           // at the turn's start: looks at the speaker (else the addressee)
+  double backChannel = 0.4;              // after the speaker's within-turn signal: looks back at the speaker
+  double backChannelNod = 0.2;           //   ... and nods (the addressee nods by its role's backChannelNod)
+  double speakerGlances = 0.3;           // the speaker's look on an accent goes to a bystander instead
+};
+
 // The probability of each node of the gaze net while a holder of this table has the floor.
 struct NodeProbabilities {
   double shortTurnSpeaker = 0;           // planning/short-turn: speaker looks at listener (mutual gaze)
@@ -66,11 +81,18 @@ class DyadModel {
   const FloorTable& tableOf(const std::string& agent) const;
   // The 24-state distribution: P(holder, activity, gaze) with the floor shares.
   double stateProbability(const std::string& holder, Activity a, DyadGaze g) const;
-  NodeProbabilities nodeProbabilities(const std::string& holder) const;
+  // `addressee`: the turn's, whose table gives the back-channel nod; empty: the other agent
+  // of a dyad.
+  NodeProbabilities nodeProbabilities(const std::string& holder, const std::string& addressee = "") const;
+  const BystanderTable& bystanders() const { return bystanders_; }
 
  private:
   std::map<std::string, FloorTable> agents_;
+  BystanderTable bystanders_;
 };
+
+// models/gaze-defaults.json "bystanders": every probability given, each 0..1.
+BystanderTable parseBystanderTable(const JsonNode& node);
 
 // models/gaze-defaults.json: a complete table (scene/gaze_table.h) for each role.
 std::map<std::string, FloorTable> parseGazeDefaults(const JsonNode& root);

@@ -56,7 +56,7 @@ void appendGaze(BmlBlock& b, const AgentScore& a, const std::string& other, doub
     const double end = i + 1 < a.gaze.size() ? a.gaze[i + 1].start : std::max(to, g.start + g.duration);
     std::string e = fmt::format("<gaze id=\"gaze-{}-{}-{:02}\" target=\"{}\" influence=\"HEAD\" start=\"{}\" "
                                 "ready=\"{}\" relax=\"{}\" end=\"{}\"",
-                                a.agent, b.turn, i, xmlEscape(other), at(b, g.start), at(b, g.start + g.duration),
+                                a.agent, b.turn, i, xmlEscape(g.at.empty() ? other : g.at), at(b, g.start), at(b, g.start + g.duration),
                                 at(b, end), at(b, end));
     if (auto [dir, angle] = gazeOffset(g.target); dir) e += fmt::format(" offsetDirection=\"{}\" offsetAngle=\"{}\"", dir, angle);
     e += fmt::format(" animconv:target=\"{}\" animconv:point=\"{:.3f} {:.3f} {:.3f}\" animconv:node=\"{}\"/>",
@@ -109,19 +109,20 @@ void appendFaceGazeHead(BmlBlock& block, const Score& score, const speech::Timel
   if (const AgentScore* a = findAgent(score, turn.speaker)) appendFaceGazeHead(block, *a, otherOf(score, turn.speaker), from, to);
 }
 
-std::optional<BmlBlock> listenerBlock(const Score& score, const speech::Timeline& t, const speech::Turn& turn) {
-  const std::string listener = otherOf(score, turn.speaker);
-  const AgentScore* a = findAgent(score, listener);
-  if (!a || listener == turn.speaker) return std::nullopt;
-  BmlBlock b;
-  b.turn = turn.index;
-  b.id = fmt::format("turn-{:02}-{}", turn.index, listener);
-  b.characterId = listener;
-  b.origin = turn.start;
+std::vector<BmlBlock> listenerBlocks(const Score& score, const speech::Timeline& t, const speech::Turn& turn) {
+  std::vector<BmlBlock> blocks;
   const auto [from, to] = turnSpan(t, turn);
-  appendFaceGazeHead(b, *a, turn.speaker, from, to);
-  if (b.elements.empty()) return std::nullopt;
-  return b;
+  for (const AgentScore& a : score.agents) {
+    if (a.agent == turn.speaker) continue;
+    BmlBlock b;
+    b.turn = turn.index;
+    b.id = fmt::format("turn-{:02}-{}", turn.index, a.agent);
+    b.characterId = a.agent;
+    b.origin = turn.start;
+    appendFaceGazeHead(b, a, turn.speaker, from, to);
+    if (!b.elements.empty()) blocks.push_back(std::move(b));
+  }
+  return blocks;
 }
 
 void appendFaceGazeHead(BmlBlock& block, const AgentScore& agent, const std::string& otherAgent, double from,

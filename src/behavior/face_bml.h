@@ -14,7 +14,8 @@ void appendFaceGazeHead(BmlBlock& block, const AgentScore& agent, const std::str
                         double to);
 // The speaker's face, gaze and head from the turn's start to the next turn's (from 0 for the first).
 void appendFaceGazeHead(BmlBlock& block, const Score& score, const speech::Timeline& t, const speech::Turn& turn);
-// The listener's block for the same span, "turn-NN-<listener>", if it does anything there.
-std::optional<BmlBlock> listenerBlock(const Score& score, const speech::Timeline& t, const speech::Turn& turn);
+// Each listener's block for the same span, "turn-NN-<listener>", for every agent but the
+// speaker (the addressee and, in a group, the bystanders) that does anything there.
+std::vector<BmlBlock> listenerBlocks(const Score& score, const speech::Timeline& t, const speech::Turn& turn);
 
 }  // namespace animconv::behavior

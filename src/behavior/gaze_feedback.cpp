@@ -1,5 +1,6 @@
 #include "behavior/gaze_feedback.h"
 
+#include <algorithm>
 #include <tuple>
 
 namespace animconv::behavior {
@@ -10,14 +11,14 @@ constexpr double kGiveUp = 0.6;  // seconds after a pause's end: the other net d
 
 FeedbackNet::FeedbackNet(DyadFloor& floor, std::string agent, size_t pause, int turn)
     : patnet::Net("feedback-net:" + agent), floor_(floor), agent_(std::move(agent)), pause_(pause), turn_(turn) {
-  const NodeProbabilities p = floor_.model->nodeProbabilities(event().speaker);
+  const NodeProbabilities p = nodeProbabilitiesFor();
   auto decide = [this](const char* d) { return [this, d] { decision_ = d; }; };
   // The nodes: the speaker's side, then the listener's.
   node("feedback");
   setInitial("feedback");
   node("within-turn", decide("within-turn"));
   node("speaker-signals", [this] {
-    gazeAt(floor_, agent_, "other", now(), decision_);
+    gazeAt(floor_, agent_, "other", now(), decision_, event().listener);
     floor_.feedback[pause_] = {true, true, now(), false, 0};
   });
   node("no-signal", [this] { floor_.feedback[pause_] = {true, false, now(), false, 0}; });
@@ -27,7 +28,7 @@ FeedbackNet::FeedbackNet(DyadFloor& floor, std::string agent, size_t pause, int 
        [this] { gazeAt(floor_, agent_, turn_ % 2 ? "away-right" : "away-left", now(), decision_); });
   node("done");  // final: the net exits
   node("await-signal", &FeedbackNet::awaitSignal);
-  node("listener-looks-back", [this] { gazeAt(floor_, agent_, "other", now(), decision_); });
+  node("listener-looks-back", [this] { gazeAt(floor_, agent_, "other", now(), decision_, event().speaker); });
   node("back-channel-nod");
   node("listener-nods", [this] { headNod(floor_, agent_, false, now()); });
   node("back-channel-over", [this] {  // final
@@ -65,6 +66,21 @@ FeedbackNet::FeedbackNet(DyadFloor& floor, std::string agent, size_t pause, int 
   always("await-signal", "back-channel-unsignalled", "the speaker gave no signal");
   always("listener-looks-back", "back-channel-nod");
   always("listener-nods", "back-channel-over");
+}
+
+// The turn's probabilities; a bystander of a group (dyad.h) looks back and nods by the
+// bystanders' table, less likely without a signal in the same ratio as the addressee.
+NodeProbabilities FeedbackNet::nodeProbabilitiesFor() const {
+  NodeProbabilities p = floor_.model->nodeProbabilities(event().speaker, event().listener);
+  const bool bystander = !speaking() && event().listener != agent_ && floor_.scene->agents.size() > 2;
+  if (!bystander) return p;
+  const BystanderTable& by = floor_.model->bystanders();
+  const double unsignalled = p.backChannel > 0 ? p.backChannelUnsignalled / p.backChannel : 0;
+  p.backChannel = by.backChannel;
+  p.backChannelUnsignalled = std::min(1.0, by.backChannel * unsignalled);
+  p.backChannelNod = by.backChannelNod;
+  p.backChannelNodUnsignalled = std::min(1.0, by.backChannelNod * unsignalled);
+  return p;
 }
 
 // "The final step ... is reached after some delay" (§4.8): the continuation waits for the

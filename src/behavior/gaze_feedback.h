@@ -4,7 +4,8 @@
 // lasts never swallows a phoneme (the gaze net is entered at every phoneme, §4.10). The
 // speaker's instance decides the within-turn signal and, once the listener's back-channel is
 // over, the continuation signal; the listener's instance waits for the speaker's decision and
-// then looks back and/or nods, less likely when no signal was given.
+// then looks back and/or nods, less likely when no signal was given. In a group the speaker
+// signals to the addressee, and every listener (addressee and bystanders) may answer it.
 #include <string>
 
 #include "behavior/gaze_net.h"
@@ -19,6 +20,7 @@ class FeedbackNet : public patnet::Net {
  private:
   const GazeEvent& event() const { return floor_.events[pause_]; }
   bool speaking() const { return event().speaker == agent_; }
+  NodeProbabilities nodeProbabilitiesFor() const;
   void awaitBackChannel();
   void awaitSignal();
 

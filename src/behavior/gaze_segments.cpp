@@ -35,6 +35,7 @@ std::vector<GazeEvent> gazeEvents(const speech::Timeline& t) {
     std::vector<size_t> accents;
     for (size_t i = 0; i < ps.size(); ++i)
       if (isAccentedSegmentStart(ps, i)) accents.push_back(i);
+    const std::string next = ti + 1 < t.turns.size() ? t.turns[ti + 1].speaker : "";
     const bool isShort = turn.end - turn.start < kShortTurn;
     const bool isQuestion = turn.mood == "question";
     const bool isAnswer = turn.act == "answer";
@@ -56,6 +57,7 @@ std::vector<GazeEvent> gazeEvents(const speech::Timeline& t) {
       e.turn = static_cast<int>(ti);
       e.speaker = turn.speaker;
       e.listener = turn.addressee;
+      e.nextSpeaker = next;
       e.symbol = ps[i].phoneme->symbol;
       e.word = ps[i].word->text;
       e.turnStart = i == 0;
@@ -78,6 +80,7 @@ std::vector<GazeEvent> gazeEvents(const speech::Timeline& t) {
       e.turn = static_cast<int>(ti);
       e.speaker = turn.speaker;
       e.listener = turn.addressee;
+      e.nextSpeaker = next;
       e.symbol = "pau";
       e.withinTurnPause = true;
       out.push_back(e);

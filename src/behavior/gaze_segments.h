@@ -16,7 +16,8 @@ inline constexpr double kShortTurn = 1.5;  // seconds: a shorter turn brings mut
 struct GazeEvent {
   double time = 0, end = 0;
   int turn = -1;                         // index into Timeline::turns
-  std::string speaker, listener;
+  std::string speaker, listener;         // listener: the turn's addressee
+  std::string nextSpeaker;               // the next turn's speaker; empty after the last turn
   std::string symbol;                    // the phoneme, or "pau" for a within-turn pause
   std::string word;                      // the word it belongs to, for the trace
   bool withinTurnPause = false;          // feedback: a grammatical pause inside the turn

@@ -7,13 +7,16 @@
 
 namespace animconv::behavior {
 
-std::array<double, 3> gazePoint(const scene::Scene& scene, const std::string& agent, const std::string& target) {
+std::array<double, 3> gazePoint(const scene::Scene& scene, const std::string& agent, const std::string& target,
+                                const std::string& at) {
   const scene::Agent& me = scene.agent(agent);
-  const scene::Agent& other = scene.other(agent);
   const std::array<double, 3> eye{me.position[0], me.position[1] + kEyeHeight, me.position[2]};
-  const std::array<double, 3> otherEye{other.position[0], other.position[1] + kEyeHeight, other.position[2]};
-  if (target == "other") return otherEye;
-  if (target == "up") return {otherEye[0], otherEye[1] + 0.3, otherEye[2]};
+  if (target == "other" || target == "up") {
+    const scene::Agent& other = at.empty() ? scene.other(agent) : scene.agent(at);
+    const std::array<double, 3> otherEye{other.position[0], other.position[1] + kEyeHeight, other.position[2]};
+    if (target == "other") return otherEye;
+    return {otherEye[0], otherEye[1] + 0.3, otherEye[2]};
+  }
   // The facing direction on the floor: the scene's, or toward the group's centre (for two
   // agents, the other agent's eyes).
   const std::array<double, 3> centre = scene.facingPoint(agent);

@@ -12,9 +12,11 @@ namespace animconv::behavior {
 inline constexpr double kEyeHeight = 1.6;         // metres above the floor
 inline const std::vector<std::string> kGazeTargets = {"other", "up", "away-left", "away-right", "down"};
 
-// The point `agent` looks at for a symbolic target: "other" (the other agent's eyes), "up"
-// (slightly above them), "away-left", "away-right" (40 degrees aside, 2 m off), "down".
-std::array<double, 3> gazePoint(const scene::Scene& scene, const std::string& agent, const std::string& target);
+// The point `agent` looks at for a symbolic target: "other" (the eyes of the agent `at`; with
+// two agents `at` may be empty: the other one), "up" (slightly above them), "away-left",
+// "away-right" (40 degrees aside, 2 m off), "down".
+std::array<double, 3> gazePoint(const scene::Scene& scene, const std::string& agent, const std::string& target,
+                                const std::string& at = "");
 
 // How long the move to a target takes, seconds: larger shifts take longer.
 double gazeMoveDuration(const std::string& from, const std::string& to);

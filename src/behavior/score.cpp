@@ -67,7 +67,19 @@ void checkGesture(const JsonNode& n, const Gesture& g, const std::set<std::strin
     n["superimposedOn"].fail("expected the id of another gesture of this agent, found '" + *g.superimposedOn + "'");
 }
 
-void checkAgent(const JsonNode& n, const AgentScore& a, const std::vector<std::string>* handshapes) {
+// "other" and "up" name the agent looked at in a group; "at" is one of the scene's other agents.
+void checkGazeAt(const JsonNode& gn, const GazeShift& g, const std::string& agent, const scene::Scene* scene) {
+  const bool atAgent = g.target == "other" || g.target == "up";
+  if (!g.at.empty() && !atAgent) gn["at"].fail("expected no \"at\" for the target '" + g.target + "'");
+  if (!scene) return;
+  if (atAgent && g.at.empty() && scene->agents.size() > 2)
+    gn.fail("expected \"at\": the agent looked at, in a scene of " + std::to_string(scene->agents.size()) + " agents");
+  if (!g.at.empty() && (g.at == agent || !scene->findAgent(g.at)))
+    gn["at"].fail("expected the name of another agent in the scene, found '" + g.at + "'");
+}
+
+void checkAgent(const JsonNode& n, const AgentScore& a, const std::vector<std::string>* handshapes,
+                const scene::Scene* scene) {
   std::set<std::string> ids;
   const JsonNode gestures = n["gestures"];
   for (size_t i = 0; i < a.gestures.size(); ++i)
@@ -105,6 +117,7 @@ void checkAgent(const JsonNode& n, const AgentScore& a, const std::vector<std::s
     gn["start"].asNumber(0, 1e5);
     gn["duration"].asNumber(0, 60);
     gn["target"].asEnum(kGazeTargets);
+    checkGazeAt(gn, a.gaze[i], a.agent, scene);
     for (size_t k = 0; k < 3; ++k) gn["point"].at(k).asNumber(-1e3, 1e3);
   }
   const JsonNode head = n["head"];
@@ -143,7 +156,7 @@ Score parseScore(const JsonNode& root, const scene::Scene* scene, const std::vec
       for (const auto& a : scene->agents) list.push_back(a.name);
       requireAgent(an["agent"], s.agents[i].agent, list);
     }
-    checkAgent(an, s.agents[i], handshapes);
+    checkAgent(an, s.agents[i], handshapes, scene);
   }
   if (scene)
     for (const auto& a : scene->agents)

@@ -89,6 +89,9 @@ struct GazeShift {
   std::string target;                    // "other" (the other's eyes), "up", "away-left", "away-right", "down"
   std::array<double, 3> point{0, 0, 0};  // world space, metres
   std::string node;                      // gaze-net node that chose it: "beginning-of-turn", ...
+  // For "other" and "up" in a group: the agent looked at. Left out (empty) with two agents,
+  // where the other agent is the only one.
+  std::string at;
 };
 
 struct HeadMove {
@@ -158,7 +161,7 @@ constexpr auto jsonFields(const LipKey*) {
 constexpr auto jsonFields(const GazeShift*) {
   return std::tuple{jsonField("start", &GazeShift::start), jsonField("duration", &GazeShift::duration),
                     jsonField("target", &GazeShift::target), jsonField("point", &GazeShift::point),
-                    jsonField("node", &GazeShift::node)};
+                    jsonField("node", &GazeShift::node), jsonField("at", &GazeShift::at, JsonRule::OmitEmpty)};
 }
 constexpr auto jsonFields(const HeadMove*) {
   using H = HeadMove;

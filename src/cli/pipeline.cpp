@@ -14,7 +14,7 @@ const std::vector<StageInfo>& pipelineStages() {
       {"speak", "Synthesize the speech with Festival and time every phoneme (§4.1)",
        "speech.wav, turn-NN.wav, speech.json", stageSpeak, 4},
       {"behave", "Generate gestures, facial actions, lip shapes, gaze and head moves (§4.2-4.10)",
-       "score.json, bml/turn-NN.xml", stageBehave, 2},
+       "score.json, bml/turn-NN.xml", stageBehave, 4},
       {"animate", "Turn the score into joint rotations and morph weights (§4.5, §4.10)",
        "animation.glb", stageAnimate, 2},
       {"direct", "Cut the conversation into shots and place a camera for each (He, Cohen, Salesin '96)",

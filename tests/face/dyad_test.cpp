@@ -2,8 +2,14 @@
 // to the state they are entered in; per-role tables, replaceable in the scene.
 #include <catch2/catch.hpp>
 
+#include <fstream>
+#include <functional>
+
+#include <nlohmann/json.hpp>
+
 #include "behavior/dyad.h"
 #include "core/error.h"
+#include "test_support.h"
 #include "timeline_builder.h"
 
 using namespace animconv;
@@ -76,4 +82,50 @@ TEST_CASE("a bad gaze table is one located error") {
   const auto unknownRole = test::bankScene([](nlohmann::json& j) { j["agents"][0]["role"] = "juggler"; });
   CHECK_THROWS_WITH(DyadModel::load(unknownRole, "models/gaze-defaults.json"),
                     Catch::Contains("no gaze table for the role 'juggler'"));
+}
+
+TEST_CASE("the bystanders' table of gaze-defaults.json: read strictly, each problem one located error") {
+  std::ifstream in("models/gaze-defaults.json");
+  const nlohmann::json defaults = nlohmann::json::parse(in);
+  const auto scene = test::bankScene();
+  const auto dir = test::scratchDir("dyad-bystanders");
+  auto loadWith = [&](const std::function<void(nlohmann::json&)>& edit) {
+    nlohmann::json j = defaults;
+    edit(j);
+    const auto file = dir / "gaze-defaults.json";
+    std::ofstream(file) << j.dump(2);
+    return DyadModel::load(scene, file);
+  };
+  CHECK(loadWith([](nlohmann::json&) {}).bystanders().looksAtSpeaker == defaults["bystanders"]["looksAtSpeaker"]);
+  auto errorOf = [&](const std::function<void(nlohmann::json&)>& edit) -> Error {
+    try {
+      loadWith(edit);
+    } catch (const Error& e) {
+      return e;
+    }
+    FAIL("no error");
+    throw;
+  };
+  const Error missing = errorOf([](nlohmann::json& j) { j["bystanders"].erase("backChannelNod"); });
+  CHECK(missing.jsonPath() == "bystanders");
+  CHECK(std::string(missing.what()).find("backChannelNod") != std::string::npos);
+  CHECK(missing.loc().line > 0);
+  const Error range = errorOf([](nlohmann::json& j) { j["bystanders"]["speakerGlances"] = 1.5; });
+  CHECK(range.jsonPath() == "bystanders.speakerGlances");
+  const Error unknown = errorOf([](nlohmann::json& j) { j["bystanders"]["glare"] = 0.1; });
+  CHECK(std::string(unknown.what()).find("glare") != std::string::npos);
+  const Error absent = errorOf([](nlohmann::json& j) { j.erase("bystanders"); });
+  CHECK(std::string(absent.what()).find("bystanders") != std::string::npos);
+}
+
+TEST_CASE("roles beyond the bank's have gaze tables: manager, doctor, bystander") {
+  for (const char* role : {"manager", "doctor", "bystander"}) {
+    const auto s = test::bankScene([&](nlohmann::json& j) { j["agents"][0]["role"] = role; });
+    const auto m = DyadModel::load(s, "models/gaze-defaults.json");
+    const NodeProbabilities p = m.nodeProbabilities("Gilbert");
+    INFO(role);
+    CHECK(p.accent > 0);
+    CHECK(p.accent < 1);
+    CHECK(m.tableOf("Gilbert").backChannelNod > 0);
+  }
 }

@@ -104,7 +104,7 @@ TEST_CASE("beliefsAbout is kept per other agent") {
   CHECK(gilbert.beliefsAbout.at("Alice") == std::vector<Atom>{{"teller", "Gilbert"}});
 }
 
-TEST_CASE("check, plan, say and speak take a three-agent scene; a stage that cannot take it yet refuses it and writes nothing") {
+TEST_CASE("check, plan, say, speak and behave take a three-agent scene; a stage that cannot take it yet refuses it and writes nothing") {
   const fs::path dir = test::scratchDir("group-scene");
   const fs::path scene = dir / "bank-three.json";
   std::ofstream(scene) << bankGroup(1, false).dump(2);
@@ -120,14 +120,14 @@ TEST_CASE("check, plan, say and speak take a three-agent scene; a stage that can
   CHECK(fs::exists(planned / "dialogue.json"));
 
   const fs::path out = dir / "out";
-  for (const std::string stage : {"behave", "animate", "render", "run"}) {
+  for (const std::string stage : {"animate", "render", "run"}) {
     auto r = test::runCommand(test::animconvBinary() + " " + stage + " " + scene.string() + " --quiet --out " +
                               out.string());
     INFO(stage << ": " << r.output);
     CHECK(r.exitCode == 2);
     // One line: the file, line and column of `agents`, and the stage that refused.
     CHECK(r.output.find("animconv: " + scene.string() + ":3:13: agents: the " +
-                        (stage == "run" ? std::string("behave") : stage) + " stage") == 0);
+                        (stage == "run" ? std::string("animate") : stage) + " stage") == 0);
     CHECK(r.output.find(" stage handles at most 2 agents so far; this scene has 3") != std::string::npos);
     CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
     CHECK_FALSE(fs::exists(out));
