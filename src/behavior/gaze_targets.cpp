@@ -17,12 +17,7 @@ std::array<double, 3> gazePoint(const scene::Scene& scene, const std::string& ag
     if (target == "other") return otherEye;
     return {otherEye[0], otherEye[1] + 0.3, otherEye[2]};
   }
-  // The facing direction on the floor: the scene's, or toward the group's centre (for two
-  // agents, the other agent's eyes).
-  const std::array<double, 3> centre = scene.facingPoint(agent);
-  double heading;
-  if (me.facingDegrees) heading = *me.facingDegrees * std::numbers::pi / 180;
-  else heading = std::atan2(centre[0] - eye[0], centre[2] - eye[2]);
+  const double heading = facingHeading(scene, agent);
   auto aside = [&](double degrees, double distance, double drop) -> std::array<double, 3> {
     // Positive degrees turn to the looker's left (counter-clockwise seen from above, y up).
     const double h = heading + degrees * std::numbers::pi / 180;
@@ -32,6 +27,13 @@ std::array<double, 3> gazePoint(const scene::Scene& scene, const std::string& ag
   if (target == "away-right") return aside(-40, 2.0, 0.2);
   if (target == "down") return aside(0, 1.0, 0.8);
   throw Error("unknown gaze target '" + target + "'");
+}
+
+double facingHeading(const scene::Scene& scene, const std::string& agent) {
+  const scene::Agent& me = scene.agent(agent);
+  if (me.facingDegrees) return *me.facingDegrees * std::numbers::pi / 180;
+  const std::array<double, 3> centre = scene.facingPoint(agent);
+  return std::atan2(centre[0] - me.position[0], centre[2] - me.position[2]);
 }
 
 double gazeMoveDuration(const std::string& from, const std::string& to) {

@@ -18,6 +18,10 @@ inline const std::vector<std::string> kGazeTargets = {"other", "up", "away-left"
 std::array<double, 3> gazePoint(const scene::Scene& scene, const std::string& agent, const std::string& target,
                                 const std::string& at = "");
 
+// The agent's facing on the floor, radians from +z toward +x: the scene's `facing`, or toward
+// the group's centre (for two agents, the other agent).
+double facingHeading(const scene::Scene& scene, const std::string& agent);
+
 // How long the move to a target takes, seconds: larger shifts take longer.
 double gazeMoveDuration(const std::string& from, const std::string& to);
 

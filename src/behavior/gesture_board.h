@@ -3,6 +3,7 @@
 // output, in the order they were made), where the hands were last sent, and the data they
 // time themselves by. One board per agent; parse-net, gest-nets and beat-nets all write it.
 #include <deque>
+#include <map>
 #include <string>
 
 #include "behavior/gesture_dictionary.h"
@@ -21,6 +22,7 @@ struct GestureBoard {
   std::deque<Gesture> gestures;          // stable references: nets keep an index
   std::deque<bool> live;                 // a representational gesture the hands are in now
   HandState hands;                       // where the hands were last sent
+  std::map<std::string, GesturePrototype> pointing;  // the deictic toward each other agent
 
   // A new record from a plan; its id is provisional until the score is put together.
   size_t add(const PlannedGesture& plan);

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "behavior/gesture_board.h"
+#include "behavior/gesture_pointing.h"
 #include "behavior/parse_net.h"
 #include "core/error.h"
 #include "patnet/scheduler.h"
@@ -56,6 +57,7 @@ GestureResult generateGestures(const scene::Scene& scene, const speech::Timeline
     b.dictionary = &dictionary;
     b.limits = &limits;
     b.hands = restHands(limits);
+    b.pointing = pointingGestures(scene, agent.name);
     order.push_back(agent.name);
     scheduler.invoke<ParseNet>(b, timeline, agent.personality.get("gestureRate"));
   }

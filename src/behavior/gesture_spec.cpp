@@ -1,6 +1,8 @@
 #include "behavior/gesture_spec.h"
 
 #include <algorithm>
+#include <optional>
+#include <set>
 
 namespace animconv::behavior {
 
@@ -113,14 +115,27 @@ void extendOverConcept(GestureCall& c, const speech::Phrase& phrase) {
 
 }  // namespace
 
-std::vector<GestureCall> specifyGestures(const speech::Turn& turn, const GestureDictionary& dictionary) {
+// A third party present, referred to for the first time in the turn: a deictic toward them.
+static std::optional<WordCall> thirdPartyCall(const speech::Turn& turn, const speech::Word& w,
+                                              const std::map<std::string, GesturePrototype>* pointing,
+                                              std::set<std::string>& pointedAt) {
+  if (!pointing || !w.referent || *w.referent == turn.speaker || *w.referent == turn.addressee) return std::nullopt;
+  const auto it = pointing->find(*w.referent);
+  if (it == pointing->end() || !pointedAt.insert(*w.referent).second) return std::nullopt;
+  return WordCall{"deictic", "reference to " + *w.referent + ", a third party present", &it->second};
+}
+
+std::vector<GestureCall> specifyGestures(const speech::Turn& turn, const GestureDictionary& dictionary,
+                                         const std::map<std::string, GesturePrototype>* pointing) {
   std::vector<GestureCall> out;
+  std::set<std::string> pointedAt;
   for (int p = 0; p < static_cast<int>(turn.phrases.size()); ++p) {
     const speech::Phrase& phrase = turn.phrases[p];
     std::vector<GestureCall> calls;
     for (int w = 0; w < static_cast<int>(phrase.words.size()); ++w) {
       const speech::Word& word = phrase.words[w];
-      WordCall c = wordCall(word, dictionary);
+      const std::optional<WordCall> toThirdParty = thirdPartyCall(turn, word, pointing, pointedAt);
+      WordCall c = toThirdParty ? *toThirdParty : wordCall(word, dictionary);
       if (c.type.empty()) continue;
       if (!calls.empty() && calls.back().words.back() == w - 1 && calls.back().type == c.type &&
           sameCall(phrase.words[w - 1], word, c.type)) {

@@ -4,7 +4,11 @@
 // abstract, deictic for spatializeable) go with rhematic elements and hearer-new
 // references whose concept is in the dictionary; beats go with such items when their
 // content cannot be represented spatially, and with discourse-new definite references. At
-// most one representational gesture is made per intonational phrase.
+// most one representational gesture is made per intonational phrase. A reference to an agent
+// present who is neither the speaker nor the addressee (a third party) is spatializeable
+// too: a deictic toward where that agent stands, in the gesturer's space, on the turn's first
+// reference to them.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -29,7 +33,9 @@ bool callsForRepresentation(const speech::Word& w);   // hearer-new, or rhematic
 bool isDiscourseNewDefinite(const speech::Word& w);   // "fifty dollars": new to the discourse only
 bool isProminent(const speech::Word& w);              // accented or in focus
 
-std::vector<GestureCall> specifyGestures(const speech::Turn& turn, const GestureDictionary& dictionary);
+// `pointing`: for each other agent of the scene, the deictic toward them (gesture_pointing.h).
+std::vector<GestureCall> specifyGestures(const speech::Turn& turn, const GestureDictionary& dictionary,
+                                         const std::map<std::string, GesturePrototype>* pointing = nullptr);
 
 // The instant the accented (or, for beats, the stressed) syllable's vowel begins.
 double anchorVowel(const speech::Phrase& phrase, int word);

@@ -95,7 +95,7 @@ void ParseNet::readTurn() {
   const speech::Turn& turn = timeline_.turns[turn_];
   window_ = speakingWindow(timeline_, turn_);
   std::vector<PlannedGesture> plans =
-      planGestures(turn, specifyGestures(turn, *board_.dictionary), *board_.dictionary, *board_.limits, window_);
+      planGestures(turn, specifyGestures(turn, *board_.dictionary, &board_.pointing), *board_.dictionary, *board_.limits, window_);
   std::stable_partition(plans.begin(), plans.end(), [](const PlannedGesture& g) { return g.call.type == "beat"; });
   plans_ = std::move(plans);
   next_ = 0;

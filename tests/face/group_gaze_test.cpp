@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -251,4 +252,40 @@ TEST_CASE("group score: the reader wants the agent looked at in a group, and one
   CHECK(itself.find("expected the name of another agent in the scene, found '" + self + "'") != std::string::npos);
   const std::string away = failure([](nlohmann::json& g) { g["target"] = "down"; });
   CHECK(away.find("expected no \"at\" for the target 'down'") != std::string::npos);
+}
+
+TEST_CASE("group gestures: a reference to a third party present brings a deictic toward where they stand") {
+  for (const GroupRun* run : {&bankManager(), &pharmacy()}) {
+    const Score score = readScore(run->dir / "score.json", &run->scene);
+    int deictics = 0;
+    for (const auto& a : score.agents)
+      for (const auto& g : a.gestures) {
+        if (g.type != "deictic" || !run->scene.findAgent(g.conceptName)) continue;
+        const speech::Turn& turn = run->timeline.turns.at(g.words.front().turn);
+        INFO(a.agent << " points at " << g.conceptName << " in turn " << turn.index << ": " << turn.text);
+        ++deictics;
+        // Toward a third party of the turn, on a word that refers to them.
+        CHECK(turn.speaker == a.agent);
+        CHECK(g.conceptName != turn.addressee);
+        const auto& w = turn.phrases.at(g.words.front().phrase).words.at(g.words.front().word);
+        CHECK(w.referent == g.conceptName);
+        // The pointing hand is on the side where that agent stands, seen from the gesturer's facing.
+        const auto& me = run->scene.agent(a.agent);
+        const auto& them = run->scene.agent(g.conceptName);
+        const auto centre = run->scene.facingPoint(a.agent);
+        const double fx = centre[0] - me.position[0], fz = centre[2] - me.position[2];
+        const double tx = them.position[0] - me.position[0], tz = them.position[2] - me.position[2];
+        // The sine of their bearing, > 0 to the gesturer's left (x is the figure's left facing +z).
+        const double leftness = (fz * tx - fx * tz) / (std::hypot(fx, fz) * std::hypot(tx, tz));
+        const auto& key = g.trajectory.back();
+        if (leftness > 0.5) CHECK(g.hands == "left");
+        if (leftness < -0.5) CHECK(g.hands == "right");
+        const bool ahead = std::abs(leftness) < 0.25;
+        if (ahead) CHECK((key.right && key.right->lateral == "center"));
+        const HandPose& pose = g.hands == "left" ? *key.left : *key.right;
+        CHECK(pose.handshape == "point");
+        CHECK(pose.distance == "far");
+      }
+    CHECK(deictics > 0);
+  }
 }
