@@ -14,6 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(AnimconvDependencies)
 include(AnimconvHelpers)
+include(AnimconvSanitizers)
 
 # One library per pipeline stage, in pipeline order (README.md). A stage links only
 # core and the contracts of the stages before it.
