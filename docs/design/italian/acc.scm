@@ -1,0 +1,2 @@
+(load "lib.scm")
+(show "sì è perché più città")

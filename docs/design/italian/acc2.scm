@@ -1,0 +1,3 @@
+(load "lib.scm")
+(show "si e perche piu citta")
+(show "perche'")

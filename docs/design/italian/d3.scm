@@ -1,0 +1,4 @@
+(load "lib.scm")
+(show "Ho un assegno in bianco")
+(show "ho un assegno in bianco")
+(show "Ho un")

@@ -1,0 +1,2 @@
+(voice_pc_diphone)
+(format t "%l\n" (cdr (assoc (quote Text) UttTypes)))
