@@ -11,8 +11,8 @@
 # whose power gives animconv's irradiance, with the key light's sphere radius), which lights
 # cast shadows, and the ambient colour as a uniform world. What is not: the Blinn-Phong
 # highlight (left out), the ambient term's 0.5 m occlusion reach (Cycles' world light has none),
-# the rim light's restriction to the figures (Blender 3.4 has no light linking) and the
-# background's gradient.
+# the rim light (it lights only the figures in animconv; Blender 3.4 has no light linking, so
+# it is left out rather than let it light the back wall) and the background's gradient.
 import json
 import math
 import os
@@ -69,6 +69,8 @@ scene.camera = cam
 # The lights: animconv's intensity I (irradiance at 1 m, per colour) lights a Lambert surface
 # with albedo * I / d^2; a Cycles point light of power P gives albedo / pi * P / (4 pi d^2).
 for i, l in enumerate(rig["lights"]):
+    if l["figuresOnly"]:
+        continue  # the rim lights only the figures; without light linking it would light the wall
     intensity = l["intensity"]
     strength = max(intensity)
     data = bpy.data.lights.new(f"light{i}", type="POINT")
