@@ -66,7 +66,7 @@ TEST_CASE("a field list writes every member under its key, and reads back the sa
   CHECK(back.start == 0.5);
 }
 
-TEST_CASE("OmitEmpty and a predicate leave a field out; absent fields keep their defaults") {
+TEST_CASE("OmitEmpty and a predicate leave a field out, and absent fields keep their defaults") {
   TimedWord w;
   w.text = "no";
   w.answer = true;

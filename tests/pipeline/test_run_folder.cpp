@@ -72,7 +72,7 @@ TEST_CASE("a stage refuses a run folder that another animconv writes, and leaves
   }
 }
 
-TEST_CASE("render chunks share a run folder; no other stage starts while one renders") {
+TEST_CASE("render chunks share a run folder, and no other stage starts while one renders") {
   const fs::path dir = preparedRun("pipeline-run-folder-chunks");
   {
     // As a farm's chunk would while it renders.

@@ -52,7 +52,7 @@ speech::Timeline speakBank(const std::string& name, const std::function<void(nlo
 
 }  // namespace
 
-TEST_CASE("pitch moves its speaker's register by its factor, speechRate its tempo; the other is unchanged",
+TEST_CASE("pitch moves its speaker's register by its factor, speechRate its tempo, and the other is unchanged",
           "[speech]") {
   std::filesystem::path ownDir, movedDir;
   const speech::Timeline own = speakBank("bank-own", [](nlohmann::json&) {}, ownDir);
