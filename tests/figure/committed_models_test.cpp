@@ -19,7 +19,7 @@ using namespace animconv::figure;
 TEST_CASE("the committed models are what the generator writes (regenerate with scripts/make-models)") {
   const auto dir = test::scratchDir("figure-regenerated");
   const auto written = writeFigureModels("models/figures.json", dir);
-  REQUIRE(written.size() == 2);
+  REQUIRE(written.size() == 3);
   for (const auto& path : written) {
     INFO("stale: models/" << path.filename().string() << " differs from the generator's output; run scripts/make-models");
     CHECK(readFile(path) == readFile("models" / path.filename()));
@@ -30,10 +30,25 @@ TEST_CASE("the committed models pass the Khronos glTF validator with no errors")
   REQUIRE_FALSE(test::runCommand("node --version").exitCode);
   INFO("the validator is installed by scripts/setup (npm install in scripts/node)");
   REQUIRE(std::filesystem::is_directory("scripts/node/node_modules/gltf-validator"));
-  const auto r = test::runCommand("node scripts/node/validate-gltf.js models/jack-tall.glb models/jack-stout.glb");
+  const auto r = test::runCommand(
+      "node scripts/node/validate-gltf.js models/jack-tall.glb models/jack-stout.glb models/jack-slight.glb");
   INFO(r.output);
   CHECK(r.exitCode == 0);
-  CHECK_THAT(r.output, Catch::Contains("jack-tall.glb: 0 errors") && Catch::Contains("jack-stout.glb: 0 errors"));
+  CHECK_THAT(r.output, Catch::Contains("jack-tall.glb: 0 errors") && Catch::Contains("jack-stout.glb: 0 errors") &&
+                           Catch::Contains("jack-slight.glb: 0 errors"));
+}
+
+TEST_CASE("the three figures differ in build: stature, shoulders and reach apart by a few centimetres") {
+  const char* models[] = {"models/jack-tall.glb", "models/jack-stout.glb", "models/jack-slight.glb"};
+  std::vector<Measures> m;
+  for (const char* model : models) m.push_back(loadFigureModel(model).measures);
+  for (size_t i = 0; i < m.size(); ++i)
+    for (size_t j = i + 1; j < m.size(); ++j) {
+      INFO(models[i] << " against " << models[j]);
+      CHECK(std::fabs(m[i].height - m[j].height) > 0.05);
+      CHECK(std::fabs(m[i].shoulderWidth - m[j].shoulderWidth) > 0.01);
+      CHECK(std::fabs(m[i].armLength - m[j].armLength) > 0.01);
+    }
 }
 
 TEST_CASE("every segment is a closed, consistently oriented surface with unit normals") {
@@ -62,7 +77,7 @@ TEST_CASE("every segment is a closed, consistently oriented surface with unit no
 }
 
 TEST_CASE("the figures stand on the floor and are as tall as their stature") {
-  for (const char* model : {"models/jack-tall.glb", "models/jack-stout.glb"}) {
+  for (const char* model : {"models/jack-tall.glb", "models/jack-stout.glb", "models/jack-slight.glb"}) {
     const FigureModel f = loadFigureModel(model);
     const auto world = f.skeleton().forward(f.skeleton().restPose());
     float lo = 1e9f, hi = -1e9f;
