@@ -19,8 +19,8 @@ static AgentScore& agentScore(Score& score, const std::string& name) {
 // Gestures (§4.2-4.4): parse-net, gest-nets and beat-nets.
 static void addGestures(Score& score, const scene::Scene& scene, const speech::Timeline& timeline,
                         const BehaveOptions& options) {
-  const GestureDictionary dictionary =
-      loadGestureDictionary(options.gestureDictionary.value_or(findModelFile(scene.file, "gestures.json")));
+  const GestureDictionary dictionary = withSceneGestures(
+      loadGestureDictionary(options.gestureDictionary.value_or(findModelFile(scene.file, "gestures.json"))), scene);
   const GestureLimits limits = loadGestureLimits(options.motionLimits.value_or(findModelFile(scene.file, "motion-limits.json")));
   GestureResult result = generateGestures(scene, timeline, dictionary, limits);
   for (auto& [agent, gestures] : result.gestures) agentScore(score, agent).gestures = std::move(gestures);
@@ -41,7 +41,7 @@ Score behave(const scene::Scene& scene, const speech::Timeline& timeline, const 
 }
 
 void checkInputs(const scene::Scene& scene) {
-  loadGestureDictionary(findModelFile(scene.file, "gestures.json"));
+  withSceneGestures(loadGestureDictionary(findModelFile(scene.file, "gestures.json")), scene);
   loadGestureLimits(findModelFile(scene.file, "motion-limits.json"));
   VisemeTable::load(findModelFile(scene.file, "visemes.json"));
   DyadModel::load(scene, findModelFile(scene.file, "gaze-defaults.json"));

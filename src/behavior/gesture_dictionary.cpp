@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "behavior/gesture_spec.h"
 #include "core/json_document.h"
 
 namespace animconv::behavior {
@@ -94,6 +95,28 @@ GestureDictionary parseGestureDictionary(const JsonNode& root) {
 GestureDictionary loadGestureDictionary(const std::filesystem::path& path) {
   auto doc = JsonDocument::parseFile(path);
   return parseGestureDictionary(doc->root());
+}
+
+GestureDictionary withSceneGestures(GestureDictionary dictionary, const scene::Scene& scene) {
+  if (!scene.document) return dictionary;
+  const auto section = scene.document->root().find("gestures");
+  if (!section) return dictionary;
+  if (!section->isObject()) section->fail("expected an object of gestures by concept, as in models/gestures.json");
+  for (const auto& [name, node] : section->members()) {
+    const auto entry = scene.world.lexicon.find(name);
+    if (entry == scene.world.lexicon.end())
+      node.fail("no concept '" + name + "' in world.lexicon; a scene's gesture is for one of its world's concepts");
+    GesturePrototype g = parsePrototype(name, node, {"iconic", "metaphoric", "deictic"});
+    const std::string semanticClass = scene::toString(entry->second.semanticClass);
+    const std::string calledFor = representationalType(semanticClass);
+    if (g.type != calledFor)
+      node["type"].fail("concept '" + name + "' is " + semanticClass + ", which calls for " +
+                        (calledFor.empty() ? std::string("no representational gesture")
+                                           : (calledFor == "iconic" ? "an " : "a ") + calledFor + " gesture") +
+                        " (§4.2)");
+    dictionary.gestures.insert_or_assign(name, std::move(g));
+  }
+  return dictionary;
 }
 
 }  // namespace animconv::behavior

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "behavior/score.h"
+#include "scene/scene.h"
 
 namespace animconv {
 class JsonNode;
@@ -39,6 +40,14 @@ struct GestureDictionary {
 
 GestureDictionary loadGestureDictionary(const std::filesystem::path& path);
 GestureDictionary parseGestureDictionary(const JsonNode& root);
+
+// The dictionary with the scene's own `gestures` section merged over it: an object of
+// prototypes by concept in the format of models/gestures.json's `gestures`, so that a new
+// world brings the iconic and metaphoric gestures of its concepts. A scene's prototype
+// replaces the dictionary's for the same concept. Each names a concept of the scene's
+// world.lexicon, of the type its semantic class calls for (§4.2); errors are located in the
+// scene file.
+GestureDictionary withSceneGestures(GestureDictionary dictionary, const scene::Scene& scene);
 
 // A hand pose in the gesture-space vocabulary of score.h; unknown words are located errors.
 HandPose parseHandPose(const JsonNode& node);

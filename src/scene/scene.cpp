@@ -114,7 +114,8 @@ SpeechSettings parseSpeech(const JsonNode& n) {
 Scene parse(std::shared_ptr<const JsonDocument> doc, std::filesystem::path file) {
   JsonNode root = doc->root();
   if (!root.isObject()) root.fail("expected a scene object");
-  root.allowOnly({"$schema", "name", "description", "seed", "agents", "world", "stage", "render", "speech"});
+  // `gestures` is read by the behave stage (behavior/gesture_dictionary.h), which owns its format.
+  root.allowOnly({"$schema", "name", "description", "seed", "agents", "world", "gestures", "stage", "render", "speech"});
   Scene s;
   s.file = std::move(file);
   s.document = doc;
