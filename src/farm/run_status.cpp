@@ -180,6 +180,12 @@ RunStatus runStatus(const FarmRun& run, const std::optional<QueueView>& queue, F
   s.framesOnDisk = frames.count();
   for (const ChunkJob& c : run.chunks) s.tasks.push_back(taskStatus(run, c, queue));
   s.mux = muxStatus(run, queue);
+  // A mux still waiting on its dependency after a render task failed for good can never run;
+  // Slurm marks it DependencyNeverSatisfied only at a later scheduling pass.
+  if (s.mux.phase == Phase::Pending && s.count(Phase::Failed)) {
+    s.mux.phase = Phase::Failed;
+    s.mux.detail = "cannot run: a render task failed";
+  }
   std::error_code ec;
   s.mp4 = s.mux.phase == Phase::Done && fs::is_regular_file(run.mp4(), ec);
   for (const TaskStatus& t : s.tasks)
