@@ -116,7 +116,6 @@ void runInBatch(const StageInfo& stage, StageContext& ctx) {
 
 int runStage(const StageInfo& stage, const Options& o) {
   StageContext ctx = makeContext(o);
-  requireStageHandles(stage, ctx.scene);
   const RunFolderLock lock(ctx.outDir, lockModeOf(stage, ctx), std::string("animconv ") + stage.name);
   runInBatch(stage, ctx);
   return kExitOk;
@@ -165,11 +164,6 @@ int runPipeline(const Options& o) {
   StageContext ctx = makeContext(o);
   const auto& stages = pipelineStages();
   preflight(ctx.scene);  // what a later stage would find wrong, before the first one runs
-  // A scene some stage cannot take yet is refused before the first stage writes anything.
-  for (const StageInfo& stage : stages) {
-    if (stage.name == o.stopBefore) break;
-    requireStageHandles(stage, ctx.scene);
-  }
   const RunFolderLock lock(ctx.outDir, RunFolderLock::Mode::Exclusive, "animconv run");
   std::vector<StageTiming> timings;
   std::unique_ptr<ChildStage> mux;
@@ -284,7 +278,7 @@ int main(int argc, char** argv) {
 
   // The whole scene as glTF, for Blender or three.js: on demand, not part of run.
   static const StageInfo exportStage{"export", "Write the figures, set, lights and cameras as one glTF file",
-                                     "scene.glb", stageExport, 2};
+                                     "scene.glb", stageExport};
   auto* exportCmd = app.add_subcommand("export", std::string(exportStage.summary) + "; writes scene.glb");
   addCommonOptions(exportCmd, o);
   exportCmd->callback([&] { exitCode = runStage(exportStage, o); });

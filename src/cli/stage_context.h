@@ -52,12 +52,7 @@ struct StageInfo {
   const char* summary;  // one line for --help
   const char* output;   // what it writes into the run folder
   StageFn run;
-  size_t maxAgents = 0; // the largest group the stage handles yet; a larger scene is refused (set by every stage)
 };
-
-// Throws a located InputError (at the scene's `agents`) naming the stage when the scene has
-// more agents than the stage handles, before it reads or writes anything.
-void requireStageHandles(const StageInfo& stage, const scene::Scene& scene);
 
 // The pipeline in order (README.md's table); each stage's function lives in cmd_<stage>.cpp.
 const std::vector<StageInfo>& pipelineStages();

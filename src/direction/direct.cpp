@@ -1,5 +1,7 @@
 #include "direction/direct.h"
 
+#include <map>
+
 #include <fmt/core.h>
 
 #include "core/time.h"
@@ -71,6 +73,21 @@ Gesturing gesturingFrames(const behavior::Score& score, const FigureTrack& track
 
 }  // namespace
 
+std::vector<std::vector<size_t>> cameraSetups(const std::vector<Shot>& shots) {
+  std::vector<std::vector<size_t>> setups;
+  std::map<std::string, size_t> byKey;
+  for (size_t i = 0; i < shots.size(); ++i) {
+    const Shot& s = shots[i];
+    // The establishing shot's camera depends on the group alone; the others on whom they film
+    // and from whose side.
+    const std::string key = s.subject.empty() ? s.kind : s.kind + "\n" + s.subject + "\n" + s.speaker + "\n" + s.addressee;
+    const auto [it, added] = byKey.emplace(key, setups.size());
+    if (added) setups.emplace_back();
+    setups[it->second].push_back(i);
+  }
+  return setups;
+}
+
 double filmAspect(const scene::Scene& scene) {
   return static_cast<double>(scene.render.width) / static_cast<double>(scene.render.height);
 }
@@ -121,9 +138,17 @@ ShotList direct(const scene::Scene& scene, const speech::Timeline& timeline, con
     s.speaker = p.speaker;
     s.addressee = p.addressee;
     s.reason = p.reason;
-    const CameraPose pose = frameShot(p, s.first, s.last, scene, track, gesturing, static_cast<float>(list.aspect));
-    s.position = point(pose.position), s.target = point(pose.target), s.fovDegrees = pose.fovDegrees;
     list.shots.push_back(std::move(s));
+  }
+  // One camera per setup, framed over the frames of all its shots (cameraSetups).
+  for (const std::vector<size_t>& setup : cameraSetups(list.shots)) {
+    std::vector<FrameSpan> spans;
+    for (size_t i : setup) spans.push_back({list.shots[i].first, list.shots[i].last});
+    const CameraPose pose = frameShot(planned[setup.front()], spans, scene, track, gesturing, static_cast<float>(list.aspect));
+    for (size_t i : setup) {
+      Shot& s = list.shots[i];
+      s.position = point(pose.position), s.target = point(pose.target), s.fovDegrees = pose.fovDegrees;
+    }
   }
   return list;
 }

@@ -37,33 +37,35 @@ enum Parts { kHead = 1, kHands = 2, kChest = 4, kWaist = 8, kGesturingHands = 16
 
 // The corners of an agent's head and hand boxes, and its chest and waist joints, at every frame.
 void addPoints(std::vector<glm::vec3>& points, const FigureTrack& track, const Gesturing& gesturing, size_t agent,
-               int64_t first, int64_t last, int parts) {
-  for (int64_t f = first; f <= last; ++f) {
-    const FigureFrame& ff = track.at(agent, f);
-    if (parts & kHead) {
-      for (const auto& c : ff.head.corners()) points.push_back(c);
-      points.push_back(glm::vec3(ff.head.centre().x, ff.head.hi.y + kHeadroom, ff.head.centre().z));
+               const std::vector<FrameSpan>& spans, int parts) {
+  for (const FrameSpan& span : spans)
+    for (int64_t f = span.first; f <= span.last; ++f) {
+      const FigureFrame& ff = track.at(agent, f);
+      if (parts & kHead) {
+        for (const auto& c : ff.head.corners()) points.push_back(c);
+        points.push_back(glm::vec3(ff.head.centre().x, ff.head.hi.y + kHeadroom, ff.head.centre().z));
+      }
+      if ((parts & kHands) || ((parts & kGesturingHands) && gesturing[agent][static_cast<size_t>(f)]))
+        for (const Bounds* b : {&ff.leftHand, &ff.rightHand})
+          for (const auto& c : b->corners()) points.push_back(c);
+      if (parts & kChest) points.push_back(ff.chest);
+      if (parts & kWaist) points.push_back(ff.pelvis);
     }
-    if ((parts & kHands) || ((parts & kGesturingHands) && gesturing[agent][static_cast<size_t>(f)]))
-      for (const Bounds* b : {&ff.leftHand, &ff.rightHand})
-        for (const auto& c : b->corners()) points.push_back(c);
-    if (parts & kChest) points.push_back(ff.chest);
-    if (parts & kWaist) points.push_back(ff.pelvis);
-  }
 }
 
 // Steps the eye back along its view until it is outside every figure over the shot's frames
 // (a wide gesture may sweep a hand where a close camera stands).
-glm::vec3 outsideFigures(glm::vec3 eye, glm::vec3 target, const FigureTrack& track, int64_t first, int64_t last) {
+glm::vec3 outsideFigures(glm::vec3 eye, glm::vec3 target, const FigureTrack& track, const std::vector<FrameSpan>& spans) {
   const glm::vec3 back = glm::normalize(eye - target);
   for (int step = 0; step < 40; ++step) {
     bool inside = false;
     for (size_t a = 0; a < track.agents.size() && !inside; ++a)
-      for (int64_t f = first; f <= last && !inside; ++f) {
-        Bounds b = track.at(a, f).body;
-        b.lo -= glm::vec3(0.08f), b.hi += glm::vec3(0.08f);
-        inside = b.contains(eye);
-      }
+      for (const FrameSpan& span : spans)
+        for (int64_t f = span.first; f <= span.last && !inside; ++f) {
+          Bounds b = track.at(a, f).body;
+          b.lo -= glm::vec3(0.08f), b.hi += glm::vec3(0.08f);
+          inside = b.contains(eye);
+        }
     if (!inside) return eye;
     eye += back * 0.05f;
   }
@@ -116,23 +118,19 @@ float distanceFor(glm::vec3 from, glm::vec3 dir, float start, const std::vector<
   return distance;
 }
 
-CameraPose frameShot(const PlannedShot& shot, int64_t first, int64_t last, const scene::Scene& scene,
+CameraPose frameShot(const PlannedShot& shot, const std::vector<FrameSpan>& spans, const scene::Scene& scene,
                      const FigureTrack& track, const Gesturing& gesturing, float aspect) {
+  const int64_t first = spans.front().first;
   std::vector<glm::vec3> points;
   glm::vec3 eye(0.0f);
   float margin = 0.1f, minFov = 8.0f, maxFov = 60.0f;
   if (shot.kind == "establishing" || shot.subject.empty()) {
     // The line of interest of a group: its two agents farthest apart.
-    size_t a = 0, b = scene.agents.size() > 1 ? 1 : 0;
-    for (size_t i = 0; i < scene.agents.size(); ++i)
-      for (size_t j = i + 1; j < scene.agents.size(); ++j)
-        if (glm::length(vec(scene.agents[i].position) - vec(scene.agents[j].position)) >
-            glm::length(vec(scene.agents[a].position) - vec(scene.agents[b].position)))
-          a = i, b = j;
+    const auto [a, b] = widestPair(scene);
     glm::vec3 centre(0.0f);
     for (const auto& agent : scene.agents) {
       const size_t t = track.agentIndex(agent.name);
-      addPoints(points, track, gesturing, t, first, last, kHead | kHands | kWaist);
+      addPoints(points, track, gesturing, t, spans, kHead | kHands | kWaist);
       centre += headAt(track, t, first);
     }
     centre /= static_cast<float>(scene.agents.size());
@@ -150,38 +148,55 @@ CameraPose frameShot(const PlannedShot& shot, int64_t first, int64_t last, const
     const glm::vec3 away = flat(o - s);  // from the subject toward the one it talks with
     if (shot.kind == "over-the-shoulder") {
       eye = o + away * 0.9f + side * 0.55f + glm::vec3(0, 0.05f, 0);
-      addPoints(points, track, gesturing, subject, first, last, kHead | kChest | kWaist | kGesturingHands);
+      addPoints(points, track, gesturing, subject, spans, kHead | kChest | kWaist | kGesturingHands);
       minFov = 14.0f;
     } else {
       // Closer and reaction: 40 degrees off the line, toward the cameras' side.
       const float angle = glm::radians(40.0f);
       const glm::vec3 dir = away * std::cos(angle) + side * std::sin(angle);
-      addPoints(points, track, gesturing, subject, first, last, kHead | kChest | kGesturingHands);
+      addPoints(points, track, gesturing, subject, spans, kHead | kChest | kGesturingHands);
       margin = 0.12f;
       const glm::vec3 from = s - glm::vec3(0, 0.04f, 0);
       eye = from + dir * distanceFor(from, dir, 1.5f, points, aspect, margin, reaction ? 20.0f : 24.0f);
     }
   }
   CameraPose pose = aimAt(eye, points, aspect, margin, minFov, maxFov);
-  const glm::vec3 moved = outsideFigures(pose.position, pose.target, track, first, last);
+  const glm::vec3 moved = outsideFigures(pose.position, pose.target, track, spans);
   if (moved != pose.position) pose = aimAt(moved, points, aspect, margin, minFov, maxFov);
   return pose;
 }
 
 CameraPose defaultTwoShot(const scene::Scene& scene, float figureTop, float aspect) {
-  const glm::vec3 a = vec(scene.agents[0].position), b = vec(scene.agents[1].position);
-  const glm::vec3 mid = 0.5f * (a + b);
+  const auto [ia, ib] = widestPair(scene);
+  const glm::vec3 a = vec(scene.agents[ia].position), b = vec(scene.agents[ib].position);
+  glm::vec3 mid = 0.5f * (a + b);
   glm::vec3 axis = b - a;
   axis.y = 0;
-  const float separation = glm::length(axis);
+  float width = glm::length(axis) + 0.8f;
   const glm::vec3 side = cameraSide(a, b);
+  // A group: every agent across the frame, and the camera as much nearer the wall as the agent
+  // standing nearest to it is in front of the group's centre.
+  float inFront = 0;
+  if (scene.agents.size() > 2) {
+    const glm::vec3 along = flat(axis);
+    glm::vec3 centre(0.0f);
+    for (const auto& agent : scene.agents) centre += vec(agent.position);
+    centre /= static_cast<float>(scene.agents.size());
+    float lo = 0, hi = 0;
+    for (const auto& agent : scene.agents) {
+      const glm::vec3 d = vec(agent.position) - centre;
+      lo = std::min(lo, glm::dot(d, along)), hi = std::max(hi, glm::dot(d, along));
+      inFront = std::max(inFront, glm::dot(d, side));
+    }
+    mid = centre + along * (0.5f * (lo + hi));
+    width = hi - lo + 0.8f;
+  }
   // Vertical framing: from a little above the heads down to below the counter top, where
-  // the hands gesture (§4.5); horizontal: both figures and their gesture space.
+  // the hands gesture (§4.5); horizontal: every figure and its gesture space.
   const float top = figureTop + 0.12f, bottom = std::max(0.0f, figureTop - 1.15f);
   const float fov = 28.0f;
   const float tanHalf = std::tan(glm::radians(fov) * 0.5f);
-  const float width = separation + 0.8f;
-  const float distance = std::max((top - bottom) * 0.5f / tanHalf, width * 0.5f / (tanHalf * aspect));
+  const float distance = std::max((top - bottom) * 0.5f / tanHalf, width * 0.5f / (tanHalf * aspect)) + inFront;
   const glm::vec3 target(mid.x, 0.5f * (top + bottom), mid.z);
   // Slightly above the faces, looking down a little, as a person standing would.
   CameraPose pose;

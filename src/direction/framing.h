@@ -36,14 +36,21 @@ CameraPose aimAt(glm::vec3 eye, const std::vector<glm::vec3>& points, float aspe
 // Per agent of the track, per frame: whether the agent's hands are gesturing.
 using Gesturing = std::vector<std::vector<bool>>;
 
-// The camera of a planned shot over its frames [first, last].
-CameraPose frameShot(const PlannedShot& shot, int64_t first, int64_t last, const scene::Scene& scene,
+// Frames first..last, inclusive.
+struct FrameSpan {
+  int64_t first = 0, last = 0;
+};
+
+// The camera of a planned shot over the frames of `spans` (the first span's first frame places
+// the agents): one shot's frames, or those of every shot of one camera setup (direct.h).
+CameraPose frameShot(const PlannedShot& shot, const std::vector<FrameSpan>& spans, const scene::Scene& scene,
                      const FigureTrack& track, const Gesturing& gesturing, float aspect);
 
-// The fixed default two-shot: perpendicular to the line between the first two agents, on the
-// cameras' side, at a 28 degree field of view, from 0.12 m above the figures' tops
-// (`figureTop`) down 1.27 m, both agents and 0.4 m on either side; the eye 0.18 m above the
-// frame's centre, looking slightly down.
+// The fixed default two-shot: perpendicular to the line between the two agents (in a group, the
+// two farthest apart), on the cameras' side, at a 28 degree field of view, from 0.12 m above
+// the figures' tops (`figureTop`) down 1.27 m, every agent and 0.4 m on either side; the eye
+// 0.18 m above the frame's centre, looking slightly down. A group's shot stands back by as
+// much as its nearest agent stands in front of the group's centre.
 CameraPose defaultTwoShot(const scene::Scene& scene, float figureTop, float aspect);
 
 }  // namespace animconv::direction

@@ -6,6 +6,19 @@
 
 namespace animconv::direction {
 
+std::pair<size_t, size_t> widestPair(const scene::Scene& scene) {
+  auto apart = [&](size_t i, size_t j) {
+    const auto& p = scene.agents[i].position;
+    const auto& q = scene.agents[j].position;
+    return std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
+  };
+  size_t a = 0, b = scene.agents.size() > 1 ? 1 : 0;
+  for (size_t i = 0; i < scene.agents.size(); ++i)
+    for (size_t j = i + 1; j < scene.agents.size(); ++j)
+      if (apart(i, j) > apart(a, b)) a = i, b = j;
+  return {a, b};
+}
+
 glm::vec3 cameraSide(glm::vec3 a, glm::vec3 b) {
   glm::vec3 axis = b - a;
   axis.y = 0;

@@ -34,7 +34,7 @@ struct AgentSetup {
   behavior::GestureSpace gestureSpace;          // models/motion-limits.json, as behave reads it
   double gestureScale = 1.0;                    // the agent's gestureSpace
   Placement placement;
-  Vec3 otherEyes{0, 1.6, 0};   // world: where "other" is
+  Vec3 otherEyes{0, 1.6, 0};   // world: the eyes of the agent looked at first (animate.cpp firstLookedAt)
   double breathingPhase = 0;
 };
 

@@ -20,6 +20,21 @@ struct AgentParts {
   Placement placement;
 };
 
+// Whom an agent's eyes rest on before its first gaze shift: in a dyad the other agent; in a
+// group the agent its earliest shift toward someone names (score.json `at`), or else the next
+// agent in the scene's order.
+size_t firstLookedAt(const scene::Scene& scene, const behavior::AgentScore& score, size_t self) {
+  const size_t n = scene.agents.size();
+  if (n == 2) return 1 - self;
+  const behavior::GazeShift* first = nullptr;
+  for (const auto& g : score.gaze)
+    if (!g.at.empty() && (first == nullptr || g.start < first->start)) first = &g;
+  if (first != nullptr)
+    for (size_t j = 0; j < n; ++j)
+      if (j != self && scene.agents[j].name == first->at) return j;
+  return (self + 1) % n;
+}
+
 }  // namespace
 
 std::vector<figure::FigureModel> loadFigures(const scene::Scene& scene) {
@@ -74,10 +89,10 @@ AnimateResult animate(const scene::Scene& scene, const behavior::Score& score, c
   for (size_t i = 0; i < scene.agents.size(); ++i) {
     const auto& a = scene.agents[i];
     const AgentParts& self = *parts[i];
-    const AgentParts& other = *parts[1 - i];
     AgentSetup setup;
     setup.skeleton = &self.skeleton;
     setup.score = &score.agent(a.name);
+    const AgentParts& other = *parts[firstLookedAt(scene, *setup.score, i)];
     setup.handshapes = &handshapes;
     setup.jawDegrees = self.figure.jawOpeningDegrees.empty() ? visemeJaw : self.figure.jawOpeningDegrees;
     setup.limits = limits;

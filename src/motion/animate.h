@@ -1,5 +1,5 @@
 #pragma once
-// The animate stage (§4.5, §4.10): the score and the figure models -> both agents' poses
+// The animate stage (§4.5, §4.10): the score and the figure models -> every agent's pose
 // and face weights at every frame of the conversation -> animation.glb.
 #include <filesystem>
 #include <string>

@@ -19,8 +19,10 @@ LightRig lightsFor(const scene::Scene& scene) {
     lights.push_back({"fill", {2.4, 1.6, 2.6}, {0.80, 0.88, 1.0}, 0.22, 0.0});
     lights.push_back({"rim", {0.4, 3.0, -1.5}, {1.0, 0.97, 0.92}, 0.50, 0.0});
   }
-  const glm::vec3 centre = 0.5f * (vec(scene.agents[0].position) + vec(scene.agents[1].position)) +
-                           glm::vec3(0, 1.3f, 0);
+  // The lights' strengths are given at the group's centre, at chest height.
+  glm::vec3 centre(0.0f);
+  for (const auto& a : scene.agents) centre += vec(a.position);
+  centre = centre / static_cast<float>(scene.agents.size()) + glm::vec3(0, 1.3f, 0);
   LightRig rig;
   for (const auto& l : lights) {
     RenderLight r;

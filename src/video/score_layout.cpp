@@ -115,7 +115,8 @@ ScoreRow faceRow(const behavior::AgentScore& agent) {
   return row;
 }
 
-// Gaze holds from one shift to the next: toward the other agent or away (§4.7).
+// Gaze holds from one shift to the next: toward the other agent (in a group, the one named) or
+// away (§4.7).
 ScoreRow gazeRow(const behavior::AgentScore& agent, double duration) {
   ScoreRow row{"gaze", {}, 1};
   std::vector<behavior::GazeShift> shifts = agent.gaze;
@@ -123,7 +124,9 @@ ScoreRow gazeRow(const behavior::AgentScore& agent, double duration) {
   for (size_t i = 0; i < shifts.size(); ++i) {
     const double until = i + 1 < shifts.size() ? shifts[i + 1].start : std::max(duration, shifts[i].start);
     const bool atOther = shifts[i].target == "other";
-    addSpan(row.marks, shifts[i].start, until, shifts[i].target, atOther ? kGazeAtOther : kGazeAway, 0);
+    // In a group the mark names the agent looked at.
+    const std::string label = atOther && !shifts[i].at.empty() ? shifts[i].at : shifts[i].target;
+    addSpan(row.marks, shifts[i].start, until, label, atOther ? kGazeAtOther : kGazeAway, 0);
   }
   return row;
 }

@@ -10,8 +10,11 @@
 
 #include <fstream>
 
+#include <glm/geometric.hpp>
+
 #include "core/atomic_file.h"
 #include "core/rng.h"
+#include "render/camera.h"
 
 namespace animconv::test {
 
@@ -65,6 +68,13 @@ const BankRun& bankRun() {
     return r;
   }();
   return run;
+}
+
+glm::dvec3 onFilm(const direction::Shot& shot, double aspect, glm::dvec3 p) {
+  const render::CameraRig c = render::cameraOf(shot, static_cast<float>(aspect));
+  const glm::dvec3 q = p - glm::dvec3(c.eye);
+  const double z = glm::dot(q, glm::dvec3(c.forward));
+  return {glm::dot(q, glm::dvec3(c.right)) / (z * c.tanHalfFov * c.aspect), glm::dot(q, glm::dvec3(c.up)) / (z * c.tanHalfFov), z};
 }
 
 std::filesystem::path sceneWithCamera(const std::filesystem::path& scene, const std::string& cameraJson,

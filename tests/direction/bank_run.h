@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <string>
 
+#include <glm/vec3.hpp>
+
 #include "behavior/score.h"
 #include "direction/shots.h"
 #include "speech/timeline.h"
@@ -28,6 +30,9 @@ CommandResult animconvIn(const std::string& args, const std::filesystem::path& o
 // A copy of `scene` (a scene file) with stage.camera replaced by `cameraJson`, written into `dir`.
 std::filesystem::path sceneWithCamera(const std::filesystem::path& scene, const std::string& cameraJson,
                                       const std::filesystem::path& dir);
+
+// The point p on the film of `shot`'s camera in [-1, 1]^2 (x right, y up); z <= 0 behind it.
+glm::dvec3 onFilm(const direction::Shot& shot, double aspect, glm::dvec3 p);
 
 // A fresh run folder holding the shared run's speech.json, score.json and animation.glb.
 std::filesystem::path copyOfBankRun(const std::string& name);

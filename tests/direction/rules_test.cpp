@@ -26,14 +26,6 @@ bool insideWord(const speech::Timeline& t, double time) {
   return false;
 }
 
-// The point on the film of `shot`'s camera in [-1, 1]^2 (x right, y up); z <= 0 behind it.
-glm::dvec3 onFilm(const direction::Shot& shot, double aspect, glm::dvec3 p) {
-  const render::CameraRig c = render::cameraOf(shot, static_cast<float>(aspect));
-  const glm::dvec3 q = p - glm::dvec3(c.eye);
-  const double z = glm::dot(q, glm::dvec3(c.forward));
-  return {glm::dot(q, glm::dvec3(c.right)) / (z * c.tanHalfFov * c.aspect), glm::dot(q, glm::dvec3(c.up)) / (z * c.tanHalfFov), z};
-}
-
 }  // namespace
 
 TEST_CASE("every cut falls inside a pause between phrases or turns, within a frame, never inside a word", "[direction]") {
@@ -99,7 +91,7 @@ TEST_CASE("a gesture stroke's hands are inside the frame of every shot that film
         if ((g.hands == "left" && side[0] == 'r') || (g.hands == "right" && side[0] == 'l')) continue;
         for (const std::string joint : {"radiocarpal", "carpal_interphalangeal_1", "carpal_distal_interphalangeal_2",
                                         "carpal_distal_interphalangeal_3", "carpal_distal_interphalangeal_5"}) {
-          const glm::dvec3 p = onFilm(shot, run.shots.aspect, clip.position(clip.node(agent.agent + "/" + side + joint), static_cast<int>(f)));
+          const glm::dvec3 p = test::onFilm(shot, run.shots.aspect, clip.position(clip.node(agent.agent + "/" + side + joint), static_cast<int>(f)));
           INFO(agent.agent << "'s " << g.type << " stroke at frame " << f << " in a " << shot.kind << " shot: " << side
                            << joint << " at film (" << p.x << ", " << p.y << ")");
           CHECK(p.z > 0);

@@ -39,7 +39,7 @@ nlohmann::json bankGroup(size_t extra, bool defaultPlaces) {
   if (defaultPlaces)
     for (auto& a : j["agents"]) a.erase("position");
   else if (extra > 0)
-    j["agents"][2]["position"] = {0, 0, -0.8};
+    j["agents"][2]["position"] = {0, 0, -1.1};
   return j;
 }
 
@@ -84,7 +84,7 @@ TEST_CASE("in a group each agent faces the group's centre, and 'the other' is re
   Scene s = loadSceneText(bankGroup(1, false).dump(2), "bank-three.json");
   REQUIRE(s.agents.size() == 3);
   CHECK(s.agent("Gilbert").position == Vec3{-0.6, 0, 0});
-  CHECK(s.agent("Alice").position == Vec3{0, 0, -0.8});
+  CHECK(s.agent("Alice").position == Vec3{0, 0, -1.1});
   const Vec3 f = s.facingPoint("Alice");
   const Vec3 g = s.agent("Gilbert").position, h = s.agent("George").position;
   for (int k = 0; k < 3; ++k) CHECK(f[k] == Approx((g[k] + h[k]) / 2).margin(1e-12));
@@ -104,7 +104,7 @@ TEST_CASE("beliefsAbout is kept per other agent") {
   CHECK(gilbert.beliefsAbout.at("Alice") == std::vector<Atom>{{"teller", "Gilbert"}});
 }
 
-TEST_CASE("check, plan, say, speak and behave take a three-agent scene; a stage that cannot take it yet refuses it and writes nothing") {
+TEST_CASE("check and plan take a three-agent scene") {
   const fs::path dir = test::scratchDir("group-scene");
   const fs::path scene = dir / "bank-three.json";
   std::ofstream(scene) << bankGroup(1, false).dump(2);
@@ -118,18 +118,4 @@ TEST_CASE("check, plan, say, speak and behave take a three-agent scene; a stage 
   INFO(plan.output);
   CHECK(plan.exitCode == 0);
   CHECK(fs::exists(planned / "dialogue.json"));
-
-  const fs::path out = dir / "out";
-  for (const std::string stage : {"animate", "render", "run"}) {
-    auto r = test::runCommand(test::animconvBinary() + " " + stage + " " + scene.string() + " --quiet --out " +
-                              out.string());
-    INFO(stage << ": " << r.output);
-    CHECK(r.exitCode == 2);
-    // One line: the file, line and column of `agents`, and the stage that refused.
-    CHECK(r.output.find("animconv: " + scene.string() + ":3:13: agents: the " +
-                        (stage == "run" ? std::string("animate") : stage) + " stage") == 0);
-    CHECK(r.output.find(" stage handles at most 2 agents so far; this scene has 3") != std::string::npos);
-    CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
-    CHECK_FALSE(fs::exists(out));
-  }
 }

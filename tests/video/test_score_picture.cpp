@@ -5,6 +5,7 @@
 
 #include "hand_made_score.h"
 #include "test_support.h"
+#include "video/score_layout.h"
 #include "video/score_picture.h"
 
 namespace fs = std::filesystem;
@@ -69,6 +70,22 @@ TEST_CASE("lanes keep overlapping marks apart") {
   CHECK(marks[1].lane == 1);
   CHECK(marks[2].lane == 0);
   CHECK(marks[3].lane == 1);
+}
+
+TEST_CASE("in a group the gaze row names the agent looked at") {
+  behavior::AgentScore alice;
+  alice.agent = "Alice";
+  alice.gaze = {{0.0, 0.3, "other", {0, 1.6, 0}, "beginning-of-turn", "Gilbert"},
+                {1.0, 0.3, "away-left", {1, 1.4, 0}, "planning", ""},
+                {2.0, 0.3, "other", {0, 1.6, 1}, "end-of-turn", "George"},
+                {3.0, 0.2, "other", {0, 1.6, 1}, "dyad", ""}};
+  const video::ScoreRow row = video::gazeRow(alice, 4.0);
+  REQUIRE(row.marks.size() == 4);
+  CHECK(row.marks[0].label == "Gilbert");
+  CHECK(row.marks[1].label == "away-left");
+  CHECK(row.marks[2].label == "George");
+  CHECK(row.marks[3].label == "other");  // two agents: the other is the only one
+  CHECK(row.marks[2].end == 3.0);
 }
 
 TEST_CASE("score.png draws the stroke where the timeline puts it") {
