@@ -38,6 +38,7 @@ void writeRenderReport(const std::filesystem::path& path, const render::RenderRe
                              {"sceneBuildSeconds", r.sceneBuildSeconds},
                              {"setLayerSeconds", r.setLayerSeconds},
                              {"setLayers", r.layerBuilds},
+                             {"stillPlatesReused", r.platesReused},
                              {"updateSeconds", r.updateSeconds},
                              {"segmentEncoderSeconds", encoderWait}});
 }

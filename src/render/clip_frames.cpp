@@ -37,11 +37,15 @@ void ClipFrames::layerFor(int64_t frame) {
   const auto t0 = std::chrono::steady_clock::now();
   const size_t recordBudget = layerBudget_ - SetLayer::fixedBytesFor(settings_);
   const int64_t last = std::min(last_, shots_.at(frame).last);
+  const auto known = plates_.find(cameraKey());
+  const std::shared_ptr<const StillPlate> plate = known == plates_.end() ? nullptr : known->second;
   for (int64_t length = last - frame + 1; length >= 1; length = length / 2) {
     auto layer = std::make_unique<SetLayer>(world_, camera_, lights_, settings_,
-                                            world_.figureSpace(clip_, frame, frame + length - 1), recordBudget);
+                                            world_.figureSpace(clip_, frame, frame + length - 1), recordBudget, plate);
     ++layersBuilt_;
     if (layer->complete()) {
+      if (plate) ++platesReused_;
+      keepPlate(layer->plate());
       layer_ = std::move(layer);
       spanFirst_ = frame, spanLast_ = frame + length - 1;
       break;
@@ -50,6 +54,22 @@ void ClipFrames::layerFor(int64_t frame) {
   // Too many rays even for this frame alone: it traces the whole scene, the next tries again.
   if (!layer_) spanFirst_ = frame, spanLast_ = frame - 1;
   layerSeconds_ += secondsSince(t0);
+}
+
+ClipFrames::CameraKey ClipFrames::cameraKey() const {
+  const direction::Shot& s = shots_.shots[shot_];
+  return {s.position[0], s.position[1], s.position[2], s.target[0], s.target[1], s.target[2], s.fovDegrees};
+}
+
+void ClipFrames::keepPlate(const std::shared_ptr<const StillPlate>& plate) {
+  const CameraKey key = cameraKey();
+  plates_[key] = plate;
+  plateUse_.erase(std::remove(plateUse_.begin(), plateUse_.end(), key), plateUse_.end());
+  plateUse_.push_back(key);
+  while (plateUse_.size() > 1 && plates_.size() * plate->bytes() > kStillPlateBudget) {
+    plates_.erase(plateUse_.front());
+    plateUse_.erase(plateUse_.begin());
+  }
 }
 
 Image ClipFrames::render(int64_t frame, RayCounts* counts) {

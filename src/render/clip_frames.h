@@ -9,9 +9,13 @@
 // the rays of a span outgrow the layer's budget, the span is halved until they fit; a frame
 // that cannot fit alone is traced against the whole scene. None of this changes a frame's bytes: a layer's frame does not depend on the span
 // it was built for (tested), so any split of a clip into chunks (`--frames A:B`) gives the
-// frames that rendering it whole gives.
+// frames that rendering it whole gives. The still plate of each camera (render/still_plate.h)
+// outlives its layers: a later shot of the same camera (a cut back to a camera setup) builds
+// only the layer's per-sample part.
+#include <array>
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <memory>
 
 #include "direction/shots.h"
@@ -20,6 +24,7 @@
 #include "render/integrator.h"
 #include "render/lights.h"
 #include "render/render_scene.h"
+#include "render/still_plate.h"
 #include "scene/scene.h"
 
 namespace animconv::render {
@@ -29,6 +34,9 @@ class SetLayer;
 // The most memory the set layer may take; above it frames trace the whole scene, which gives
 // the image with the same expectation (and more grain on the set) more slowly.
 inline constexpr size_t kSetLayerBudget = size_t{384} << 20;
+// The most memory the still plates of a clip's cameras may take together; past it the plate of
+// the camera drawn longest ago is let go (and traced again if its camera returns).
+inline constexpr size_t kStillPlateBudget = size_t{256} << 20;
 
 class ClipFrames {
  public:
@@ -58,6 +66,8 @@ class ClipFrames {
   double layerSeconds() const { return layerSeconds_; }
   double updateSeconds() const { return updateSeconds_; }
   int layersBuilt() const { return layersBuilt_; }
+  // Layers that took their camera's still plate from an earlier one instead of tracing it.
+  int platesReused() const { return platesReused_; }
 
  private:
   void layerFor(int64_t frame);
@@ -75,7 +85,14 @@ class ClipFrames {
   std::unique_ptr<SetLayer> layer_;
   int64_t spanFirst_ = 0, spanLast_ = -1;  // the frames layer_ serves (none yet)
   double layerSeconds_ = 0, updateSeconds_ = 0;
-  int layersBuilt_ = 0;
+  int layersBuilt_ = 0, platesReused_ = 0;
+  // The still plates by camera (the shot's position, target and field of view), and the order
+  // they were last used in, oldest first.
+  using CameraKey = std::array<double, 7>;
+  std::map<CameraKey, std::shared_ptr<const StillPlate>> plates_;
+  std::vector<CameraKey> plateUse_;
+  CameraKey cameraKey() const;
+  void keepPlate(const std::shared_ptr<const StillPlate>& plate);
 };
 
 }  // namespace animconv::render

@@ -155,6 +155,7 @@ RenderReport renderAnimation(const RenderJob& job) {
     report.setLayerSeconds = drawing.layerSeconds();
     report.updateSeconds = drawing.updateSeconds();
     report.layerBuilds = drawing.layersBuilt();
+    report.platesReused = drawing.platesReused();
     writer.finish();
     progress.done();
   });

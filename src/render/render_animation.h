@@ -45,6 +45,7 @@ struct RenderReport {
   // building the set layers (one at least per shot with a frame to draw).
   double clipLoadSeconds = 0, sceneBuildSeconds = 0, setLayerSeconds = 0;
   int64_t layerBuilds = 0;                            // set layers traced (render/clip_frames.h)
+  int64_t platesReused = 0;                           // of which took their camera's still plate from an earlier one
   uint64_t rays = 0;
 };
 

@@ -21,7 +21,7 @@ size_t SetLayer::fixedBytesFor(const FrameSettings& s) {
 
 size_t SetLayer::bytes() const {
   return distance_.size() * (sizeof(float) + sizeof(glm::vec3) + sizeof(uint32_t)) +
-         normal_.size() * (2 * sizeof(glm::vec3) + sizeof(float)) +
+         (plate_ ? plate_->bytes() : 0) +
          origins_.size() * sizeof(glm::vec3) + rays_.size() * sizeof(Ray);
 }
 
@@ -33,7 +33,7 @@ struct SetLayer::RowRecords {
 };
 
 SetLayer::SetLayer(const RenderScene& scene, const CameraRig& camera, const LightRig& rig, const FrameSettings& s,
-                   const std::vector<Box>& figureSpace, size_t recordBudget)
+                   const std::vector<Box>& figureSpace, size_t recordBudget, std::shared_ptr<const StillPlate> plate)
     : camera_(camera), width_(s.width), height_(s.height), tilesX_((s.width + kTileSize - 1) / kTileSize),
       aoDistance_(s.aoDistance) {
   for (const size_t l : shadowLightsOf(rig)) lights_.push_back({rig.lights[l].position, rig.lights[l].radius});
@@ -43,9 +43,9 @@ SetLayer::SetLayer(const RenderScene& scene, const CameraRig& camera, const Ligh
   distance_.assign(pixels * spp, std::numeric_limits<float>::infinity());
   light_.assign(pixels * spp, glm::vec3(0.0f));
   record_.assign(pixels * spp, kNoRecord);
-  pixelLight_.assign(pixels, glm::vec3(0.0f));
-  normal_.assign(pixels, glm::vec3(0.0f));
-  depth_.assign(pixels, 0.0f);
+  // The camera's still plate, traced here unless an earlier layer of this camera left it.
+  std::shared_ptr<StillPlate> traced;
+  if (!plate) traced = std::make_shared<StillPlate>(pixels);
   std::vector<RowRecords> rows(static_cast<size_t>(s.height));
   const size_t recordBytes = sizeof(glm::vec3) + raysPerSample_ * sizeof(Ray);
   std::atomic<size_t> recorded{0};
@@ -59,8 +59,8 @@ SetLayer::SetLayer(const RenderScene& scene, const CameraRig& camera, const Ligh
       for (int x = 0; x < s.width; ++x) {
         const size_t p = static_cast<size_t>(y) * static_cast<size_t>(s.width) + static_cast<size_t>(x);
         StillPixel still;
-        tracer.trace(x, y, still, samples.data(), r.data());
-        pixelLight_[p] = still.light, normal_[p] = still.normal, depth_[p] = still.depth;
+        tracer.trace(x, y, traced ? &still : nullptr, samples.data(), r.data());
+        if (traced) traced->light[p] = still.light, traced->normal[p] = still.normal, traced->depth[p] = still.depth;
         for (uint32_t i = 0; i < spp; ++i) {
           const size_t k = p * spp + i;
           distance_[k] = samples[i].distance, light_[k] = samples[i].light;
@@ -78,6 +78,7 @@ SetLayer::SetLayer(const RenderScene& scene, const CameraRig& camera, const Ligh
     complete_ = false;
     return;
   }
+  plate_ = traced ? std::shared_ptr<const StillPlate>(std::move(traced)) : std::move(plate);
   joinRows(rows, spp);
 }
 

@@ -12,6 +12,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -22,6 +23,7 @@
 #include "render/lights.h"
 #include "render/render_scene.h"
 #include "render/set_tracer.h"
+#include "render/still_plate.h"
 
 namespace animconv::render {
 
@@ -75,9 +77,11 @@ class SetLayer {
   // Traces the set alone, with the still frame's samples (kStillFrame). `figureSpace` holds
   // every box a figure occupies in the frames to be rendered (RenderScene::figureSpace): only
   // a sample with a ray that meets one keeps a record. If the records would pass
-  // `recordBudget` bytes, the layer stops and is not complete().
+  // `recordBudget` bytes, the layer stops and is not complete(). `plate`, when given, is this
+  // camera's still plate from an earlier layer (plate()): its pixels are not traced again.
   SetLayer(const RenderScene& scene, const CameraRig& camera, const LightRig& lights, const FrameSettings& s,
-           const std::vector<Box>& figureSpace, size_t recordBudget = SIZE_MAX);
+           const std::vector<Box>& figureSpace, size_t recordBudget = SIZE_MAX,
+           std::shared_ptr<const StillPlate> plate = nullptr);
 
   bool complete() const { return complete_; }
   size_t bytes() const;
@@ -90,9 +94,11 @@ class SetLayer {
   // figure covers in a frame shows this light, less what the figures block of its samples'
   // rays. Its mean depth and shading normal (facing the camera; zero where it sees only the
   // background) guide the shadow filter (render/shadow_filter.h).
-  const glm::vec3& pixelLight(size_t p) const { return pixelLight_[p]; }
-  const glm::vec3& normal(size_t p) const { return normal_[p]; }
-  float depth(size_t p) const { return depth_[p]; }
+  const glm::vec3& pixelLight(size_t p) const { return plate_->light[p]; }
+  const glm::vec3& normal(size_t p) const { return plate_->normal[p]; }
+  float depth(size_t p) const { return plate_->depth[p]; }
+  // The camera's still plate the pixels above come from, for a later layer of the same camera.
+  const std::shared_ptr<const StillPlate>& plate() const { return plate_; }
   // The light sample k gets while no figure is in the way: from the lights that cast no
   // shadow, plus what each ray the set leaves open carries (the background, for a miss). A
   // frame takes off what the figures block.
@@ -132,8 +138,7 @@ class SetLayer {
   std::vector<glm::vec3> light_;
   std::vector<uint32_t> record_;
   // Per pixel, y * width + x:
-  std::vector<glm::vec3> pixelLight_, normal_;
-  std::vector<float> depth_;
+  std::shared_ptr<const StillPlate> plate_;
   // Per record: where its rays start, and raysPerSample_ rays.
   std::vector<glm::vec3> origins_;
   std::vector<Ray> rays_;

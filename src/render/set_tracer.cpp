@@ -77,14 +77,14 @@ void SetTracer::queueOwnRays(size_t h, uint32_t i, const LightSamplers& samplers
   }
 }
 
-void SetTracer::trace(int x, int y, StillPixel& pixel, SetSample* samples, SetRay* rays) {
+void SetTracer::trace(int x, int y, StillPixel* pixel, SetSample* samples, SetRay* rays) {
   const uint64_t key = pixelKey(seed_, kStillFrame, x, y);
   const size_t lightCount = shadowLights_.size();
-  traceFilm(x, y, *stillFilm_, pixelPattern(key, kStillFilmDimension), still_, 0);
+  if (pixel) traceFilm(x, y, *stillFilm_, pixelPattern(key, kStillFilmDimension), still_, 0);
   traceFilm(x, y, *film_, pixelPattern(key, kFilmDimension), spp_, still_);
   rays_.clear(), own_.clear();
   const LightPatterns own = setLightPatterns(key, lightCount);
-  for (uint32_t i = 0; i < still_; ++i)
+  for (uint32_t i = 0; i < still_ && pixel; ++i)
     if (sawSet_[i]) queueOwnRays(i, i, stillSamplers_, own);
   for (uint32_t i = 0; i < spp_; ++i)
     if (sawSet_[still_ + i]) queueOwnRays(still_ + i, i, samplers_, own);
@@ -127,14 +127,16 @@ void SetTracer::trace(int x, int y, StillPixel& pixel, SetSample* samples, SetRa
     else rays[o.slot].radiance = o.radiance;
   }
 
-  pixel = {};
-  for (uint32_t i = 0; i < still_; ++i) {
-    pixel.light += light_[i];
-    pixel.normal += sawSet_[i] ? hits_[i].surface.normal : glm::vec3(0.0f);
-    pixel.depth += sawSet_[i] ? std::min(film_rays_[i].ray.tfar, kBackgroundDepth) : kBackgroundDepth;
+  if (pixel) {
+    *pixel = {};
+    for (uint32_t i = 0; i < still_; ++i) {
+      pixel->light += light_[i];
+      pixel->normal += sawSet_[i] ? hits_[i].surface.normal : glm::vec3(0.0f);
+      pixel->depth += sawSet_[i] ? std::min(film_rays_[i].ray.tfar, kBackgroundDepth) : kBackgroundDepth;
+    }
+    const float toMean = 1.0f / static_cast<float>(still_);
+    pixel->light *= toMean, pixel->normal *= toMean, pixel->depth *= toMean;
   }
-  const float toMean = 1.0f / static_cast<float>(still_);
-  pixel.light *= toMean, pixel.normal *= toMean, pixel.depth *= toMean;
   for (uint32_t i = 0; i < spp_; ++i) {
     const size_t h = still_ + i;
     SetSample& s = samples[i];

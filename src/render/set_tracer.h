@@ -61,9 +61,10 @@ class SetTracer {
   size_t raysPerSample() const { return shadowLights_.size() + aoSamples_; }
   size_t shadowRays() const { return shadowLights_.size(); }
 
-  // Pixel (x, y): its still part, its spp samples, and each sample's raysPerSample() rays
-  // (samples[i], rays[i * raysPerSample() ...]).
-  void trace(int x, int y, StillPixel& pixel, SetSample* samples, SetRay* rays);
+  // Pixel (x, y): its still part (unless `pixel` is null: the camera's still plate has it),
+  // its spp samples, and each sample's raysPerSample() rays (samples[i], rays[i *
+  // raysPerSample() ...]). The samples do not depend on whether the still part is traced.
+  void trace(int x, int y, StillPixel* pixel, SetSample* samples, SetRay* rays);
 
  private:
   struct Hit {

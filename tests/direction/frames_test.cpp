@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <fmt/core.h>
+#include <nlohmann/json.hpp>
 
 #include "bank_run.h"
 #include "core/atomic_file.h"
@@ -104,6 +105,40 @@ TEST_CASE("frames rendered in chunks that cross shots are the bytes of one rende
       INFO("frame " << f << ", chunking " << c);
       CHECK(readFile(render::framePath(dirs[c] / "frames", f)) == readFile(render::framePath(dirs[0] / "frames", f)));
     }
+}
+
+TEST_CASE("a cut back to a camera setup reuses its still plate, with the bytes of a plate traced afresh", "[direction][render]") {
+  const auto& run = test::bankRun();
+  // The first shot whose camera an earlier shot had (direction/direct.h cameraSetups).
+  size_t back = 0, before = 0;
+  for (size_t i = 1; i < run.shots.shots.size() && back == 0; ++i)
+    for (size_t j = 0; j < i; ++j) {
+      const auto &a = run.shots.shots[i], &b = run.shots.shots[j];
+      if (a.position == b.position && a.target == b.target && a.fovDegrees == b.fovDegrees && j + 1 < i) {
+        back = i, before = j;
+        break;
+      }
+    }
+  REQUIRE(back > 0);
+  const int64_t first = run.shots.shots[before].last, last = run.shots.shots[back].first + 1;
+  const auto whole = test::copyOfBankRun("direction-plate-whole");
+  const auto alone = test::copyOfBankRun("direction-plate-alone");
+  for (const auto& dir : {whole, alone}) std::filesystem::copy_file(run.dir / "shots.json", dir / "shots.json");
+  const auto r = test::animconvIn(fmt::format("render scenes/bank.json --quiet --resolution 96x54 --spp 2 --frames {}:{} --report '{}'",
+                                              first, last, (whole / "report.json").string()),
+                                  whole);
+  INFO(r.output);
+  REQUIRE(r.exitCode == 0);
+  CHECK(nlohmann::json::parse(readFile(whole / "report.json")).at("stillPlatesReused").get<int>() >= 1);
+  const auto a = test::animconvIn(fmt::format("render scenes/bank.json --quiet --resolution 96x54 --spp 2 --frames {}:{}",
+                                              last - 1, last),
+                                  alone);
+  INFO(a.output);
+  REQUIRE(a.exitCode == 0);
+  for (int64_t f = last - 1; f <= last; ++f) {
+    INFO("frame " << f << " of the " << run.shots.shots[back].kind << " shot that cuts back to shot " << before);
+    CHECK(readFile(render::framePath(alone / "frames", f)) == readFile(render::framePath(whole / "frames", f)));
+  }
 }
 
 TEST_CASE("a chunk that cuts through a shot gives the bytes of the shot drawn whole, whatever the layers' budget",
