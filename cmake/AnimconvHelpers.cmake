@@ -40,7 +40,7 @@ function(animconv_test name)
     TEST_PREFIX "${name}."
     # One value per property: PROPERTIES splits on ';'.
     PROPERTIES LABELS ${ARG_LABEL}
-               SKIP_RETURN_CODE 77  # test::skip(), tests/test_support.h
+               SKIP_RETURN_CODE 77  # test::skip(), tests/support/test_support.h
                ENVIRONMENT "ANIMCONV_BIN=$<TARGET_FILE:animconv>"
                ${ARG_PROPERTIES})
 

@@ -1,3 +1,3 @@
 animconv_test(dialogue
-  SOURCES test_dialogue.cpp test_second_world.cpp test_cli.cpp test_group.cpp
+  SOURCES dialogue_test.cpp second_world_test.cpp cli_test.cpp group_test.cpp
   DEPS animconv::dialogue animconv::language animconv::scene)

@@ -1,3 +1,3 @@
 animconv_test(language
-  SOURCES test_intonation.cpp test_third_person.cpp
+  SOURCES intonation_test.cpp third_person_test.cpp
   DEPS animconv::dialogue animconv::language animconv::scene)

@@ -1,4 +1,4 @@
 animconv_test(motion
-  SOURCES test_models.cpp test_kinematics.cpp test_gesture_space.cpp test_gesture_motion.cpp test_handshapes.cpp test_animation_glb.cpp
-          synthetic_score.cpp animation_reading.cpp test_bank_animation.cpp test_blender_import.cpp
+  SOURCES models_test.cpp kinematics_test.cpp gesture_space_test.cpp gesture_motion_test.cpp handshapes_test.cpp animation_glb_test.cpp
+          synthetic_score.cpp ${ANIMCONV_TEST_SUPPORT}/animation_reading.cpp bank_animation_test.cpp blender_import_test.cpp
   DEPS animconv::motion animconv::speech)

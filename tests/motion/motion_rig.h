@@ -3,7 +3,7 @@
 // to fill, and hand-made gestures and poses.
 #include "motion/agent_motion.h"
 #include "motion/skeleton.h"
-#include "test_models.h"
+#include "committed_models.h"
 
 namespace animconv::motion::test {
 

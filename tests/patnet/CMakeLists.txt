@@ -1,3 +1,3 @@
 animconv_test(patnet
-  SOURCES test_patnet.cpp test_patnet_sync.cpp
+  SOURCES patnet_test.cpp patnet_sync_test.cpp
   DEPS animconv::patnet)

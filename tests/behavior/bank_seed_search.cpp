@@ -1,5 +1,5 @@
 // Finds the seeds with which the bank scene shows every behaviour of the paper's §2.1
-// paragraph (the checks of bank_section21_test.cpp, tests/face/bank_fragment.h). The
+// paragraph (the checks of bank_section21_test.cpp, tests/behavior/bank_fragment.h). The
 // behaviours are probabilistic (§4.8), so only some seeds show them all; this runs the face
 // and gaze rules alone on a speech.json made by `animconv speak`, thousands of seeds a minute.
 //   bank-seed-search SCENE SPEECH_JSON FIRST LAST

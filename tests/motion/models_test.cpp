@@ -1,4 +1,4 @@
-#include "test_models.h"
+#include "committed_models.h"
 
 #include <map>
 

@@ -5,7 +5,7 @@
 #include "motion/arm_ik.h"
 #include "motion/gesture_space.h"
 #include "motion/skeleton.h"
-#include "test_models.h"
+#include "committed_models.h"
 
 using namespace animconv;
 using namespace animconv::motion;

@@ -4,7 +4,7 @@
 
 #include "behavior/gesture_limits.h"
 #include "motion/gesture_space.h"
-#include "test_models.h"
+#include "committed_models.h"
 
 using namespace animconv;
 using namespace animconv::motion;
