@@ -10,7 +10,7 @@ namespace animconv::cli {
 // Reads animation.glb and shots.json, writes scene.glb: the figures, the set, the lights and
 // the cameras in one glTF file (docs/direction.md#the-whole-scene-in-gltf).
 void stageExport(const StageContext& ctx) {
-  const direction::ShotList shots = direction::readShots(ctx.outDir / "shots.json");
+  const direction::ShotList shots = direction::readShots(ctx.outDir / "shots.json", &ctx.scene);
   writeFileAtomic(ctx.outDir / "scene.glb", gltf_export::buildSceneGlb(ctx.scene, ctx.outDir / "animation.glb", shots));
   if (!ctx.quiet) fmt::print(stderr, "export: {}\n", (ctx.outDir / "scene.glb").string());
 }

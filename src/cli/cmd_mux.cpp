@@ -31,7 +31,7 @@ void stageMux(const StageContext& ctx) {
   if (fs::exists(animation) && fs::exists(shotsFile)) {
     const render::RenderSize size = renderSizeOf(ctx);
     keys.emplace(render::AnimationClip::load(animation).hash, ctx.scene, size.width, size.height, size.spp,
-                 direction::readShots(shotsFile));
+                 direction::readShots(shotsFile, &ctx.scene));
   }
   const auto requireKeys = [&] {
     if (!fs::exists(animation)) throw InputError(animation.string() + ": missing (run 'animconv animate' first)");
@@ -74,7 +74,7 @@ void stageMux(const StageContext& ctx) {
                   video::srtText(video::subtitleCues(timeline), clip.start(), clip.end()));
   // The camera's row when the clip was directed (a run folder from before has no shots.json).
   std::optional<direction::ShotList> shots;
-  if (fs::exists(ctx.outDir / "shots.json")) shots = direction::readShots(ctx.outDir / "shots.json");
+  if (fs::exists(ctx.outDir / "shots.json")) shots = direction::readShots(ctx.outDir / "shots.json", &ctx.scene);
   video::writeScorePicture(ctx.outDir / "score.png", video::layoutScore(score, timeline, shots ? &*shots : nullptr));
 
   // Only after the MP4 is complete: until then the frames are what a resumed run starts from.

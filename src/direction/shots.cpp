@@ -7,6 +7,7 @@
 #include "core/json_document.h"
 #include "core/json_io.h"
 #include "scene/camera.h"
+#include "scene/scene.h"
 
 namespace animconv::direction {
 
@@ -17,6 +18,14 @@ Json pointJson(const Point& p) { return Json::array({p[0], p[1], p[2]}); }
 Point parsePoint(const JsonNode& n) {
   if (!n.isArray() || n.size() != 3) n.fail("expected an array of three numbers [x, y, z]");
   return {n.at(0).asNumber(-1e4, 1e4), n.at(1).asNumber(-1e4, 1e4), n.at(2).asNumber(-1e4, 1e4)};
+}
+
+// A shot's subject, speaker and addressee name agents of the scene it is rendered in.
+void checkAgents(const JsonNode& n, const Shot& s, const scene::Scene& scene) {
+  for (const auto& [key, name] : {std::pair<const char*, const std::string*>{"subject", &s.subject},
+                                  {"speaker", &s.speaker}, {"addressee", &s.addressee}})
+    if (!name->empty() && !scene.findAgent(*name))
+      n[key].fail("expected an agent of scene '" + scene.name + "', found '" + *name + "'");
 }
 
 Shot parseShot(const JsonNode& n, int64_t frameCount) {
@@ -38,7 +47,7 @@ Shot parseShot(const JsonNode& n, int64_t frameCount) {
   return s;
 }
 
-ShotList parse(const JsonDocument& doc) {
+ShotList parse(const JsonDocument& doc, const scene::Scene* scene) {
   const JsonNode root = doc.root();
   if (!root.isObject()) root.fail("expected a shot list object");
   root.allowOnly({"scene", "animation", "direction", "fps", "frameCount", "aspect", "shots"});
@@ -54,6 +63,7 @@ ShotList parse(const JsonDocument& doc) {
   int64_t next = 0;
   for (const JsonNode& n : shots.items()) {
     Shot s = parseShot(n, list.frameCount);
+    if (scene) checkAgents(n, s, *scene);
     if (s.first != next)
       n["first"].fail(fmt::format("expected frame {}: shots follow one another without gap or overlap", next));
     next = s.last + 1;
@@ -95,14 +105,14 @@ void writeShots(const std::filesystem::path& path, const ShotList& list) {
   writeJsonAtomic(path, doc);
 }
 
-ShotList readShots(const std::filesystem::path& path) {
+ShotList readShots(const std::filesystem::path& path, const scene::Scene* scene) {
   if (!std::filesystem::exists(path))
     throw InputError(path.string() + ": no such file; run 'animconv direct' first");
-  return parse(*JsonDocument::parseFile(path));
+  return parse(*JsonDocument::parseFile(path), scene);
 }
 
 ShotList parseShotsText(std::string text, std::string fileName) {
-  return parse(*JsonDocument::parseText(std::move(text), std::move(fileName)));
+  return parse(*JsonDocument::parseText(std::move(text), std::move(fileName)), nullptr);
 }
 
 }  // namespace animconv::direction

@@ -9,6 +9,10 @@
 #include <string>
 #include <vector>
 
+namespace animconv::scene {
+struct Scene;
+}
+
 namespace animconv::direction {
 
 using Point = std::array<double, 3>;
@@ -42,8 +46,9 @@ struct ShotList {
 
 void writeShots(const std::filesystem::path& path, const ShotList& shots);
 // Every problem is one located error (file:line:column: json.path: what was expected);
-// a missing file names 'animconv direct'.
-ShotList readShots(const std::filesystem::path& path);
+// a missing file names 'animconv direct'. With `scene`, a shot's subject, speaker and
+// addressee must be its agents.
+ShotList readShots(const std::filesystem::path& path, const scene::Scene* scene = nullptr);
 ShotList parseShotsText(std::string text, std::string fileName);
 
 }  // namespace animconv::direction

@@ -138,7 +138,7 @@ int64_t FrameCounter::count() {
     try {
       const scene::Scene scene = scene::loadScene(run_.scene);
       const render::AnimationClip clip = render::AnimationClip::load(run_.runDir / "animation.glb");
-      key_.emplace(clip.hash, scene, run_.width, run_.height, run_.spp, direction::readShots(run_.runDir / "shots.json"));
+      key_.emplace(clip.hash, scene, run_.width, run_.height, run_.spp, direction::readShots(run_.runDir / "shots.json", &scene));
     } catch (const Error&) {
       return 0;
     }

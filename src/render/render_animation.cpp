@@ -67,7 +67,7 @@ FrameRange layerFrames(const RenderJob& job, const AnimationClip& clip, FrameRan
 
 // shots.json, which must have been directed for this animation.
 direction::ShotList shotsOf(const RenderJob& job, const AnimationClip& clip) {
-  direction::ShotList shots = direction::readShots(job.shots);
+  direction::ShotList shots = direction::readShots(job.shots, job.scene);
   if (shots.frameCount != clip.frameCount || (!shots.animation.empty() && shots.animation != clip.hash))
     throw InputError(fmt::format("{}: directed for another animation ({} frames, hash '{}') than {} ({} frames, hash "
                                  "'{}'); run 'animconv direct' again",

@@ -143,3 +143,22 @@ TEST_CASE("a damaged score.json: animate exits 2 at the place and writes nothing
                 {"an agent the scene lacks", [](Json& j) { j["agents"][1]["agent"] = "Fred"; },
                  R"(agents\[1\]\.agent: .*Fred)"}});
 }
+
+TEST_CASE("a damaged shots.json: render exits 2 at the place and writes nothing") {
+  const fs::path dir = preparedFolder("damaged-shots", {"plan", "say", "speak", "behave", "animate", "direct"});
+  checkDamages(dir, "shots.json", "render --resolution 32x18 --spp 1 --frames 0:1",
+               {{"missing key", [](Json& j) { j["shots"][1].erase("kind"); },
+                 R"(shots\[1\]: missing required field 'kind')"},
+                {"unknown key", [](Json& j) { j["shots"][0]["lens"] = 50; },
+                 R"(shots\[0\]\.lens: unknown field 'lens')"},
+                {"wrong type", [](Json& j) { j["shots"][2]["fov"] = "wide"; },
+                 R"(shots\[2\]\.fov: expected a number)"},
+                {"a kind the idioms lack", [](Json& j) { j["shots"][1]["kind"] = "dolly"; },
+                 R"(shots\[1\]\.kind: expected one of 'establishing', .*found 'dolly')"},
+                {"a gap between shots", [](Json& j) { j["shots"][3]["first"] = j["shots"][3]["first"].get<int>() + 5; },
+                 R"(shots\[3\]\.first: expected frame [0-9]+: shots follow one another without gap or overlap)"},
+                {"a subject the scene lacks", [](Json& j) { j["shots"][1]["subject"] = "Fred"; },
+                 R"(shots\[1\]\.subject: expected an agent of scene 'bank', found 'Fred')"},
+                {"fewer frames than the shots", [](Json& j) { j["frameCount"] = 10; },
+                 R"(shots\[0\]\.last: expected a whole number from 0 to 9)"}});
+}
