@@ -22,7 +22,10 @@ inline const std::vector<std::string> kDiscourseStatus = {"hearer-new", "discour
 inline const std::vector<std::string> kSemanticClasses = {"concrete", "abstract", "spatializeable", "none"};
 inline const std::vector<std::string> kMoods = {"question", "statement", "command"};
 
-struct Word {
+// A word as the generator planned it: what it says, what it refers to, and how the
+// information structure marks it (§3, §4.1). speak times it and hands it on unchanged
+// (speech::Word embeds it), so behave reads the same fields say wrote.
+struct PlannedWord {
   std::string text;                      // as spoken, with its capital if sentence-initial
   std::string lemma;                     // "have"
   std::optional<std::string> conceptName;  // JSON "concept": the lexicon concept it realizes
@@ -32,6 +35,9 @@ struct Word {
   bool focus = false;                    // marked by the information structure
   std::optional<std::string> status;     // "hearer-new", "discourse-new-hearer-old", "old"
   std::string semanticClass = "none";    // "concrete", "abstract", "spatializeable", "none"
+};
+
+struct Word : PlannedWord {
   std::string punctuation;               // what follows the word in the text: "?", ",", ""
 };
 
@@ -57,12 +63,16 @@ struct Utterances {
   std::vector<Utterance> turns;
 };
 
+constexpr auto jsonFields(const PlannedWord*) {
+  using W = PlannedWord;
+  return std::tuple{jsonField("text", &W::text), jsonField("lemma", &W::lemma),
+                    jsonField("concept", &W::conceptName), jsonField("referent", &W::referent),
+                    jsonField("accent", &W::accent), jsonField("info", &W::info),
+                    jsonField("focus", &W::focus), jsonField("status", &W::status),
+                    jsonField("semanticClass", &W::semanticClass)};
+}
 constexpr auto jsonFields(const Word*) {
-  return std::tuple{jsonField("text", &Word::text), jsonField("lemma", &Word::lemma),
-                    jsonField("concept", &Word::conceptName), jsonField("referent", &Word::referent),
-                    jsonField("accent", &Word::accent), jsonField("info", &Word::info),
-                    jsonField("focus", &Word::focus), jsonField("status", &Word::status),
-                    jsonField("semanticClass", &Word::semanticClass), jsonField("punctuation", &Word::punctuation)};
+  return std::tuple{jsonBase<PlannedWord>(), jsonField("punctuation", &Word::punctuation)};
 }
 constexpr auto jsonFields(const IntonationalPhrase*) {
   return std::tuple{jsonField("words", &IntonationalPhrase::words), jsonField("boundary", &IntonationalPhrase::boundary),

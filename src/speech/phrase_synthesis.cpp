@@ -12,15 +12,7 @@ namespace {
 
 Word timelineWord(const language::Word& w) {
   Word out;
-  out.text = w.text;
-  out.lemma = w.lemma;
-  out.conceptName = w.conceptName;
-  out.referent = w.referent;
-  out.accent = w.accent;
-  out.info = w.info;
-  out.focus = w.focus;
-  out.status = w.status;
-  out.semanticClass = w.semanticClass;
+  static_cast<language::PlannedWord&>(out) = w;
   return out;
 }
 

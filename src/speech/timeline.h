@@ -9,6 +9,7 @@
 
 #include "core/json_document.h"
 #include "core/json_fields.h"
+#include "language/utterances.h"
 #include "scene/scene.h"
 
 namespace animconv::speech {
@@ -25,16 +26,9 @@ struct Syllable {
   std::vector<Phoneme> phonemes;
 };
 
-struct Word {
-  std::string text;
-  std::string lemma;
-  std::optional<std::string> conceptName;  // JSON "concept"
-  std::optional<std::string> referent;
-  std::optional<std::string> accent;     // from utterances.json
-  std::string info = "rheme";
-  bool focus = false;
-  std::optional<std::string> status;
-  std::string semanticClass = "none";
+// A word of utterances.json (language::PlannedWord: text, concept, accent, information
+// structure) with its times.
+struct Word : language::PlannedWord {
   double start = 0, end = 0;
   int stressedSyllable = -1;             // index in syllables of the lexically stressed one
   std::optional<double> accentPeak;      // time of the accent's F0 peak (or valley for L*)
@@ -83,11 +77,7 @@ constexpr auto jsonFields(const Syllable*) {
                     jsonField("vowelEnd", &Syllable::vowelEnd), jsonField("phonemes", &Syllable::phonemes)};
 }
 constexpr auto jsonFields(const Word*) {
-  return std::tuple{jsonField("text", &Word::text), jsonField("lemma", &Word::lemma),
-                    jsonField("concept", &Word::conceptName), jsonField("referent", &Word::referent),
-                    jsonField("accent", &Word::accent), jsonField("info", &Word::info),
-                    jsonField("focus", &Word::focus), jsonField("status", &Word::status),
-                    jsonField("semanticClass", &Word::semanticClass), jsonField("start", &Word::start),
+  return std::tuple{jsonBase<language::PlannedWord>(), jsonField("start", &Word::start),
                     jsonField("end", &Word::end), jsonField("stressedSyllable", &Word::stressedSyllable),
                     jsonField("accentPeak", &Word::accentPeak), jsonField("syllables", &Word::syllables)};
 }
