@@ -8,13 +8,6 @@ namespace animconv::dialogue {
 using scene::isNumber;
 using scene::isVariable;
 
-Atom substitute(const Atom& a, const Binding& b) {
-  Atom out = a;
-  for (size_t i = 1; i < out.size(); ++i)
-    if (auto it = b.find(out[i]); it != b.end()) out[i] = it->second;
-  return out;
-}
-
 bool isGround(const Atom& a) {
   return std::none_of(a.begin() + 1, a.end(), [](const std::string& s) { return isVariable(s); });
 }

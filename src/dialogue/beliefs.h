@@ -11,7 +11,8 @@
 namespace animconv::dialogue {
 
 using scene::Atom;
-using Binding = std::map<std::string, std::string>;
+using scene::Binding;
+using scene::substitute;
 
 enum class Truth { True, False, Unknown };
 
@@ -28,7 +29,6 @@ struct Proof {
   std::vector<Atom> evidence;  // the ground atoms that prove (or refute) it
 };
 
-Atom substitute(const Atom& a, const Binding& b);
 bool isGround(const Atom& a);
 // Extends b so that pattern (with ?variables) equals ground; false when they cannot match.
 bool match(const Atom& pattern, const Atom& ground, Binding& b);

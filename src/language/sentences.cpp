@@ -1,7 +1,6 @@
 // Each dialogue act said as a turn (§2.1, §4.1): questions, answers, requests, proposals,
 // acceptances and statements, from the act's logical content alone.
 #include "core/error.h"
-#include "dialogue/beliefs.h"
 #include "language/turn_plan.h"
 
 namespace animconv::language {
@@ -37,7 +36,7 @@ void sayAnswer(Grammar& g, const scene::World& w, const dialogue::Content& c, Tu
   }
   plan.phrases.push_back(particle(g, c.polarity ? "yes" : "no"));
   std::vector<Atom> stated;
-  for (const auto& a : q.atoms) stated.push_back(dialogue::substitute(a, c.binding));
+  for (const auto& a : q.atoms) stated.push_back(scene::substitute(a, c.binding));
   // Evidence that is not the asked proposition itself (the balance that proves "at least
   // fifty dollars") is what the answer says (§2.1: "the account contains eighty dollars").
   for (const auto& e : c.atoms)

@@ -49,6 +49,13 @@ const LexicalEntry& World::entry(const std::string& conceptName) const {
 
 bool isVariable(const std::string& s) { return !s.empty() && s[0] == '?'; }
 
+Atom substitute(const Atom& a, const Binding& b) {
+  Atom out = a;
+  for (size_t i = 1; i < out.size(); ++i)
+    if (auto it = b.find(out[i]); it != b.end()) out[i] = it->second;
+  return out;
+}
+
 bool isNumber(const std::string& s) {
   if (s.empty()) return false;
   char* end = nullptr;

@@ -34,6 +34,8 @@ struct Entity {
 // A predicate with arguments: ["has", "George", "check1"]. Arguments are agent names,
 // entity ids, numbers written as strings, or ?variables inside action schemas.
 using Atom = std::vector<std::string>;
+// Values for ?variables: {"?check": "check1"}.
+using Binding = std::map<std::string, std::string>;
 
 // How a predicate is said (the grammar's frame for it). `roles` gives each argument's
 // grammatical role: "subject", "object", a preposition ("to", "for"), or "-" for an
@@ -96,6 +98,8 @@ struct World {
 
 bool isVariable(const std::string& s);   // "?check"
 bool isNumber(const std::string& s);     // "80"
+// The atom with every bound ?variable replaced by its value; the predicate is left as it is.
+Atom substitute(const Atom& a, const Binding& b);
 
 // Validates references (agents, entities, concepts, predicates, parameters) with located errors.
 World parseWorld(const JsonNode& node, const std::vector<std::string>& agentNames);
