@@ -9,14 +9,7 @@ size_t GestureBoard::add(const PlannedGesture& plan) {
   g.id = fmt::format("{}-{}", agent, gestures.size());
   g.type = plan.call.type;
   g.conceptName = plan.call.conceptName;
-  g.hands = plan.hands;
-  g.words = plan.words;
-  g.trajectory = plan.trajectory;
-  g.phases = plan.phases;
-  g.foreshortened = plan.foreshortened;
-  g.aborted = plan.aborted;
-  g.coarticulated = plan.coarticulated;
-  g.reason = plan.reason;
+  static_cast<GesturePerformance&>(g) = plan;
   gestures.push_back(std::move(g));
   live.push_back(false);
   return gestures.size() - 1;

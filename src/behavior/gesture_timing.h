@@ -21,16 +21,12 @@ struct SpeakingWindow {
   double latest = 0;                     // the next turn's start (or the end of the speech)
 };
 
-struct PlannedGesture {
+// A call timed: its performance (phases as §4.2 sets them; the nets may change them) with
+// what the nets need to shorten it.
+struct PlannedGesture : GesturePerformance {
   GestureCall call;
-  std::string hands;
-  std::vector<StrokeKey> trajectory;
-  GesturePhases phases;                  // as §4.2 sets them; the nets may change them
   double preparationFull = 0;            // seconds of a full preparation and relaxation
   double relaxationFull = 0;
-  bool foreshortened = false, aborted = false, coarticulated = false;
-  std::string reason;
-  std::vector<WordRef> words;
 };
 
 SpeakingWindow speakingWindow(const speech::Timeline& t, size_t turn);

@@ -54,10 +54,9 @@ struct WordRef {
   std::string text;
 };
 
-struct Gesture {
-  std::string id;                        // "g-03"
-  std::string type;                      // "iconic", "metaphoric", "deictic", "beat"
-  std::string conceptName;               // JSON "concept": "check"
+// How a gesture is performed: its hands, words, stroke and phases as timed (§4.2). The
+// timing plans it (behavior::PlannedGesture embeds it) and the score records it unchanged.
+struct GesturePerformance {
   std::string hands;                     // "left", "right", "both"
   std::vector<WordRef> words;
   std::vector<StrokeKey> trajectory;
@@ -66,6 +65,12 @@ struct Gesture {
   bool foreshortened = false;
   bool aborted = false;                  // not performed (too little time)
   std::string reason;                    // why it was co-articulated, foreshortened or aborted
+};
+
+struct Gesture : GesturePerformance {
+  std::string id;                        // "g-03"
+  std::string type;                      // "iconic", "metaphoric", "deictic", "beat"
+  std::string conceptName;               // JSON "concept": "check"
   std::optional<std::string> superimposedOn;  // a beat over a running gesture: its id
 };
 
@@ -140,13 +145,16 @@ constexpr auto jsonFields(const WordRef*) {
   return std::tuple{jsonField("turn", &WordRef::turn), jsonField("phrase", &WordRef::phrase),
                     jsonField("word", &WordRef::word), jsonField("text", &WordRef::text)};
 }
+constexpr auto jsonFields(const GesturePerformance*) {
+  using P = GesturePerformance;
+  return std::tuple{jsonField("hands", &P::hands), jsonField("words", &P::words),
+                    jsonField("trajectory", &P::trajectory), jsonField("phases", &P::phases),
+                    jsonField("coarticulated", &P::coarticulated), jsonField("foreshortened", &P::foreshortened),
+                    jsonField("aborted", &P::aborted), jsonField("reason", &P::reason)};
+}
 constexpr auto jsonFields(const Gesture*) {
-  return std::tuple{jsonField("id", &Gesture::id), jsonField("type", &Gesture::type),
-                    jsonField("concept", &Gesture::conceptName), jsonField("hands", &Gesture::hands),
-                    jsonField("words", &Gesture::words), jsonField("trajectory", &Gesture::trajectory),
-                    jsonField("phases", &Gesture::phases), jsonField("coarticulated", &Gesture::coarticulated),
-                    jsonField("foreshortened", &Gesture::foreshortened), jsonField("aborted", &Gesture::aborted),
-                    jsonField("reason", &Gesture::reason), jsonField("superimposedOn", &Gesture::superimposedOn)};
+  return std::tuple{jsonBase<GesturePerformance>(), jsonField("id", &Gesture::id), jsonField("type", &Gesture::type),
+                    jsonField("concept", &Gesture::conceptName), jsonField("superimposedOn", &Gesture::superimposedOn)};
 }
 constexpr auto jsonFields(const FacialAction*) {
   using F = FacialAction;

@@ -61,11 +61,16 @@ inline const std::vector<std::string> kEventTypes = {"adopt-goal", "achieve-goal
 inline const std::vector<std::string> kOutcomes = {"goals-achieved", "goal-abandoned"};
 
 // Dialogue acts (§4.1): ask, answer, request, propose, accept, inform.
-struct Turn {
+// Who says the turn to whom, and the dialogue act it performs (§4.1). The later contracts
+// keep it as the plan made it: language::Utterance and speech::Turn embed it.
+struct TurnHeader {
   int index = 0;
   std::string speaker;
   std::string addressee;
   std::string act;
+};
+
+struct Turn : TurnHeader {
   Content content;
 };
 
@@ -96,11 +101,14 @@ constexpr auto jsonFields(const Event*) {
                     jsonField("action", &E::action, kOmit), jsonField("arguments", &E::arguments, kOmit),
                     jsonField("helping", &E::helping, kOmit)};
 }
-constexpr auto jsonFields(const Turn*) {
+constexpr auto jsonFields(const TurnHeader*) {
   constexpr auto kRequired = JsonRule::Required;
-  return std::tuple{jsonField("index", &Turn::index, kRequired), jsonField("speaker", &Turn::speaker, kRequired),
-                    jsonField("addressee", &Turn::addressee, kRequired), jsonField("act", &Turn::act, kRequired),
-                    jsonField("content", &Turn::content, kRequired)};
+  using H = TurnHeader;
+  return std::tuple{jsonField("index", &H::index, kRequired), jsonField("speaker", &H::speaker, kRequired),
+                    jsonField("addressee", &H::addressee, kRequired), jsonField("act", &H::act, kRequired)};
+}
+constexpr auto jsonFields(const Turn*) {
+  return std::tuple{jsonBase<TurnHeader>(), jsonField("content", &Turn::content, JsonRule::Required)};
 }
 constexpr auto jsonFields(const Dialogue*) {
   return std::tuple{jsonField("scene", &Dialogue::scene), jsonField("turns", &Dialogue::turns),

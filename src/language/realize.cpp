@@ -42,10 +42,7 @@ Utterances realize(const scene::Scene& scene, const dialogue::Dialogue& d) {
     TurnPlan plan = sayTurn(g, turn, i == 0 ? nullptr : &d.turns[i - 1]);
     assignInformationStructure(plan, turn.act, model);
     Utterance utt;
-    utt.index = turn.index;
-    utt.speaker = turn.speaker;
-    utt.addressee = turn.addressee;
-    utt.act = turn.act;
+    static_cast<dialogue::TurnHeader&>(utt) = turn;
     utt.mood = plan.mood;
     utt.phrases = placeIntonation(plan);
     punctuate(utt.phrases, plan);

@@ -8,6 +8,7 @@
 
 #include "core/json_document.h"
 #include "core/json_fields.h"
+#include "dialogue/dialogue.h"
 #include "scene/scene.h"
 
 namespace animconv::language {
@@ -48,12 +49,13 @@ struct IntonationalPhrase {
   double pauseAfter = 0;                 // seconds of silence after the phrase, within the turn
 };
 
-struct Utterance {
-  int index = 0;
-  std::string speaker;
-  std::string addressee;
-  std::string act;                       // "ask", "answer", "propose", "accept", "inform", ...
+// The plan's turn header with the mood the grammar chose for it; speak hands it on
+// unchanged (speech::Turn embeds it).
+struct UtteranceHeader : dialogue::TurnHeader {
   std::string mood;                      // "question" (yes/no), "statement", "command"
+};
+
+struct Utterance : UtteranceHeader {
   std::string text;                      // the whole turn as a plain string
   std::vector<IntonationalPhrase> phrases;
 };
@@ -79,10 +81,11 @@ constexpr auto jsonFields(const IntonationalPhrase*) {
                     jsonField("nucleus", &IntonationalPhrase::nucleus),
                     jsonField("pauseAfter", &IntonationalPhrase::pauseAfter)};
 }
+constexpr auto jsonFields(const UtteranceHeader*) {
+  return std::tuple{jsonBase<dialogue::TurnHeader>(), jsonField("mood", &UtteranceHeader::mood)};
+}
 constexpr auto jsonFields(const Utterance*) {
-  return std::tuple{jsonField("index", &Utterance::index), jsonField("speaker", &Utterance::speaker),
-                    jsonField("addressee", &Utterance::addressee), jsonField("act", &Utterance::act),
-                    jsonField("mood", &Utterance::mood), jsonField("text", &Utterance::text),
+  return std::tuple{jsonBase<UtteranceHeader>(), jsonField("text", &Utterance::text),
                     jsonField("phrases", &Utterance::phrases)};
 }
 constexpr auto jsonFields(const Utterances*) {

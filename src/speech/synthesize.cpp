@@ -53,11 +53,7 @@ SpokenTurn speakTurn(FestivalEngine& festival, const scene::Scene& scene, const 
 
   SpokenTurn out;
   Turn& turn = out.turn;
-  turn.index = u.index;
-  turn.speaker = u.speaker;
-  turn.addressee = u.addressee;
-  turn.act = u.act;
-  turn.mood = u.mood;
+  static_cast<language::UtteranceHeader&>(turn) = u;
   turn.text = spokenText(u);
   turn.wav = turnWavName(u.index);
   for (size_t p = 0; p < u.phrases.size(); ++p) {

@@ -49,9 +49,9 @@ struct Pause {
   std::string kind;                      // "phrase" (within a turn) or "turn" (between turns)
 };
 
-struct Turn {
-  int index = 0;
-  std::string speaker, addressee, act, mood, text;
+// A turn of utterances.json (its header: index, speaker, addressee, act, mood) as spoken.
+struct Turn : language::UtteranceHeader {
+  std::string text;
   double start = 0, end = 0;
   std::string wav;                       // its own WAV beside speech.wav: "turn-00.wav"
   std::vector<Phrase> phrases;
@@ -91,9 +91,7 @@ constexpr auto jsonFields(const Pause*) {
                     jsonField("kind", &Pause::kind)};
 }
 constexpr auto jsonFields(const Turn*) {
-  return std::tuple{jsonField("index", &Turn::index), jsonField("speaker", &Turn::speaker),
-                    jsonField("addressee", &Turn::addressee), jsonField("act", &Turn::act),
-                    jsonField("mood", &Turn::mood), jsonField("text", &Turn::text), jsonField("start", &Turn::start),
+  return std::tuple{jsonBase<language::UtteranceHeader>(), jsonField("text", &Turn::text), jsonField("start", &Turn::start),
                     jsonField("end", &Turn::end), jsonField("wav", &Turn::wav), jsonField("phrases", &Turn::phrases),
                     jsonField("phonemes", &Turn::phonemes)};
 }
