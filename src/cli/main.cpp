@@ -211,6 +211,81 @@ int checkScene(const std::string& path) {
   return kExitOk;
 }
 
+// `run`: every stage in order, up to --stop-before.
+void addRunCommand(CLI::App& app, Options& o, int& exitCode) {
+  auto* run = app.add_subcommand("run", "Run every stage: scene file to render/<scene>/<scene>.mp4");
+  addCommonOptions(run, o);
+  addRenderOptions(run, o);
+  run->add_flag("--discard-frames", o.discardFrames, "Delete frames/ after a successful mux");
+  std::vector<std::string> stageNames;
+  for (const StageInfo& stage : pipelineStages()) stageNames.emplace_back(stage.name);
+  run->add_option("--stop-before", o.stopBefore, "Run only the stages before this one (e.g. render)")
+      ->check(CLI::IsMember(stageNames));
+  run->callback([&] { exitCode = runPipeline(o); });
+}
+
+// A render alone, or a farm task's chunk of one (docs/farm.md).
+void addRenderStageOptions(CLI::App* cmd, Options& o) {
+  addRenderOptions(cmd, o);
+  cmd->add_option("--report", o.renderReport, "Write the render's counts and timings to this JSON file");
+  cmd->add_option("--set-layer-frames", o.layerFrames,
+                  "Build the set layer for the figures of frames FIRST:LAST (default: --frames); a chunk of a "
+                  "clip gives the clip's, to draw the bytes a render of the whole clip draws");
+  cmd->add_option("--encode-segments", o.encodeSegmentsOf,
+                  "Also encode the video segments of the clip FIRST:LAST that lie within --frames, into "
+                  "segments/, as a farm task does (docs/farm.md)");
+}
+
+// The mux of finished frames, of frames streamed from `run`, or of a farm task's segments.
+void addMuxStageOptions(CLI::App* cmd, Options& o) {
+  cmd->add_flag("--discard-frames", o.discardFrames, "Delete frames/ after a successful mux");
+  cmd->add_option("--frames", o.frames, "Only frames FIRST:LAST (inclusive), with their stretch of the speech");
+  cmd->add_flag("--preview", o.preview, "Encode fast (libx264's superfast preset) for a preview");
+  cmd->add_flag("--frames-from-stdin", o.framesFromStdin,
+                "Take the frames from animconv run through stdin as they are rendered");
+  cmd->add_flag("--verify-frames", o.verifyFrames,
+                "Refuse, before writing anything, a frame that is missing or not of this animation at "
+                "the render size (--resolution, --spp, --preview as for render)");
+  cmd->add_option("--resolution", o.resolution,
+                  "The size the frames were rendered at (the key of --verify-frames and of the video segments)");
+  cmd->add_option("--spp", o.spp, "The samples per pixel the frames were rendered with (as --resolution)")
+      ->check(CLI::Range(1, 1024));
+  cmd->add_option("--segments-within", o.segmentsWithin,
+                  "Only encode the clip's video segments that lie within frames FIRST:LAST, into segments/; "
+                  "no MP4 (a farm task's share)");
+}
+
+// One command per stage, each with the options that stage reads.
+void addStageCommands(CLI::App& app, Options& o, int& exitCode) {
+  for (const StageInfo& stage : pipelineStages()) {
+    auto* cmd = app.add_subcommand(stage.name, std::string(stage.summary) + "; writes " + stage.output);
+    addCommonOptions(cmd, o);
+    std::string name = stage.name;
+    if (name == "render") addRenderStageOptions(cmd, o);
+    if (name == "direct")
+      cmd->add_option("--camera", o.camera, "Film with the default fixed two-shot or by the idioms, whatever the scene says")
+          ->check(CLI::IsMember({"fixed", "auto"}));
+    if (name == "mux") addMuxStageOptions(cmd, o);
+    const StageInfo* info = &stage;
+    cmd->callback([&o, &exitCode, info] { exitCode = runStage(*info, o); });
+  }
+}
+
+// The whole scene as glTF, for Blender or three.js: on demand, not part of run.
+void addExportCommand(CLI::App& app, Options& o, int& exitCode) {
+  static const StageInfo exportStage{"export", "Write the figures, set, lights and cameras as one glTF file",
+                                     "scene.glb", stageExport};
+  auto* exportCmd = app.add_subcommand("export", std::string(exportStage.summary) + "; writes scene.glb");
+  addCommonOptions(exportCmd, o);
+  exportCmd->callback([&] { exitCode = runStage(exportStage, o); });
+}
+
+void addCheckCommand(CLI::App& app, std::string& checkPath, int& exitCode) {
+  auto* check = app.add_subcommand("check", "Validate a scene and what its run needs (voices, figures, models/); exit 2 when something is wrong");
+  check->add_option("scene", checkPath, "Scene file")->required();
+  check->callback([&] { exitCode = checkScene(checkPath); });
+}
+
 }  // namespace
 }  // namespace animconv::cli
 
@@ -227,67 +302,11 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   Options o;
   int exitCode = kExitOk;
-
-  auto* run = app.add_subcommand("run", "Run every stage: scene file to render/<scene>/<scene>.mp4");
-  addCommonOptions(run, o);
-  addRenderOptions(run, o);
-  run->add_flag("--discard-frames", o.discardFrames, "Delete frames/ after a successful mux");
-  std::vector<std::string> stageNames;
-  for (const StageInfo& stage : pipelineStages()) stageNames.emplace_back(stage.name);
-  run->add_option("--stop-before", o.stopBefore, "Run only the stages before this one (e.g. render)")
-      ->check(CLI::IsMember(stageNames));
-  run->callback([&] { exitCode = runPipeline(o); });
-
-  for (const StageInfo& stage : pipelineStages()) {
-    auto* cmd = app.add_subcommand(stage.name, std::string(stage.summary) + "; writes " + stage.output);
-    addCommonOptions(cmd, o);
-    std::string name = stage.name;
-    if (name == "render") {
-      addRenderOptions(cmd, o);
-      cmd->add_option("--report", o.renderReport, "Write the render's counts and timings to this JSON file");
-      cmd->add_option("--set-layer-frames", o.layerFrames,
-                      "Build the set layer for the figures of frames FIRST:LAST (default: --frames); a chunk of a "
-                      "clip gives the clip's, to draw the bytes a render of the whole clip draws");
-      cmd->add_option("--encode-segments", o.encodeSegmentsOf,
-                      "Also encode the video segments of the clip FIRST:LAST that lie within --frames, into "
-                      "segments/, as a farm task does (docs/farm.md)");
-    }
-    if (name == "direct")
-      cmd->add_option("--camera", o.camera, "Film with the default fixed two-shot or by the idioms, whatever the scene says")
-          ->check(CLI::IsMember({"fixed", "auto"}));
-    if (name == "mux") {
-      cmd->add_flag("--discard-frames", o.discardFrames, "Delete frames/ after a successful mux");
-      cmd->add_option("--frames", o.frames, "Only frames FIRST:LAST (inclusive), with their stretch of the speech");
-      cmd->add_flag("--preview", o.preview, "Encode fast (libx264's superfast preset) for a preview");
-      cmd->add_flag("--frames-from-stdin", o.framesFromStdin,
-                    "Take the frames from animconv run through stdin as they are rendered");
-      cmd->add_flag("--verify-frames", o.verifyFrames,
-                    "Refuse, before writing anything, a frame that is missing or not of this animation at "
-                    "the render size (--resolution, --spp, --preview as for render)");
-      cmd->add_option("--resolution", o.resolution,
-                      "The size the frames were rendered at (the key of --verify-frames and of the video segments)");
-      cmd->add_option("--spp", o.spp, "The samples per pixel the frames were rendered with (as --resolution)")
-          ->check(CLI::Range(1, 1024));
-      cmd->add_option("--segments-within", o.segmentsWithin,
-                      "Only encode the clip's video segments that lie within frames FIRST:LAST, into segments/; "
-                      "no MP4 (a farm task's share)");
-    }
-    const StageInfo* info = &stage;
-    cmd->callback([&o, &exitCode, info] { exitCode = runStage(*info, o); });
-  }
-
-  // The whole scene as glTF, for Blender or three.js: on demand, not part of run.
-  static const StageInfo exportStage{"export", "Write the figures, set, lights and cameras as one glTF file",
-                                     "scene.glb", stageExport};
-  auto* exportCmd = app.add_subcommand("export", std::string(exportStage.summary) + "; writes scene.glb");
-  addCommonOptions(exportCmd, o);
-  exportCmd->callback([&] { exitCode = runStage(exportStage, o); });
-
   std::string checkPath;
-  auto* check = app.add_subcommand("check", "Validate a scene and what its run needs (voices, figures, models/); exit 2 when something is wrong");
-  check->add_option("scene", checkPath, "Scene file")->required();
-  check->callback([&] { exitCode = checkScene(checkPath); });
-
+  addRunCommand(app, o, exitCode);
+  addStageCommands(app, o, exitCode);
+  addExportCommand(app, o, exitCode);
+  addCheckCommand(app, checkPath, exitCode);
 #ifdef ANIMCONV_FARM
   farm::addFarmCommand(app, exitCode);
 #endif
