@@ -12,6 +12,7 @@
 #include <glm/mat4x4.hpp>
 
 #include "core/error.h"
+#include "direction/animation_glb.h"
 
 namespace animconv::direction {
 
@@ -188,11 +189,7 @@ size_t FigureTrack::agentIndex(const std::string& name) const {
 
 FigureTrack FigureTrack::load(const std::filesystem::path& glb) {
   const std::string src = glb.string();
-  if (!std::filesystem::exists(glb)) throw InputError(src + ": no such file; run 'animconv animate' first");
-  tinygltf::TinyGLTF loader;
-  tinygltf::Model m;
-  std::string err, warn;
-  if (!loader.LoadBinaryFromFile(&m, &err, &warn, src)) throw InputError(src + ": not a readable glTF binary: " + err);
+  const tinygltf::Model m = readAnimationGlb(glb);
 
   FigureTrack track;
   track.fps = extraNumber(m.asset.extras, "fps", 30);

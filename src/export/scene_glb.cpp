@@ -9,6 +9,7 @@
 #include <glm/mat3x3.hpp>
 
 #include "core/error.h"
+#include "direction/animation_glb.h"
 #include "export/gltf_buffer.h"
 #include "render/camera.h"
 #include "render/lights.h"
@@ -150,11 +151,7 @@ void addCameras(tinygltf::Model& m, const direction::ShotList& shots, int root) 
 std::string buildSceneGlb(const scene::Scene& scene, const std::filesystem::path& animationGlb,
                           const direction::ShotList& shots) {
   const std::string src = animationGlb.string();
-  if (!std::filesystem::exists(animationGlb)) throw InputError(src + ": no such file; run 'animconv animate' first");
-  tinygltf::TinyGLTF loader;
-  tinygltf::Model m;
-  std::string err, warn;
-  if (!loader.LoadBinaryFromFile(&m, &err, &warn, src)) throw InputError(src + ": not a readable glTF binary: " + err);
+  tinygltf::Model m = direction::readAnimationGlb(animationGlb);
   if (m.buffers.size() != 1) throw InputError(src + ": expected one buffer");
   if (m.scenes.empty()) m.scenes.emplace_back(), m.defaultScene = 0;
   auto& roots = m.scenes[static_cast<size_t>(std::max(0, m.defaultScene))].nodes;
