@@ -1,5 +1,5 @@
 #pragma once
-// The direction stage (DESIGN.md "direct"): speech.json, score.json and animation.glb in,
+// The direction stage (docs/direction.md): speech.json, score.json and animation.glb in,
 // shots.json out. A fixed camera gives one shot for the whole clip; automatic direction runs
 // the conversation idiom (idiom_net.h) over the cut points (cut_points.h) and frames every
 // shot from the figures over its frames (framing.h). Shots of one camera setup — the same
