@@ -1,6 +1,6 @@
 # Links every stage library that exists.
 add_executable(animconv
-  main.cpp pipeline.cpp preflight.cpp run_report.cpp child_stage.cpp
+  main.cpp options.cpp run_pipeline.cpp pipeline.cpp preflight.cpp run_report.cpp child_stage.cpp
   cmd_plan.cpp cmd_say.cpp cmd_speak.cpp cmd_behave.cpp cmd_animate.cpp cmd_direct.cpp cmd_render.cpp cmd_mux.cpp cmd_export.cpp)
 target_compile_definitions(animconv PRIVATE ANIMCONV_VERSION="${PROJECT_VERSION}")
 set(_stage_targets)

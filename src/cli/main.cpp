@@ -1,79 +1,25 @@
-// animconv: a scene file in, a movie clip of an animated conversation out (README.md).
+// animconv: a scene file in, a movie clip of an animated conversation out (README.md). The
+// command line: each subcommand and the options it reads; what they do is in run_pipeline.h
+// (the stages), preflight.h (check) and farm/ (farm).
 #include <CLI/CLI.hpp>
-#include <fmt/core.h>
 
 #include <signal.h>
-#include <unistd.h>
 
-#include <chrono>
 #include <cstdio>
-#include <memory>
-#include <thread>
+#include <string>
+#include <vector>
 
-#include "cli/child_stage.h"
+#include "cli/options.h"
 #include "cli/preflight.h"
-#include "cli/run_report.h"
-#include "video/frame_stream.h"
+#include "cli/run_pipeline.h"
 #include "cli/stage_context.h"
-#include "core/atomic_file.h"
-#include "core/command_line.h"
 #include "core/error.h"
-#include "core/progress.h"
-#include "core/run_folder_lock.h"
 #ifdef ANIMCONV_FARM
 #include "farm/farm_command.h"
 #endif
-#include "video/mp4_info.h"
 
 namespace animconv::cli {
 namespace {
-
-struct Options {
-  std::string scenePath;
-  std::string outDir;
-  int threads = 0;
-  bool quiet = false;
-  bool preview = false;
-  std::string resolution;
-  int spp = 0;
-  std::string frames;
-  bool discardFrames = false;
-  bool trace = false;
-  bool framesFromStdin = false;
-  bool verifyFrames = false;
-  std::string renderReport;
-  std::string layerFrames;
-  std::string encodeSegmentsOf;
-  std::string segmentsWithin;
-  std::string stopBefore;
-  std::string camera;  // direct: "fixed" or "auto" instead of the scene's stage.camera
-};
-
-StageContext makeContext(const Options& o) {
-  StageContext ctx;
-  ctx.scene = scene::loadScene(o.scenePath);
-  ctx.scenePath = o.scenePath;
-  ctx.outDir = o.outDir.empty() ? std::filesystem::path("render") / ctx.scene.name
-                                : std::filesystem::path(o.outDir);
-  ctx.threads = o.threads;
-  ctx.quiet = o.quiet;
-  ctx.preview = o.preview;
-  if (!o.resolution.empty()) ctx.resolution = parseResolution(o.resolution);
-  if (o.spp > 0) ctx.spp = o.spp;
-  if (!o.frames.empty()) ctx.frames = parseFrameRange(o.frames);
-  if (!o.layerFrames.empty()) ctx.layerFrames = parseFrameRange(o.layerFrames, "--set-layer-frames");
-  if (!o.encodeSegmentsOf.empty()) ctx.encodeSegmentsOf = parseFrameRange(o.encodeSegmentsOf, "--encode-segments");
-  if (!o.segmentsWithin.empty()) ctx.segmentsWithin = parseFrameRange(o.segmentsWithin, "--segments-within");
-  ctx.discardFrames = o.discardFrames;
-  ctx.trace = o.trace;
-  ctx.framesFromStdin = o.framesFromStdin;
-  ctx.verifyFrames = o.verifyFrames;
-  ctx.renderReport = o.renderReport;
-  if (o.camera == "fixed") ctx.scene.stage.camera = scene::Camera{};  // the default two-shot
-  if (o.camera == "auto") ctx.scene.stage.camera.direction = scene::CameraDirection::Auto;
-  ProgressReporter::setQuietByDefault(o.quiet);
-  return ctx;
-}
 
 void addCommonOptions(CLI::App* cmd, Options& o) {
   cmd->add_option("scene", o.scenePath, "Scene file, e.g. scenes/bank.json")->required();
@@ -89,126 +35,6 @@ void addRenderOptions(CLI::App* cmd, Options& o) {
   cmd->add_option("--resolution", o.resolution, "Image size WIDTHxHEIGHT (default: the scene's)");
   cmd->add_option("--spp", o.spp, "Samples per pixel (default: the scene's)")->check(CLI::Range(1, 1024));
   cmd->add_option("--frames", o.frames, "Only frames FIRST:LAST (inclusive)");
-}
-
-// Render chunks share the run folder; every other stage has it alone (core/run_folder_lock.h).
-// A farm task's `mux --segments-within` is part of its render (it encodes the chunk's video
-// segments as the render draws the frames) and writes as a render does: each segment under a
-// temporary name renamed when complete, the same bytes whichever process encodes it.
-bool writesLikeRender(const StageInfo& stage, const StageContext& ctx) {
-  const std::string name = stage.name;
-  return name == "render" || (name == "mux" && ctx.segmentsWithin);
-}
-
-RunFolderLock::Mode lockModeOf(const StageInfo& stage, const StageContext& ctx) {
-  return writesLikeRender(stage, ctx) ? RunFolderLock::Mode::Shared : RunFolderLock::Mode::Exclusive;
-}
-
-// A stage's outputs appear together when it succeeds and not at all when it fails
-// (core/atomic_file.h); the render's frames (and a task's video segments) are committed one
-// by one, so that it resumes.
-void runInBatch(const StageInfo& stage, StageContext& ctx) {
-  if (writesLikeRender(stage, ctx)) return stage.run(ctx);
-  OutputBatch outputs;
-  stage.run(ctx);
-  outputs.commit();
-}
-
-int runStage(const StageInfo& stage, const Options& o) {
-  StageContext ctx = makeContext(o);
-  const RunFolderLock lock(ctx.outDir, lockModeOf(stage, ctx), std::string("animconv ") + stage.name);
-  runInBatch(stage, ctx);
-  return kExitOk;
-}
-
-// Seconds since `t0` on the steady clock.
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-// The run's result as the MP4 holds it, with every stage's time; printed as one line and
-// kept in run.json beside the MP4.
-RunReport reportRun(const StageContext& ctx, std::vector<StageTiming> stages, double wallSeconds) {
-  RunReport report;
-  report.output = ctx.outDir / (ctx.scene.name + ".mp4");
-  const video::Mp4Info info = video::readMp4Info(report.output);
-  report.duration = info.duration;
-  report.frames = info.frames;
-  report.width = info.width;
-  report.height = info.height;
-  report.wallSeconds = wallSeconds;
-  report.stages = std::move(stages);
-  writeRunReport(ctx.outDir / "run.json", report);
-  return report;
-}
-
-// The command line of `animconv mux` for the run's options.
-std::vector<std::string> muxArguments(const Options& o, const StageContext& ctx) {
-  std::vector<std::string> args{"mux", o.scenePath, "--out", ctx.outDir.string()};
-  if (o.threads > 0) args.insert(args.end(), {"--threads", std::to_string(o.threads)});
-  if (o.quiet) args.push_back("--quiet");
-  if (o.preview) args.push_back("--preview");
-  // The size and samples of the frames, for the key of the video segments (docs/video.md).
-  if (!o.resolution.empty()) args.insert(args.end(), {"--resolution", o.resolution});
-  if (o.spp > 0) args.insert(args.end(), {"--spp", std::to_string(o.spp)});
-  if (!o.frames.empty()) args.insert(args.end(), {"--frames", o.frames});
-  if (o.discardFrames) args.push_back("--discard-frames");
-  return args;
-}
-
-// Every stage in order (up to --stop-before), each timed. Every stage writes its outputs
-// under temporary names, so an interrupted run leaves only complete files, and the render
-// stage skips the frames already rendered: running again resumes.
-int runPipeline(const Options& o) {
-  const auto wallStart = std::chrono::steady_clock::now();
-  StageContext ctx = makeContext(o);
-  const auto& stages = pipelineStages();
-  preflight(ctx.scene);  // what a later stage would find wrong, before the first one runs
-  const RunFolderLock lock(ctx.outDir, RunFolderLock::Mode::Exclusive, "animconv run");
-  std::vector<StageTiming> timings;
-  std::unique_ptr<ChildStage> mux;
-  for (const StageInfo& stage : stages) {
-    if (stage.name == o.stopBefore) {
-      if (!ctx.quiet) fmt::print(stderr, "animconv: the stages before {} done in {:.1f} s\n", o.stopBefore, secondsSince(wallStart));
-      return kExitOk;
-    }
-    if (!ctx.quiet) fmt::print(stderr, "animconv: {}\n", stage.name);
-    const auto stageStart = std::chrono::steady_clock::now();
-    const std::string name = stage.name;
-    if (name == "render") {
-      // The mux runs beside the render in a fresh process (cli/child_stage.h), and encodes
-      // each frame as the render hands it over.
-      std::vector<std::string> args = muxArguments(o, ctx);
-      args.push_back("--frames-from-stdin");
-      // Its progress would only repeat the render's, on the same terminal; errors still show.
-      if (!o.quiet) args.push_back("--quiet");
-      // The mux holds the run's lock through an inherited descriptor.
-      mux = std::make_unique<ChildStage>(args, lock.inheritableFd());
-      ctx.frameSink = [&mux](int64_t f, const std::vector<uint8_t>* rgb, int width, int height) {
-        video::writeStreamedFrame(mux->input(), f, rgb ? rgb->data() : nullptr, width, height);
-      };
-      stage.run(ctx);
-      ctx.frameSink = nullptr;
-    } else if (name == "mux") {
-      if (const int code = mux->finish(); code != kExitOk) return code;
-    } else {
-      runInBatch(stage, ctx);
-    }
-    timings.push_back({stage.name, secondsSince(stageStart)});
-  }
-  const RunReport report = reportRun(ctx, std::move(timings), secondsSince(wallStart));
-  fmt::print(stderr, "{}\n", summaryLine(report));
-  return kExitOk;
-}
-
-int checkScene(const std::string& path) {
-  scene::Scene s = scene::loadScene(path);
-  std::string names = s.agents.front().name;
-  for (size_t i = 1; i < s.agents.size(); ++i)
-    names += (i + 1 == s.agents.size() ? " and " : ", ") + s.agents[i].name;
-  const std::string checked = preflight(s);
-  fmt::print("{}: valid scene '{}' with agents {}; {}\n", path, s.name, names, checked);
-  return kExitOk;
 }
 
 // `run`: every stage in order, up to --stop-before.

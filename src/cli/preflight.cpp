@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include "behavior/behave.h"
+#include "core/error.h"
 #include "motion/animate.h"
 #include "scene/placement.h"
 #include "speech/synthesize.h"
@@ -23,6 +24,16 @@ std::string preflight(const scene::Scene& scene) {
     models += (i ? ", " : "") + scene.agents[i].figure.model;
   }
   return fmt::format("voices {} installed; figures {} read; agents and props apart; models/ read", voices, models);
+}
+
+int checkScene(const std::string& path) {
+  scene::Scene s = scene::loadScene(path);
+  std::string names = s.agents.front().name;
+  for (size_t i = 1; i < s.agents.size(); ++i)
+    names += (i + 1 == s.agents.size() ? " and " : ", ") + s.agents[i].name;
+  const std::string checked = preflight(s);
+  fmt::print("{}: valid scene '{}' with agents {}; {}\n", path, s.name, names, checked);
+  return kExitOk;
 }
 
 }  // namespace animconv::cli

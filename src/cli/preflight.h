@@ -15,4 +15,8 @@ namespace animconv::cli {
 // one-line account of what was checked.
 std::string preflight(const scene::Scene& scene);
 
+// `animconv check`: reads the scene, runs preflight and prints what it found valid; returns
+// the exit code (an error is thrown, as from any stage).
+int checkScene(const std::string& path);
+
 }  // namespace animconv::cli
