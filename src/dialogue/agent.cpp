@@ -1,100 +1,18 @@
 #include "dialogue/agent.h"
 
 #include <algorithm>
-#include <set>
 
-#include "core/error.h"
+#include "dialogue/dialogue_acts.h"
+#include "dialogue/pursue_goals.h"
 
 namespace animconv::dialogue {
 
 namespace {
 
-std::string keyOf(const std::string& what, const Atom& a) {
-  std::string k = what;
-  for (const auto& s : a) k += " " + s;
-  return k;
-}
-
-std::string keyOf(const std::string& what, const Step& s) {
-  std::string k = what + " " + s.action->name;
-  for (const auto& [p, v] : s.arguments()) k += " " + p + "=" + v;
-  return k;
-}
-
-Content achieveContent(const std::string& agent, const Atom& state) {
-  Content c;
-  c.kind = "achieve";
-  c.agent = agent;
-  c.atoms = {state};
-  return c;
-}
-
-Content doContent(const Step& s) {
-  Content c;
-  c.kind = "do";
-  c.agent = s.actor();
-  c.action = s.action->name;
-  c.arguments = s.arguments();
-  return c;
-}
-
-Content wrap(const std::string& kind, Content inner, const std::string& agent = "") {
-  Content c;
-  c.kind = kind;
-  c.agent = agent;
-  c.parts = {std::move(inner)};
-  return c;
-}
-
-Turn makeTurn(const Mind& m, const std::string& act, Content content, const std::string& addressee) {
-  Turn t;
-  t.speaker = m.self;
-  t.addressee = addressee;
-  t.act = act;
-  t.content = std::move(content);
-  return t;
-}
-
 bool mentions(const std::vector<Atom>& atoms, const std::string& name) {
   for (const auto& a : atoms)
     if (std::find(a.begin() + 1, a.end(), name) != a.end()) return true;
   return false;
-}
-
-// The agent a goal's exchange is with: the one it helps, or the one asked to help with it.
-std::string partnerOf(const Goal& g) { return g.helping.empty() ? g.helper : g.helping; }
-
-// Whom an agent speaks to about a goal: its partner in it; without one, the last agent who
-// spoke to it; without that, the first other agent of the scene. In a dyad, the other.
-std::string addresseeFor(const Mind& m, const Goal* g) {
-  if (g && !partnerOf(*g).empty()) return partnerOf(*g);
-  for (auto it = m.heard.rbegin(); it != m.heard.rend(); ++it)
-    if (it->addressee == m.self) return it->speaker;
-  return m.others.front();
-}
-
-// The agents outside a goal's exchange, whose steps are theirs to plan (planner.h): none
-// without a partner, and none in a dyad, where the partner is the only other agent.
-std::set<std::string> delegatedFor(const Mind& m, const Goal& g) {
-  std::set<std::string> out;
-  const std::string partner = partnerOf(g);
-  if (partner.empty()) return out;
-  for (const auto& o : m.others)
-    if (o != partner) out.insert(o);
-  return out;
-}
-
-// The effect of the other's step that a later step needs: what the proposal asks them to
-// bring about ("get the check made out to you"), §2.1.
-Atom effectNeededLater(const Plan& p, size_t i) {
-  const Step& s = p.steps[i];
-  for (const auto& e : s.action->effects) {
-    Atom g = substitute(e, s.binding);
-    for (size_t j = i + 1; j < p.steps.size(); ++j)
-      for (const auto& pre : p.steps[j].action->preconditions)
-        if (substitute(pre, p.steps[j].binding) == g) return g;
-  }
-  return substitute(s.action->effects.front(), s.binding);
 }
 
 // The addressee of a question about another agent present, who does not know the answer,
@@ -159,136 +77,7 @@ Turn respondToProposal(Mind& m, const scene::World& w, const Turn& proposal, Dec
   return makeTurn(m, "accept", accept, proposal.speaker);
 }
 
-void dropGoal(Mind& m, Decision& d, const std::string& type) {
-  d.events.push_back(Event{-1, type, m.self, m.goals.back().state, "", {}, m.goals.back().helping});
-  m.goals.pop_back();
-}
-
-Event perform(Mind& m, const scene::World& w, const Step& s) {
-  Event e{-1, "perform", m.self, {}, s.action->name, s.arguments(), ""};
-  for (const Atom& a : effectsOf(w, e)) m.learn(a);
-  return e;
-}
-
-// The goal cannot be met: say so to the one it is pursued with, and give it up.
-void sayCannot(Mind& m, Decision& d, const Goal& g) {
-  const bool helping = !g.helping.empty();
-  Content goal = achieveContent(helping ? g.helping : m.self, g.state);
-  d.turn = makeTurn(m, "inform", wrap("cannot", helping ? wrap("help", goal, m.self) : goal), addresseeFor(m, &g));
-  dropGoal(m, d, "drop-goal");
-}
-
-// Whoever does the step that brings one's own goal about plans the rest: ask them for help
-// (§2.1: George asks Gilbert, who does the withdrawal). True while the helper is planning.
-bool askHelpOfTheOneWhoActs(Mind& m, const scene::World& w, Decision& d, const Goal& g) {
-  if (!g.helping.empty()) return false;
-  if (!g.helper.empty() && m.agreedWith(g.helper).empty()) return true;
-  std::optional<Step> top = achievingStep(w, m.beliefs, g.state);
-  if (!top || top->actor() == m.self || !m.agreedWith(top->actor()).empty()) return false;
-  m.goals.back().helper = top->actor();
-  if (m.stated.insert(keyOf("request", g.state)).second)
-    d.turn = makeTurn(m, "request", wrap("help", achieveContent(m.self, g.state), top->actor()), top->actor());
-  return true;
-}
-
-// A plan that cannot be made is said to be impossible; one that needs a fact not yet known
-// asks for it, once (§2.1: "Do you have a blank check?"). True when the goal went no further.
-bool sayCannotOrAsk(Mind& m, Decision& d, const Goal& g, Plan& p) {
-  if (p.status == Plan::Status::NeedsInfo &&
-      std::find(m.asked.begin(), m.asked.end(), p.missing) != m.asked.end())
-    p.status = Plan::Status::Impossible;  // asked already and still not known
-  if (p.status == Plan::Status::Impossible) {
-    sayCannot(m, d, g);
-    return true;
-  }
-  if (p.status != Plan::Status::NeedsInfo) return false;
-  m.asked.push_back(p.missing);
-  Content q;
-  q.kind = "query";
-  q.atoms = p.missing.atoms;
-  q.types = p.missing.types;
-  d.turn = makeTurn(m, "ask", q, addresseeFor(m, &g));
-  return true;
-}
-
-// A step of an agent outside the exchange is asked of them as a goal of one's own: the
-// teller asks the manager for the approval the withdrawal needs. True when one was.
-bool delegateStep(Mind& m, Decision& d, const Goal& g, const Plan& p) {
-  const std::set<std::string> delegated = delegatedFor(m, g);
-  for (size_t i = 0; i < p.steps.size(); ++i) {
-    const std::string actor = p.steps[i].actor();
-    if (!delegated.count(actor)) continue;
-    Goal sub{effectNeededLater(p, i), "", actor};
-    if (std::find(m.refused.begin(), m.refused.end(), sub.state) != m.refused.end()) {
-      sayCannot(m, d, g);  // the one whose step it is said they cannot
-      return true;
-    }
-    m.goals.push_back(sub);
-    d.events.push_back(Event{-1, "adopt-goal", m.self, sub.state, "", {}, ""});
-    if (m.stated.insert(keyOf("request", sub.state)).second)
-      d.turn = makeTurn(m, "request", wrap("help", achieveContent(m.self, sub.state), actor), actor);
-    return true;
-  }
-  return false;
-}
-
-// The helper proposes the plan, waits for it to be accepted, then states each step the other
-// is to do (§2.1: every step explicit). True while the plan is still being agreed.
-bool proposeAndExplain(Mind& m, Decision& d, const Goal& g, const Plan& p) {
-  if (g.helping.empty()) return false;
-  if (m.stated.insert(keyOf("propose", g.state)).second) {
-    Content seq;
-    seq.kind = "sequence";
-    for (size_t i = 0; i < p.steps.size(); ++i)
-      seq.parts.push_back(p.steps[i].actor() != m.self ? achieveContent(p.steps[i].actor(), effectNeededLater(p, i))
-                                                       : wrap("can", doContent(p.steps[i])));
-    d.turn = makeTurn(m, "propose", seq, g.helping);
-    return true;
-  }
-  if (m.agreedWith(g.helping).empty()) return true;  // waiting for the answer to the proposal
-  for (const Step& s : p.steps)
-    if (s.actor() != m.self && m.stated.insert(keyOf("explain", s)).second) {
-      d.turn = makeTurn(m, "inform", wrap("can", doContent(s)), s.actor());
-      return true;
-    }
-  return false;
-}
-
-// One goal after another, the most recent first, until one gives a dialogue act or waits:
-// one's own next step is done at once; the other's is waited for, said once for one's own goal.
-void pursueGoals(Mind& m, const scene::World& w, Decision& d) {
-  for (int guard = 0; guard < 32 && !m.goals.empty(); ++guard) {
-    Goal g = m.goals.back();
-    if (m.beliefs.ask(Query{{g.state}, {}}).truth == Truth::True) {
-      dropGoal(m, d, "achieve-goal");
-      continue;
-    }
-    if (askHelpOfTheOneWhoActs(m, w, d, g)) return;
-    Plan p = planFor(w, m.beliefs, g.state, delegatedFor(m, g));
-    if (sayCannotOrAsk(m, d, g, p)) return;
-    if (p.steps.empty()) continue;
-    if (delegateStep(m, d, g, p) || proposeAndExplain(m, d, g, p)) return;
-    const Step& first = p.steps.front();
-    if (first.actor() != m.self) {
-      if (g.helping.empty() && m.stated.insert(keyOf("wait", first)).second)
-        d.turn = makeTurn(m, "inform", wrap("wait-for", doContent(first), m.self), first.actor());
-      return;  // the other's step comes next
-    }
-    d.events.push_back(perform(m, w, first));
-  }
-}
-
 }  // namespace
-
-std::vector<Atom> effectsOf(const scene::World& w, const Event& e) {
-  for (const auto& a : w.actions) {
-    if (a.name != e.action) continue;
-    std::vector<Atom> out;
-    for (const auto& eff : a.effects) out.push_back(substitute(eff, e.arguments));
-    return out;
-  }
-  throw Error("unknown action '" + e.action + "'");
-}
 
 Decision decide(Mind& m, const scene::World& w) {
   Decision d;
@@ -331,56 +120,6 @@ Decision decide(Mind& m, const scene::World& w) {
   }
   pursueGoals(m, w, d);
   return d;
-}
-
-// "I can withdraw fifty dollars for you" says that the step's preconditions hold, but for
-// those the steps before it in the same plan bring about.
-void learnWhatCanMeans(Mind& m, const scene::World& w, const Content& can, const std::vector<Atom>& broughtAbout) {
-  const Content& step = can.parts.at(0);
-  for (const auto& a : w.actions) {
-    if (a.name != step.action) continue;
-    for (const auto& pre : a.preconditions) {
-      Atom g = substitute(pre, step.arguments);
-      if (isGround(g) && std::find(broughtAbout.begin(), broughtAbout.end(), g) == broughtAbout.end()) m.learn(g);
-    }
-  }
-}
-
-void hear(Mind& m, const scene::World& w, const Turn& t) {
-  m.heard.push_back(t);
-  const Content& c = t.content;
-  if (t.act == "inform" && c.kind == "can") learnWhatCanMeans(m, w, c, {});
-  if (t.act == "propose") {
-    std::vector<Atom> broughtAbout;
-    for (const Content& part : c.parts) {
-      if (part.kind == "achieve") broughtAbout.push_back(part.atoms.at(0));
-      if (part.kind == "can") {
-        learnWhatCanMeans(m, w, part, broughtAbout);
-        // A step of the speaker's own brings about what the steps after it need.
-        const Content& step = part.parts.at(0);
-        Event done{-1, "perform", step.agent, {}, step.action, step.arguments, ""};
-        for (const Atom& a : effectsOf(w, done)) broughtAbout.push_back(a);
-      }
-    }
-  }
-  if (t.act == "answer" && c.known) {
-    Query q{c.parts.at(0).atoms, c.parts.at(0).types};
-    if (c.polarity) {
-      for (const Atom& a : q.atoms) m.learn(substitute(a, c.binding));
-      for (const Atom& a : c.atoms) m.learn(a);
-    } else if (!c.atoms.empty()) {
-      for (const Atom& a : c.atoms) m.learn(a);
-    } else {
-      m.refute(q);
-    }
-  }
-  // An acceptance right after a proposal between the same two agents makes that plan theirs;
-  // the others heard it but are not party to it.
-  if (t.act == "accept" && m.heard.size() >= 2 && (m.self == t.speaker || m.self == t.addressee)) {
-    const Turn& before = m.heard[m.heard.size() - 2];
-    if (before.act == "propose" && before.speaker == t.addressee && before.addressee == t.speaker)
-      m.agreed[m.self == t.speaker ? t.addressee : t.speaker] = before.content.parts;
-  }
 }
 
 }  // namespace animconv::dialogue

@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "dialogue/agent.h"
+#include "dialogue/hear.h"
 
 namespace animconv::dialogue {
 
