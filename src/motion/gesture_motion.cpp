@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "motion/gesture_hands.h"
+
 namespace animconv::motion {
 
 namespace {
@@ -13,40 +15,6 @@ using behavior::HandPose;
 double angleBetween(const Quat& a, const Quat& b) {
   double d = std::abs(glm::dot(glm::normalize(a), glm::normalize(b)));
   return glm::degrees(2 * std::acos(std::min(1.0, d)));
-}
-
-std::string mirrorWord(const std::string& w) {
-  if (w == "left") return "right";
-  if (w == "right") return "left";
-  if (w == "far-left") return "far-right";
-  if (w == "far-right") return "far-left";
-  return w;
-}
-
-std::string mirrorDirection(const std::string& words) {
-  std::string out;
-  size_t start = 0;
-  while (true) {
-    size_t dash = words.find('-', start);
-    std::string w = words.substr(start, dash == std::string::npos ? std::string::npos : dash - start);
-    out += (out.empty() ? "" : "-") + mirrorWord(w);
-    if (dash == std::string::npos) break;
-    start = dash + 1;
-  }
-  return out;
-}
-
-// A beat with no gesture under it raises the hand to a beat position first (§4.4: beats
-// arise from the rhythm of speaking; the hand rises a little in front of the belly).
-HandPose beatPose() {
-  HandPose p;
-  p.height = "abdomen";
-  p.distance = "slightly-forward";
-  p.lateral = "center";
-  p.fingers = "forward";
-  p.palm = "in-up";
-  p.handshape = "relaxed";
-  return p;
 }
 
 // A gesture's phases as keys of the hand's path.
@@ -71,14 +39,6 @@ struct HandGoals {
   std::vector<Goal<Quat>> orientation;
   std::vector<Goal<HandAngles>> shape;
 };
-
-// A beat's pulse spans its stroke phase, or 0.12 s either side of the stroke when the beat
-// has none (§4.4: a beat is one small baton-like movement on the stressed syllable).
-BeatPulse beatPulse(const Gesture& g) {
-  const auto& ph = g.phases;
-  return {ph.strokeStart < ph.stroke ? ph.strokeStart : ph.stroke - 0.12, ph.stroke,
-          ph.strokeEnd > ph.stroke ? ph.strokeEnd : ph.stroke + 0.12, 1.0};
-}
 
 // The stroke's poses placed in time (a standalone beat without a trajectory: the beat
 // position); a key that leaves this hand out keeps its previous pose.
@@ -164,34 +124,6 @@ HandGoals handGoals(const std::vector<PhaseKey>& keys, const HandFrame& f) {
 }
 
 }  // namespace
-
-double BeatPulse::value(double t) const {
-  if (t <= start || t >= end) return 0;
-  double u = t < stroke ? (t - start) / std::max(1e-6, stroke - start) : (end - t) / std::max(1e-6, end - stroke);
-  return amplitude * minimumJerk(u);
-}
-
-bool usesHand(const Gesture& g, Side side) {
-  if (g.hands == "both") return true;
-  return g.hands == (side == Side::Left ? "left" : "right");
-}
-
-HandPose mirrored(const HandPose& p) {
-  HandPose m = p;
-  m.lateral = mirrorWord(p.lateral);
-  m.fingers = mirrorDirection(p.fingers);
-  m.palm = mirrorDirection(p.palm);
-  return m;
-}
-
-std::optional<HandPose> handPoseAt(const behavior::StrokeKey& key, Side side) {
-  const auto& own = side == Side::Left ? key.left : key.right;
-  const auto& other = side == Side::Left ? key.right : key.left;
-  if (own) return own;
-  if (other) return mirrored(*other);
-  return std::nullopt;
-}
-
 HandMotion::HandMotion(Side side, HandRest rest, const HandshapeLibrary& shapes, const MotionLimits& limits)
     : side_(side),
       rest_(rest),

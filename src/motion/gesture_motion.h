@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "behavior/score.h"
+#include "motion/beat_pulse.h"
 #include "motion/gesture_space.h"
 #include "motion/handshapes.h"
 #include "motion/motion_limits.h"
@@ -19,14 +20,6 @@ namespace animconv::motion {
 struct HandRest {
   Vec3 wrist{0};
   Quat orientation{1, 0, 0, 0};   // world delta from the rest pose
-};
-
-// A beat: the hand dips and comes back up around `stroke` (§4.2: "a movement of the hand
-// up and down").
-struct BeatPulse {
-  double start = 0, stroke = 0, end = 0;
-  double amplitude = 1;           // 1 = the full beat of motion-limits
-  double value(double t) const;   // 0..1, peaks at `stroke`
 };
 
 // The motion of one hand over the whole conversation.
@@ -55,13 +48,5 @@ class HandMotion {
   SpeedLimitedPath<HandAngles> shape_;
   std::vector<BeatPulse> beats_;
 };
-
-// Whether the gesture moves this hand.
-bool usesHand(const behavior::Gesture& g, Side side);
-
-// The hand's pose at a stroke key: the key's own, else (for two-handed gestures) the other
-// hand's mirrored across the midline.
-std::optional<behavior::HandPose> handPoseAt(const behavior::StrokeKey& key, Side side);
-behavior::HandPose mirrored(const behavior::HandPose& p);
 
 }  // namespace animconv::motion

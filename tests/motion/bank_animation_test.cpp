@@ -13,7 +13,7 @@
 #include "behavior/score.h"
 #include "figure/figure_model.h"
 #include "figure/kinematics.h"
-#include "motion/gesture_motion.h"
+#include "motion/gesture_hands.h"
 #include "motion/motion_limits.h"
 #include "scene/scene.h"
 #include "speech/timeline.h"
@@ -67,7 +67,7 @@ double angleDegrees(const glm::dquat& a, const glm::dquat& b) {
   return glm::degrees(2 * std::acos(std::min(1.0, std::abs(glm::dot(glm::normalize(a), glm::normalize(b))))));
 }
 
-// A beat's interval as motion performs it (gesture_motion.cpp): the hand dips inside it.
+// A beat's interval as motion performs it (beat_pulse.h): the hand dips inside it.
 bool duringBeat(const behavior::AgentScore& score, double t) {
   for (const auto& g : score.gestures) {
     if (g.type != "beat" || g.aborted) continue;
