@@ -9,8 +9,8 @@
 
 #include "behavior/dyad.h"
 #include "core/error.h"
+#include "bank_scene.h"
 #include "test_support.h"
-#include "timeline_builder.h"
 
 using namespace animconv;
 using namespace animconv::behavior;

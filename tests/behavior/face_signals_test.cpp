@@ -3,8 +3,9 @@
 #include <catch2/catch.hpp>
 
 #include "behavior/face_signals.h"
+#include "bank_scene.h"
 #include "core/error.h"
-#include "timeline_builder.h"
+#include "synthetic_speech.h"
 
 using namespace animconv;
 using namespace animconv::behavior;
@@ -70,9 +71,14 @@ TEST_CASE("the speaker blinks on the pause after a statement and after a questio
 
 TEST_CASE("a continuation pause brings a frown with probability frownOnPause") {
   const auto s = test::bankScene();
-  const auto tl = test::buildTimeline({{"Gilbert", "George", "propose", "command",
-                                        {{{{"get", {"g", "eh", "t"}}, {"check", {"ch", "eh", "k"}, true}}, "L-H%"},
-                                         {{{"then", {"dh", "eh", "n"}, true}}, "L-L%"}}}});
+  const auto tl = test::makeTimeline(
+      {{.speaker = "Gilbert",
+        .addressee = "George",
+        .phrases = {{{test::spelled("get", {"g", "eh", "t"}), test::spelled("check", {"ch", "eh", "k"}, true)}, "L-H%", 0.3},
+                    {{test::spelled("then", {"dh", "eh", "n"}, true)}, "L-L%"}},
+        .act = "propose",
+        .mood = "command"}},
+      0.2);
   const auto always = punctuators(tl, withParameter(s, "Gilbert", "frownOnPause", 1), 1);
   CHECK(count(always, "AU4", "punctuator") == 1);
   CHECK(count(always, "AU45", "punctuator") == 1);

@@ -7,7 +7,8 @@
 
 #include "behavior/dyad.h"
 #include "behavior/gaze_net.h"
-#include "timeline_builder.h"
+#include "bank_scene.h"
+#include "synthetic_speech.h"
 
 using namespace animconv;
 using namespace animconv::behavior;
@@ -42,13 +43,19 @@ int transitions(const GazeResult& r, const std::string& net, const std::string& 
 
 // A statement whose first word is not accented: a beginning of turn.
 speech::Timeline longStatement() {
-  return test::buildTimeline({{"Gilbert", "George", "inform", "statement",
-                               {{{{"then", {"dh", "eh", "n"}}, {"I", {"ay"}}, {"can", {"k", "ae", "n"}},
-                                  {"withdraw", {"w", "ih", "dh", "d", "r", "ao"}, true}},
-                                 "L-H%"},
-                                {{{"fifty", {"f", "ih", "f", "t", "iy"}, true}, {"dollars", {"d", "aa", "l", "er", "z"}}},
-                                 "L-L%"}}}},
-                             0.09);
+  using test::spelled;
+  return test::makeTimeline(
+      {{.speaker = "Gilbert",
+        .addressee = "George",
+        .phrases = {{{spelled("then", {"dh", "eh", "n"}), spelled("I", {"ay"}), spelled("can", {"k", "ae", "n"}),
+                      spelled("withdraw", {"w", "ih", "dh", "d", "r", "ao"}, true)},
+                     "L-H%",
+                     0.3},
+                    {{spelled("fifty", {"f", "ih", "f", "t", "iy"}, true), spelled("dollars", {"d", "aa", "l", "er", "z"})},
+                     "L-L%"}},
+        .act = "inform",
+        .mood = "statement"}},
+      0.2, 0.09);
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 #include "behavior/lips.h"
 #include "behavior/visemes.h"
 #include "core/time.h"
-#include "timeline_builder.h"
+#include "synthetic_speech.h"
 
 using namespace animconv;
 using namespace animconv::behavior;
@@ -43,11 +43,14 @@ TEST_CASE("every phoneme of Festival's radio phone set has a viseme") {
 }
 
 TEST_CASE("lips are closed on m, b and p at the frame rate") {
-  const auto tl = test::buildTimeline({{"George", "Gilbert", "answer", "statement",
-                                        {{{{"maybe", {"m", "ey", "b", "iy"}, true},
-                                           {"pop", {"p", "aa", "p"}},
-                                           {"mob", {"m", "aa", "b"}}}}}}},
-                                      0.07);
+  const auto tl = test::makeTimeline({{.speaker = "George",
+                                        .addressee = "Gilbert",
+                                        .phrases = {{{test::spelled("maybe", {"m", "ey", "b", "iy"}, true),
+                                                      test::spelled("pop", {"p", "aa", "p"}),
+                                                      test::spelled("mob", {"m", "aa", "b"})}}},
+                                        .act = "answer",
+                                        .mood = "statement"}},
+                                      0.2, 0.07);
   const auto keys = lipShapes(tl, "George", table(), 30);
   REQUIRE(keys.size() == static_cast<size_t>(frameCount(tl.duration, 30)));
   int bilabials = 0;

@@ -1,10 +1,51 @@
 #include "synthetic_speech.h"
 
+#include <algorithm>
+#include <set>
 #include <stdexcept>
 
 namespace animconv::test {
 
-speech::Timeline makeTimeline(const std::vector<SynTurn>& turns, double start) {
+namespace {
+
+const std::set<std::string> kVowels = {"aa", "ae", "ah", "ao", "aw", "ax", "axr", "ay", "eh", "er",
+                                       "ey", "ih", "iy", "ow", "oy", "uh", "uw"};
+
+// The word's one stressed syllable from `start`: k-eh-k over its duration, or its phonemes.
+speech::Syllable syllableOf(const SynWord& sw, double start, double phonemeLength) {
+  speech::Syllable s;
+  s.start = start;
+  s.stressed = true;
+  if (sw.phonemes.empty()) {
+    s.end = start + sw.duration;
+    s.vowelStart = start + kVowelOffset * sw.duration;
+    s.vowelEnd = start + 0.8 * sw.duration;
+    s.phonemes = {{"k", s.start, s.vowelStart}, {"eh", s.vowelStart, s.vowelEnd}, {"k", s.vowelEnd, s.end}};
+    return s;
+  }
+  double clock = start;
+  for (const auto& sym : sw.phonemes) {
+    s.phonemes.push_back({sym, clock, clock + phonemeLength});
+    if (kVowels.count(sym) && s.vowelEnd == 0) {
+      s.vowelStart = clock;
+      s.vowelEnd = clock + phonemeLength;
+    }
+    clock += phonemeLength;
+  }
+  s.end = clock;
+  return s;
+}
+
+}  // namespace
+
+SynWord spelled(std::string text, std::vector<std::string> phonemes, bool accented) {
+  SynWord w{std::move(text)};
+  if (accented) w.accent = "H*";
+  w.phonemes = std::move(phonemes);
+  return w;
+}
+
+speech::Timeline makeTimeline(const std::vector<SynTurn>& turns, double start, double phonemeLength) {
   speech::Timeline t;
   t.scene = "bank";
   double clock = start;
@@ -18,6 +59,8 @@ speech::Timeline makeTimeline(const std::vector<SynTurn>& turns, double start) {
     turn.index = static_cast<int>(i);
     turn.speaker = st.speaker;
     turn.addressee = st.addressee;
+    turn.act = st.act;
+    turn.mood = st.mood;
     turn.start = clock;
     for (size_t p = 0; p < st.phrases.size(); ++p) {
       const SynPhrase& sp = st.phrases[p];
@@ -35,17 +78,11 @@ speech::Timeline makeTimeline(const std::vector<SynTurn>& turns, double start) {
         w.semanticClass = sw.semanticClass;
         w.info = sw.info;
         w.start = clock;
-        w.end = clock + sw.duration;
-        speech::Syllable s;
-        s.start = w.start;
-        s.end = w.end;
-        s.stressed = true;
-        s.vowelStart = w.start + kVowelOffset * sw.duration;
-        s.vowelEnd = w.start + 0.8 * sw.duration;
-        s.phonemes = {{"k", s.start, s.vowelStart}, {"eh", s.vowelStart, s.vowelEnd}, {"k", s.vowelEnd, s.end}};
+        const speech::Syllable s = syllableOf(sw, clock, phonemeLength);
+        w.end = s.end;
         w.syllables = {s};
         w.stressedSyllable = 0;
-        if (w.accent) w.accentPeak = s.vowelStart + 0.05;
+        if (w.accent) w.accentPeak = std::min(s.vowelStart + 0.05, 0.5 * (s.vowelStart + s.vowelEnd));
         if (!turn.text.empty()) turn.text += ' ';
         turn.text += w.text;
         phrase.words.push_back(w);
@@ -140,6 +177,28 @@ std::vector<SynTurn> bankDialogue() {
                       SynWord{"fifty", "", "", "old", "none", "rheme", "amount50"},
                       SynWord{"dollars", "dollar", "", "old", "none", "rheme", "amount50"}}}}};
   return {t0, t1, t2, t3, t4, t5, t6, t7};
+}
+
+speech::Timeline questionAndAnswer() {
+  const SynTurn question{
+      .speaker = "Gilbert",
+      .addressee = "George",
+      .phrases = {{{spelled("do", {"d", "uw"}), spelled("you", {"y", "uw"}), spelled("have", {"hh", "ae", "v"}),
+                    spelled("a", {"ax"}), spelled("blank", {"b", "l", "ae", "ng", "k"}, true),
+                    spelled("check", {"ch", "eh", "k"}, true)},
+                   "H-H%"}},
+      .act = "ask",
+      .mood = "question"};
+  const SynTurn answer{
+      .speaker = "George",
+      .addressee = "Gilbert",
+      .phrases = {{{spelled("yes", {"y", "eh", "s"}, true)}, "L-L%", 0.3},
+                  {{spelled("I", {"ay"}), spelled("have", {"hh", "ae", "v"}), spelled("a", {"ax"}),
+                    spelled("blank", {"b", "l", "ae", "ng", "k"}, true), spelled("check", {"ch", "eh", "k"}, true)},
+                   "L-L%"}},
+      .act = "answer",
+      .mood = "statement"};
+  return makeTimeline({question, answer}, 0.2);
 }
 
 }  // namespace animconv::test
