@@ -16,17 +16,7 @@ using namespace animconv;
 namespace {
 
 // 37 frames at 30 fps (1.233 s) over a WAV of 1.22 s: the clip of a 1.22 s conversation.
-video::MuxRequest syntheticClip(const fs::path& dir, int frames = 37) {
-  test::writeTestFrames(dir / "frames", 0, frames, 160, 90);
-  test::writeWav16(dir / "speech.wav", test::voiceLikeSignal(16000, 1.22), 16000);
-  video::MuxRequest r;
-  r.framesDir = dir / "frames";
-  r.wav = dir / "speech.wav";
-  r.output = dir / "clip.mp4";
-  r.clip = video::clipRange(1.22, 30, std::nullopt);
-  r.quiet = true;
-  return r;
-}
+video::MuxRequest syntheticClip(const fs::path& dir) { return test::syntheticClip(dir, 1.22); }
 
 double number(const nlohmann::json& j, const char* key) { return std::stod(j.at(key).get<std::string>()); }
 

@@ -23,17 +23,7 @@ using namespace animconv;
 namespace {
 
 // 2.5 s at 30 fps: segments 0-29, 30-59, 60-74.
-video::MuxRequest threeSegments(const fs::path& dir) {
-  test::writeTestFrames(dir / "frames", 0, 75, 160, 90);
-  test::writeWav16(dir / "speech.wav", test::voiceLikeSignal(16000, 2.5), 16000);
-  video::MuxRequest r;
-  r.framesDir = dir / "frames";
-  r.wav = dir / "speech.wav";
-  r.output = dir / "clip.mp4";
-  r.clip = video::clipRange(2.5, 30, std::nullopt);
-  r.quiet = true;
-  return r;
-}
+video::MuxRequest threeSegments(const fs::path& dir) { return test::syntheticClip(dir, 2.5); }
 
 }  // namespace
 

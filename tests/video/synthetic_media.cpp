@@ -67,4 +67,16 @@ void writeTestFrames(const fs::path& framesDir, int first, int count, int width,
   }
 }
 
+video::MuxRequest syntheticClip(const fs::path& dir, double seconds) {
+  video::MuxRequest r;
+  r.framesDir = dir / "frames";
+  r.wav = dir / "speech.wav";
+  r.output = dir / "clip.mp4";
+  r.clip = video::clipRange(seconds, 30, std::nullopt);
+  r.quiet = true;
+  writeTestFrames(r.framesDir, 0, static_cast<int>(r.clip.frames()), 160, 90);
+  writeWav16(r.wav, voiceLikeSignal(16000, seconds), 16000);
+  return r;
+}
+
 }  // namespace animconv::test

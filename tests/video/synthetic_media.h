@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <vector>
 
+#include "video/mux.h"
+
 namespace animconv::test {
 
 // Three harmonics under a syllable-rate envelope with a rising pitch: correlates sharply at
@@ -15,5 +17,9 @@ void writeWav16(const std::filesystem::path& path, const std::vector<float>& sam
 
 // frames/00000.png ... : a soft gradient with a square that moves by 3 pixels a frame.
 void writeTestFrames(const std::filesystem::path& framesDir, int first, int count, int width, int height);
+
+// A conversation of `seconds` in `dir`: its speech.wav and the clip's frames (160x90 at 30 fps),
+// and the quiet mux of them into clip.mp4.
+video::MuxRequest syntheticClip(const std::filesystem::path& dir, double seconds);
 
 }  // namespace animconv::test
