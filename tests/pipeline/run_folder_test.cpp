@@ -6,6 +6,8 @@
 #include <sys/mount.h>
 #include <unistd.h>
 
+#include <functional>
+
 #include "bank_clip.h"
 #include "core/error.h"
 #include "core/run_folder_lock.h"
@@ -44,6 +46,21 @@ size_t lines(const std::string& s) {
   return n;
 }
 
+// Every stage's command (kStages) on the run folder, after `shellPrefix`: each fails (exit 1)
+// with the one error `checkError` looks for, and leaves the folder as it was.
+void everyStageFails(const fs::path& dir, const std::function<void(const std::string& output)>& checkError,
+                     const std::string& shellPrefix = "") {
+  const auto before = test::folderContents(dir);
+  for (const auto& command : kStages) {
+    INFO(command);
+    const auto r = stage(command, dir, shellPrefix);
+    INFO(r.output);
+    CHECK(r.exitCode == kExitFailure);
+    checkError(r.output);
+    CHECK(test::folderChanges(before, test::folderContents(dir)) == "");
+  }
+}
+
 // A mount made for one test and always undone.
 struct TestMount {
   fs::path target;
@@ -58,18 +75,12 @@ struct TestMount {
 TEST_CASE("a stage refuses a run folder that another animconv writes, and leaves it as it was") {
   const fs::path dir = preparedRun("pipeline-run-folder-busy");
   const RunFolderLock held(dir, RunFolderLock::Mode::Exclusive, "animconv run");
-  const auto before = test::folderContents(dir);
-  for (const auto& command : kStages) {
-    INFO(command);
-    const auto r = stage(command, dir);
-    INFO(r.output);
-    CHECK(r.exitCode == kExitFailure);
-    CHECK(r.output.find(dir.string() + " is in use: animconv run (pid " + std::to_string(::getpid()) + " on ") !=
+  everyStageFails(dir, [&](const std::string& output) {
+    CHECK(output.find(dir.string() + " is in use: animconv run (pid " + std::to_string(::getpid()) + " on ") !=
           std::string::npos);
-    CHECK(r.output.find("give this command another --out") != std::string::npos);
-    CHECK(lines(r.output) == 1);
-    CHECK(test::folderChanges(before, test::folderContents(dir)) == "");
-  }
+    CHECK(output.find("give this command another --out") != std::string::npos);
+    CHECK(lines(output) == 1);
+  });
 }
 
 TEST_CASE("render chunks share a run folder, and no other stage starts while one renders") {
@@ -118,15 +129,9 @@ TEST_CASE("a read-only run folder: one clear error, and the folder as it was") {
     fs::permissions(dir, fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write,
                     fs::perm_options::remove);
   }
-  const auto before = test::folderContents(dir);
-  for (const auto& command : kStages) {
-    INFO(command);
-    const auto r = stage(command, dir);
-    INFO(r.output);
-    CHECK(r.exitCode == kExitFailure);
-    CHECK(r.output == "animconv: cannot write into the run folder " + dir.string() + ": " + reason + "\n");
-    CHECK(test::folderChanges(before, test::folderContents(dir)) == "");
-  }
+  everyStageFails(dir, [&](const std::string& output) {
+    CHECK(output == "animconv: cannot write into the run folder " + dir.string() + ": " + reason + "\n");
+  });
   if (::geteuid() != 0) fs::permissions(dir, fs::perms::owner_write, fs::perm_options::add);
 }
 
@@ -134,18 +139,16 @@ TEST_CASE("past a file size limit, each stage reports one clear error and leaves
   const fs::path dir = preparedRun("pipeline-run-folder-size-limit");
   fs::remove(dir / "frames" / "00002.png");
   fs::remove(dir / "frames" / "00003.png");
+  // 1 KiB: more than the lock file's line, less than any stage's outputs.
+  everyStageFails(
+      dir,
+      [&](const std::string& output) {
+        CHECK(output.rfind("animconv: cannot write " + dir.string() + "/", 0) == 0);
+        CHECK(output.find(": File too large\n") != std::string::npos);
+        CHECK(lines(output) == 1);
+      },
+      "ulimit -f 1; ");
   const auto before = test::folderContents(dir);
-  for (const auto& command : kStages) {
-    INFO(command);
-    // 1 KiB: more than the lock file's line, less than any stage's outputs.
-    const auto r = stage(command, dir, "ulimit -f 1; ");
-    INFO(r.output);
-    CHECK(r.exitCode == kExitFailure);
-    CHECK(r.output.rfind("animconv: cannot write " + dir.string() + "/", 0) == 0);
-    CHECK(r.output.find(": File too large\n") != std::string::npos);
-    CHECK(lines(r.output) == 1);
-    CHECK(test::folderChanges(before, test::folderContents(dir)) == "");
-  }
   // Limits that let a stage write its first outputs and not its largest: none of them appears.
   for (const auto& [command, kib] : std::vector<std::pair<std::string, int>>{
            {"speak", 100}, {"behave", 4}, {"mux --frames 0:1", 16}}) {
