@@ -13,12 +13,12 @@ namespace animconv::test {
 
 struct SynWord {
   std::string text;
-  std::string conceptName;               // "" for none
-  std::string accent;                    // "" for none
-  std::string status;                    // "" for none
+  std::string conceptName = {};          // "" for none
+  std::string accent = {};               // "" for none
+  std::string status = {};               // "" for none
   std::string semanticClass = "none";
   std::string info = "rheme";
-  std::string referent;
+  std::string referent = {};             // "" for none
   double duration = 0.28;
   std::vector<std::string> phonemes = {};  // spelled out: each lasts the timeline's phoneme length
 };
