@@ -67,6 +67,7 @@ class JsonNode {
   bool isArray() const { return value_->is_array(); }
   bool isString() const { return value_->is_string(); }
   bool isNumber() const { return value_->is_number(); }
+  bool isBool() const { return value_->is_boolean(); }
 
   // Object access. operator[] requires the member; find() returns nullopt when absent.
   bool has(const std::string& key) const;

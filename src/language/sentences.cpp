@@ -16,25 +16,15 @@ Atom mainAtom(const scene::World& w, const std::vector<Atom>& atoms) {
   return atoms.at(0);
 }
 
-PhrasePlan particle(Grammar& g, const std::string& text) {
-  Tokens t;
-  if (text == "all right") {
-    t.push_back(g.word("all", TokenKind::Function, "all right"));
-    t.push_back(g.word("right", TokenKind::Particle, "all right"));
-  } else {
-    t.push_back(g.word(text, TokenKind::Particle));
-  }
-  return phrase(t, PhraseRole::Particle);
-}
+PhrasePlan particle(Grammar& g, Particle p) { return phrase(g.particle(p), PhraseRole::Particle); }
 
 void sayAnswer(Grammar& g, const scene::World& w, const dialogue::Content& c, TurnPlan& plan) {
   const dialogue::Content& q = c.parts.at(0);
   if (!c.known) {
-    Tokens t = {g.word("I", TokenKind::Pronoun), g.word("do"), g.word("not"), g.word("know", TokenKind::Content)};
-    plan.phrases.push_back(phrase(t, PhraseRole::Final));
+    plan.phrases.push_back(phrase(g.unknownAnswer(), PhraseRole::Final));
     return;
   }
-  plan.phrases.push_back(particle(g, c.polarity ? "yes" : "no"));
+  plan.phrases.push_back(particle(g, c.polarity ? Particle::Yes : Particle::No));
   std::vector<Atom> stated;
   for (const auto& a : q.atoms) stated.push_back(scene::substitute(a, c.binding));
   // Evidence that is not the asked proposition itself (the balance that proves "at least
@@ -61,8 +51,7 @@ void sayProposal(Grammar& g, const dialogue::Turn& t, TurnPlan& plan) {
     bool last = i + 1 == steps.size();
     plan.phrases.push_back(phrase(words, last ? PhraseRole::Final : PhraseRole::Continuation));
     if (!last)
-      plan.phrases.push_back(
-          phrase({g.word("and"), g.word("then", TokenKind::Connective)}, PhraseRole::Continuation));
+      plan.phrases.push_back(phrase(g.connective(Connective::AndThen), PhraseRole::Continuation));
   }
 }
 
@@ -78,19 +67,14 @@ TurnPlan sayAct(Grammar& g, const dialogue::Turn& t) {
     sayAnswer(g, w, c, plan);
   } else if (t.act == "request") {
     plan.mood = "question";
-    Tokens words = {g.word("will")};
-    Tokens you = g.nounPhrase(c.agent, false);
-    words.insert(words.end(), you.begin(), you.end());
-    Tokens vp = g.verbPhrase(c, Mood::Bare);
-    words.insert(words.end(), vp.begin(), vp.end());
-    plan.phrases.push_back(phrase(words, PhraseRole::Final));
+    plan.phrases.push_back(phrase(g.request(c), PhraseRole::Final));
   } else if (t.act == "propose") {
     sayProposal(g, t, plan);
   } else if (t.act == "accept") {
-    plan.phrases.push_back(particle(g, "all right"));
+    plan.phrases.push_back(particle(g, Particle::AllRight));
     for (size_t i = 0; i < c.parts.size(); ++i) {
       Tokens vp = g.verbPhrase(c.parts[i], i == 0 ? Mood::Lets : Mood::Bare);
-      if (i > 0) plan.phrases.back().tokens.push_back(g.word("and"));
+      if (i > 0) append(plan.phrases.back().tokens, g.connective(Connective::And));
       if (i == 0) plan.phrases.push_back(phrase(vp, PhraseRole::Final));
       else plan.phrases.back().tokens.insert(plan.phrases.back().tokens.end(), vp.begin(), vp.end());
     }

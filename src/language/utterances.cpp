@@ -43,6 +43,10 @@ void checkTurnHeader(const JsonNode& turn, const scene::Scene* scene) {
 
 Utterances parseUtterances(const JsonNode& root, const scene::Scene* scene) {
   const Utterances u = readStrict<Utterances>(root);
+  if (scene && u.language != scene->language)
+    (root.has("language") ? root["language"] : root)
+        .fail("the utterances are in '" + u.language + "', the scene's language is '" + scene->language +
+              "'; run 'animconv say' again");
   const JsonNode turns = root["turns"];
   for (size_t t = 0; t < u.turns.size(); ++t) {
     const Utterance& turn = u.turns[t];

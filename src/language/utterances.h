@@ -62,8 +62,12 @@ struct Utterance : UtteranceHeader {
 
 struct Utterances {
   std::string scene;
+  std::string language = "en";           // the scene's language (language/languages.h)
   std::vector<Utterance> turns;
 };
+
+// English is the default and is not written, so files from before languages read the same.
+inline bool isNotEnglish(const Utterances& u) { return u.language != "en"; }
 
 constexpr auto jsonFields(const PlannedWord*) {
   using W = PlannedWord;
@@ -89,7 +93,8 @@ constexpr auto jsonFields(const Utterance*) {
                     jsonField("phrases", &Utterance::phrases)};
 }
 constexpr auto jsonFields(const Utterances*) {
-  return std::tuple{jsonField("scene", &Utterances::scene), jsonField("turns", &Utterances::turns)};
+  return std::tuple{jsonField("scene", &Utterances::scene), jsonFieldIf("language", &Utterances::language, isNotEnglish),
+                    jsonField("turns", &Utterances::turns)};
 }
 
 void writeUtterances(const std::filesystem::path& path, const Utterances& u);

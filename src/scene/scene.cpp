@@ -1,5 +1,6 @@
 #include "scene/scene.h"
 
+#include <cctype>
 #include <cmath>
 #include <numbers>
 #include <set>
@@ -115,7 +116,7 @@ Scene parse(std::shared_ptr<const JsonDocument> doc, std::filesystem::path file)
   JsonNode root = doc->root();
   if (!root.isObject()) root.fail("expected a scene object");
   // `gestures` is read by the behave stage (behavior/gesture_dictionary.h), which owns its format.
-  root.allowOnly({"$schema", "name", "description", "seed", "agents", "world", "gestures", "stage", "render", "speech"});
+  root.allowOnly({"$schema", "name", "description", "seed", "language", "agents", "world", "gestures", "stage", "render", "speech"});
   Scene s;
   s.file = std::move(file);
   s.document = doc;
@@ -124,6 +125,12 @@ Scene parse(std::shared_ptr<const JsonDocument> doc, std::filesystem::path file)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_'))
       root["name"].fail("expected a name of letters, digits, '-' and '_' (it names render/<name>/)");
   s.seed = static_cast<uint64_t>(root.getInt("seed", 1, 0, INT64_MAX));
+  // Whether the language is one the grammar speaks is the language stage's check
+  // (language/languages.h), made by `check` and `say`; here only its form.
+  s.language = root.get("language", std::string("en"));
+  if (s.language.size() != 2 || !std::islower(static_cast<unsigned char>(s.language[0])) ||
+      !std::islower(static_cast<unsigned char>(s.language[1])))
+    root["language"].fail("expected a two-letter language code such as \"en\" or \"it\"");
 
   JsonNode agents = root["agents"];
   if (!agents.isArray() || agents.size() < kMinAgents || agents.size() > kMaxAgents)

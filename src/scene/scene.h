@@ -92,6 +92,7 @@ struct Scene {
   std::string name;                    // "bank": names render/<name>/
   std::filesystem::path file;          // where it was loaded from
   uint64_t seed = 1;                   // every random stream derives from it (core/rng.h)
+  std::string language = "en";         // what the agents speak; the language stage knows which it can
   std::vector<Agent> agents;           // two to four (kMinAgents..kMaxAgents), names unique
   World world;
   Stage stage;

@@ -21,6 +21,21 @@ std::string LexicalEntry::form(const std::string& key) const {
   return it == forms.end() ? std::string() : it->second;
 }
 
+const LexicalForms* LexicalEntry::in(const std::string& language) const {
+  auto it = languages.find(language);
+  return it == languages.end() ? nullptr : &it->second;
+}
+
+std::string LexicalForms::form(const std::string& key) const {
+  auto it = words.find(key);
+  return it == words.end() ? std::string() : it->second;
+}
+
+const std::vector<std::string>* LexicalForms::paradigm(const std::string& key) const {
+  auto it = paradigms.find(key);
+  return it == paradigms.end() ? nullptr : &it->second;
+}
+
 const Entity* World::findEntity(const std::string& id) const {
   for (const auto& e : entities)
     if (e.id == id) return &e;

@@ -19,11 +19,23 @@ namespace animconv::scene {
 enum class SemanticClass { Concrete, Abstract, Spatializeable, None };
 const char* toString(SemanticClass c);
 
+// A concept's words in one language other than English: single forms ("noun": "assegno",
+// "gender": "m"; a boolean is kept as "true"/"false") and paradigms ("present": the six persons).
+// Which keys a language needs is the language's own business (src/language/<code>/).
+struct LexicalForms {
+  std::map<std::string, std::string> words;
+  std::map<std::string, std::vector<std::string>> paradigms;
+  std::string form(const std::string& key) const;  // "" when absent
+  const std::vector<std::string>* paradigm(const std::string& key) const;  // null when absent
+};
+
 struct LexicalEntry {
   std::string conceptName;                   // "check"
   SemanticClass semanticClass = SemanticClass::None;
-  std::map<std::string, std::string> forms;  // "noun": "check", "plural": "checks", "verb": ...
+  std::map<std::string, std::string> forms;  // English: "noun": "check", "plural": "checks", "verb": ...
+  std::map<std::string, LexicalForms> languages;  // by language code: "it" -> {"noun": "assegno", ...}
   std::string form(const std::string& key) const;  // "" when absent
+  const LexicalForms* in(const std::string& language) const;  // null when the entry has no such section
 };
 
 struct Entity {

@@ -1,6 +1,7 @@
 // Reading world (§4.1: the database of facts, the agents' goals and beliefs): every name an
 // atom uses must be declared, so the planner never meets an unknown predicate or thing.
 #include <algorithm>
+#include <cctype>
 #include <set>
 
 #include "core/json_document.h"
@@ -51,13 +52,43 @@ std::vector<Atom> parseAtoms(const JsonNode& parent, const std::string& key, con
   return out;
 }
 
+// A language code names a section of the entry's words in that language ("it": {...}).
+bool isLanguageCode(const std::string& key) {
+  return key.size() == 2 && std::islower(static_cast<unsigned char>(key[0])) &&
+         std::islower(static_cast<unsigned char>(key[1]));
+}
+
+// One language's words for a concept: strings, booleans and lists of strings (paradigms).
+LexicalForms parseLexicalForms(const JsonNode& node) {
+  if (!node.isObject()) node.fail("expected an object of the concept's words in this language");
+  LexicalForms f;
+  for (const auto& [key, value] : node.members()) {
+    if (value.isArray()) {
+      auto& list = f.paradigms[key];
+      for (const auto& item : value.items()) list.push_back(item.asNonEmptyString());
+    } else if (value.isBool()) {
+      f.words[key] = value.asBool() ? "true" : "false";
+    } else {
+      f.words[key] = value.asNonEmptyString();
+    }
+  }
+  return f;
+}
+
 LexicalEntry parseLexicalEntry(const std::string& name, const JsonNode& node) {
   static const std::vector<std::string> kForms = {"class", "noun", "plural", "verb", "third", "participle",
                                                   "particle", "adjective", "words"};
-  node.allowOnly(kForms);
   LexicalEntry e;
   e.conceptName = name;
   for (const auto& [key, value] : node.members()) {
+    if (isLanguageCode(key) && key != "en") {
+      e.languages[key] = parseLexicalForms(value);
+      continue;
+    }
+    if (std::find(kForms.begin(), kForms.end(), key) == kForms.end())
+      value.fail("unknown field '" + key +
+                 "'; expected class, noun, plural, verb, third, participle, particle, adjective, words (the English "
+                 "forms) or a language code with the concept's words in that language (\"it\": {...})");
     if (key == "class") {
       std::string c = value.asEnum({"concrete", "abstract", "spatializeable", "none"});
       e.semanticClass = c == "concrete"         ? SemanticClass::Concrete

@@ -2,7 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "dialogue/plan_dialogue.h"
-#include "language/numbers.h"
+#include "language/en/numbers.h"
 #include "language/realize.h"
 #include "scene/scene.h"
 
@@ -159,7 +159,7 @@ TEST_CASE("the same scene gives the same utterances, and they survive utterances
 }
 
 TEST_CASE("numbers are said as words") {
-  using animconv::language::numberWords;
+  using animconv::language::en::numberWords;
   CHECK(numberWords(50) == "fifty");
   CHECK(numberWords(80) == "eighty");
   CHECK(numberWords(75) == "seventy-five");

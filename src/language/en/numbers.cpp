@@ -1,9 +1,9 @@
-#include "language/numbers.h"
+#include "language/en/numbers.h"
 
 #include <cmath>
 #include <cstdlib>
 
-namespace animconv::language {
+namespace animconv::language::en {
 
 namespace {
 const char* kOnes[] = {"zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine",
@@ -49,4 +49,4 @@ std::string numberWords(const std::string& value) {
   return numberWords(static_cast<long long>(v));
 }
 
-}  // namespace animconv::language
+}  // namespace animconv::language::en
