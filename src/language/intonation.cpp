@@ -33,6 +33,12 @@ int nuclearStress(PhrasePlan& p) {
   return -1;
 }
 
+// A yes/no question's nucleus in the language's own accent (Prosody::polarQuestionNucleus).
+void polarQuestionNucleus(PhrasePlan& p, int nucleus, const std::string& mood, const Prosody& prosody) {
+  if (nucleus < 0 || mood != "question" || p.role != PhraseRole::Final || prosody.polarQuestionNucleus.empty()) return;
+  p.tokens[static_cast<size_t>(nucleus)].word.accent = prosody.polarQuestionNucleus;
+}
+
 std::string boundaryTone(const PhrasePlan& p, const std::string& mood) {
   switch (p.role) {
     case PhraseRole::Particle: return "L-L%";
@@ -52,13 +58,14 @@ double pauseAfter(const PhrasePlan& p, bool last) {
 
 }  // namespace
 
-std::vector<IntonationalPhrase> placeIntonation(TurnPlan& plan) {
+std::vector<IntonationalPhrase> placeIntonation(TurnPlan& plan, const Prosody& prosody) {
   std::vector<IntonationalPhrase> out;
   for (size_t i = 0; i < plan.phrases.size(); ++i) {
     PhrasePlan& p = plan.phrases[i];
     pitchAccentOnFocus(p);
     IntonationalPhrase ip;
     ip.nucleus = nuclearStress(p);
+    polarQuestionNucleus(p, ip.nucleus, plan.mood, prosody);
     ip.boundary = boundaryTone(p, plan.mood);
     ip.pauseAfter = pauseAfter(p, i + 1 == plan.phrases.size());
     for (const Token& t : p.tokens) ip.words.push_back(t.word);

@@ -19,8 +19,8 @@ void englishLexicon(const scene::Scene&) {}
 
 const std::vector<Language>& languages() {
   static const std::vector<Language> kLanguages = {
-      {"en", "English", "english", make<en::EnglishGrammar>, englishLexicon},
-      {"it", "Italian", "italian", make<it::ItalianGrammar>, it::checkLexicon},
+      {"en", "English", "english", make<en::EnglishGrammar>, englishLexicon, {}},
+      {"it", "Italian", "italian", make<it::ItalianGrammar>, it::checkLexicon, {"L*"}},
   };
   return kLanguages;
 }

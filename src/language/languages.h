@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "language/grammar.h"
+#include "language/turn_plan.h"
 
 namespace animconv::language {
 
@@ -16,6 +17,7 @@ struct Language {
   std::string festivalName;   // the language Festival's voice descriptions give: "english"
   std::unique_ptr<Grammar> (*grammar)(const scene::Scene&, DiscourseModel&, std::string speaker, std::string addressee);
   void (*checkLexicon)(const scene::Scene&);  // located errors for words the grammar will need
+  Prosody prosody;            // where its tune departs from intonation.cpp's rules
 };
 
 const std::vector<Language>& languages();

@@ -59,7 +59,7 @@ Utterances realize(const scene::Scene& scene, const dialogue::Dialogue& d) {
     Utterance utt;
     static_cast<dialogue::TurnHeader&>(utt) = turn;
     utt.mood = plan.mood;
-    utt.phrases = placeIntonation(plan);
+    utt.phrases = placeIntonation(plan, language.prosody);
     punctuate(utt.phrases, plan);
     utt.text = textOf(utt.phrases);
     u.turns.push_back(std::move(utt));

@@ -25,9 +25,18 @@ struct TurnPlan {
   std::string mood;  // "question", "statement", "command"
 };
 
+// What a language's tune does differently from the rules of intonation.cpp.
+struct Prosody {
+  // The nuclear accent of a yes/no question, in place of the focus accent, or "" to keep it.
+  // English keeps H* before its H-H% rise; Italian, whose polar questions have the order of
+  // statements, marks them with a low nucleus and the rise after it (L* H-H%), as in the
+  // Italian ToBI descriptions of Grice, D'Imperio, Savino and Avesani (2005).
+  std::string polarQuestionNucleus;
+};
+
 // `previous`: the turn before, or null for the first.
 TurnPlan sayTurn(Grammar& g, const dialogue::Turn& t, const dialogue::Turn* previous);
 void assignInformationStructure(TurnPlan& plan, const std::string& act, const DiscourseModel& model);
-std::vector<IntonationalPhrase> placeIntonation(TurnPlan& plan);
+std::vector<IntonationalPhrase> placeIntonation(TurnPlan& plan, const Prosody& prosody = {});
 
 }  // namespace animconv::language

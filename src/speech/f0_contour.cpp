@@ -38,11 +38,6 @@ constexpr double kRangeDeviations = 4.0;
 constexpr double kHigh = 100, kLow = 0;
 constexpr double kDownstepped = 70;          // !H*: their Downstep_Factor 0.70
 constexpr double kLeadingLow = 20;           // the L of L+H*
-// H-H%: the H% after an H- phrase accent is upstepped above the topline (Pierrehumbert 1980);
-// JMD use 120, which a pitch tracker hears as a plateau after a high nucleus, not a question rise.
-constexpr double kHighBoundary = 140;
-constexpr double kLowBoundary = -20;         // L-L%
-constexpr double kContinuationRise = 40;     // the H% of L-H%
 // nuclearProminence: the nuclear accent is the phrase's most prominent, its H above the other
 // accents' and, when a high boundary follows it, above the final rise.
 constexpr double kNuclearHigh = 115;
@@ -137,25 +132,25 @@ int lastAccented(const ContourPhrase& phrase) {
 }
 
 // Phrase accent + boundary tone on the phrase's last syllable (JMD's end-tone rules).
-void boundaryTones(const ContourPhrase& phrase, std::vector<Tone>& tones) {
+void boundaryTones(const ContourPhrase& phrase, const BoundaryHeights& heights, std::vector<Tone>& tones) {
   if (phrase.syllables.empty()) return;
   int last = static_cast<int>(phrase.syllables.size()) - 1;
   const ContourSyllable& s = phrase.syllables.back();
   const std::string& b = phrase.boundary;
   if (b == "H-H%") {
-    tones.push_back({voicedPoint(s, 100), kHighBoundary, false, last});
+    tones.push_back({voicedPoint(s, 100), heights.high, false, last});
   } else if (b == "L-L%") {
     // The L- phrase accent completes the fall before the L% (placed as L-H%'s L-), so the
     // phrase ends on a low stretch rather than a fall into its last instant.
     bool far = last - lastAccented(phrase) > 2;
     tones.push_back({voicedPoint(s, far ? 0 : 50), kLow, false, last});
-    tones.push_back({voicedPoint(s, 100), kLowBoundary, false, last});
+    tones.push_back({voicedPoint(s, 100), heights.low, false, last});
   } else if (b == "L-H%") {
     // The L- phrase accent: at the start of the last syllable when the nucleus is far back,
     // halfway through it when the nucleus is close.
     bool far = last - lastAccented(phrase) > 2;
     tones.push_back({voicedPoint(s, far ? 0 : 50), kLow, false, last});
-    tones.push_back({voicedPoint(s, 100), kContinuationRise, false, last});
+    tones.push_back({voicedPoint(s, 100), heights.continuation, false, last});
   } else if (b == "H-L%") {
     tones.push_back({voicedPoint(s, 100), kHigh, false, last});
   } else {
@@ -165,13 +160,13 @@ void boundaryTones(const ContourPhrase& phrase, std::vector<Tone>& tones) {
 
 // nuclearProminence: the nucleus (the phrase's last accent) has its H above the other accents';
 // with a high boundary after a nucleus that is not on the last syllable, above the boundary too.
-void nuclearProminence(const ContourPhrase& phrase, std::vector<Tone>& tones) {
+void nuclearProminence(const ContourPhrase& phrase, const BoundaryHeights& heights, std::vector<Tone>& tones) {
   int nucleus = lastAccented(phrase);
   if (nucleus < 0) return;
   bool highAfter = (phrase.boundary == "H-H%" || phrase.boundary == "H-L%") &&
                    nucleus + 1 < static_cast<int>(phrase.syllables.size());
   for (Tone& t : tones)
-    if (t.syllable == nucleus && t.level >= kHigh && t.level < kHighBoundary)
+    if (t.syllable == nucleus && t.level >= kHigh && t.level < heights.high)
       t.level = highAfter ? kNuclearAboveHighBoundary : kNuclearHigh;
 }
 
@@ -243,7 +238,7 @@ bool isKnownBoundary(const std::string& b) {
   return std::find(language::kBoundaryTones.begin(), language::kBoundaryTones.end(), b) != language::kBoundaryTones.end();
 }
 
-Contour tobiContour(const ContourPhrase& phrase, const PitchRange& range) {
+Contour tobiContour(const ContourPhrase& phrase, const PitchRange& range, const BoundaryHeights& heights) {
   Contour out;
   out.starredTimes.assign(phrase.syllables.size(), std::nullopt);
   if (phrase.syllables.empty()) return out;
@@ -251,8 +246,8 @@ Contour tobiContour(const ContourPhrase& phrase, const PitchRange& range) {
   phraseOnset(phrase, tones);
   for (size_t k = 0; k < phrase.syllables.size(); ++k)
     if (phrase.syllables[k].accent) accentTones(phrase, k, tones);
-  boundaryTones(phrase, tones);
-  nuclearProminence(phrase, tones);
+  boundaryTones(phrase, heights, tones);
+  nuclearProminence(phrase, heights, tones);
   tones = orderTones(std::move(tones), phrase.syllables.front().voicedStart);
   valleys(tones);
   onsetPlateau(tones);

@@ -31,6 +31,17 @@ struct PitchRange {
 // excursions keep their size in semitones).
 PitchRange voicePitchRange(const VoiceInfo& voice, double pitchRange, double pitch = 1);
 
+// The heights of the boundary tones, in percent of the range (see above). A voice's own in
+// models/voices.json: where a voice's diphones stop voicing low in its range, its L-L% lands
+// higher, so the fall is still heard.
+struct BoundaryHeights {
+  // H-H%: the H% after an H- phrase accent is upstepped above the topline (Pierrehumbert 1980);
+  // JMD use 120, which a pitch tracker hears as a plateau after a high nucleus, not a question rise.
+  double high = 140;
+  double low = -20;           // L-L%
+  double continuation = 40;   // the H% of L-H%
+};
+
 struct ContourSyllable {
   double start = 0, end = 0;
   double voicedStart = 0, voicedEnd = 0;   // first voiced segment's start .. last's end
@@ -50,7 +61,7 @@ struct Contour {
 
 // Throws Error for a label that is not a ToBI pitch accent or boundary it knows; the caller
 // adds which turn and word.
-Contour tobiContour(const ContourPhrase& phrase, const PitchRange& range);
+Contour tobiContour(const ContourPhrase& phrase, const PitchRange& range, const BoundaryHeights& heights = {});
 
 // The known labels, for validating input.
 bool isKnownAccent(const std::string& label);

@@ -3,7 +3,10 @@
 #include <festival.h>
 #include <intonation.h>
 
+#include <iconv.h>
+
 #include <algorithm>
+#include <cerrno>
 
 #include "core/error.h"
 
@@ -32,6 +35,30 @@ std::string schemeString(const std::string& s) {
   return out + "\"";
 }
 
+// A Scheme expression's value as a string (a symbol or a string); "" when it fails.
+std::string stringValue(const std::string& expr) {
+  if (!eval("(set! animconv_value " + expr + ")")) return "";
+  LISP v = siod_get_lval("animconv_value", nullptr);
+  return v == NIL ? "" : get_c_string(v);
+}
+
+// UTF-8 to ISO-8859-1 (iconv), the coding Festival's voices read; every letter of English and
+// Italian is in it.
+std::string latin1(const std::string& utf8) {
+  iconv_t cd = iconv_open("ISO-8859-1", "UTF-8");
+  if (cd == reinterpret_cast<iconv_t>(-1)) throw Error("iconv cannot convert UTF-8 to ISO-8859-1");
+  std::string in = utf8, out(utf8.size(), '\0');
+  char* src = in.data();
+  char* dst = out.data();
+  size_t left = in.size(), room = out.size();
+  size_t r = iconv(cd, &src, &left, &dst, &room);
+  iconv_close(cd);
+  if (r == static_cast<size_t>(-1))
+    throw InputError("Festival's voices read ISO-8859-1, which cannot write '" + utf8 + "'");
+  out.resize(out.size() - room);
+  return out;
+}
+
 EST_Utterance* currentUtterance() {
   LISP u = siod_get_lval("animconv_utt", nullptr);
   return u == NIL ? nullptr : utterance(u);
@@ -58,6 +85,11 @@ std::vector<std::string> FestivalEngine::installedVoices() {
   return names;
 }
 
+std::string FestivalEngine::voiceLanguage(const std::string& name) {
+  return stringValue("(let ((d (assoc '" + name + " Voice_descriptions)))"
+              " (if d (let ((l (assoc 'language (cadr d)))) (if l (cadr l) nil)) nil))");
+}
+
 const VoiceInfo& FestivalEngine::useVoice(const std::string& name) {
   auto known = voices_.find(name);
   if (known != voices_.end() && currentVoice_ == name) return known->second;
@@ -76,18 +108,27 @@ const VoiceInfo& FestivalEngine::useVoice(const std::string& name) {
   info.f0Mean = number("(cadr (assoc 'target_f0_mean int_lr_params))", info.f0Mean);
   info.f0Std = number("(cadr (assoc 'target_f0_std int_lr_params))", info.f0Std);
   info.durationStretch = number("(Parameter.get 'Duration_Stretch)", 1.0);
+  info.phoneSet = stringValue("(Parameter.get 'PhoneSet)");
+  info.semivowels = !stringValue("(car (assoc 'semi (cadr (assoc 'features (PhoneSet.description '(features))))))").empty();
+  // The Italian voices bring their own module list (festlex-ifd), the English ones Festival's.
+  if (eval("(set! animconv_value (mapcar car (cdr (assoc 'Text UttTypes))))"))
+    for (LISP l = siod_get_lval("animconv_value", nullptr); l != NIL; l = cdr(l))
+      info.modules.emplace_back(get_c_string(car(l)));
+  if (std::find(info.modules.begin(), info.modules.end(), "Int_Targets") == info.modules.end())
+    throw Error("the voice '" + name + "' has no Int_Targets module in its Text utterance type");
   return voices_.emplace(name, info).first->second;
 }
 
 bool FestivalEngine::analyse(const std::string& text, double durationStretch, FestivalPhrase& out) {
   out = FestivalPhrase{};
   if (!eval("(Parameter.set 'Duration_Stretch " + std::to_string(durationStretch) + ")")) return false;
-  // The modules of Festival's Text utterance type (synthesis.scm), stopping after Int_Targets.
-  if (!eval("(begin (set! animconv_utt (Utterance Text " + schemeString(text) + "))"
-            " (Initialize animconv_utt) (Text animconv_utt) (Token_POS animconv_utt)"
-            " (Token animconv_utt) (POS animconv_utt) (Phrasify animconv_utt) (Word animconv_utt)"
-            " (Pauses animconv_utt) (Intonation animconv_utt) (PostLex animconv_utt)"
-            " (Duration animconv_utt) (Int_Targets animconv_utt) t)"))
+  // The voice's Text utterance type, stopping after Int_Targets.
+  std::string modules;
+  for (const auto& m : voices_.at(currentVoice_).modules) {
+    modules += " (" + m + " animconv_utt)";
+    if (m == "Int_Targets") break;
+  }
+  if (!eval("(begin (set! animconv_utt (Utterance Text " + schemeString(latin1(text)) + "))" + modules + " t)"))
     return false;
   EST_Utterance* u = currentUtterance();
   if (!u || !u->relation_present("Segment") || !u->relation_present("Token")) return false;
@@ -96,7 +137,7 @@ bool FestivalEngine::analyse(const std::string& text, double durationStretch, Fe
   double previousEnd = 0;
   for (EST_Item* s = u->relation("Segment")->head(); s; s = inext(s), ++index) {
     FestivalSegment seg;
-    seg.symbol = s->S("name").str();
+    seg.symbol = ph_is_silence(s->S("name")) ? "pau" : s->S("name").str();
     seg.start = previousEnd;
     seg.end = s->F("end");
     previousEnd = seg.end;
@@ -105,6 +146,7 @@ bool FestivalEngine::analyse(const std::string& text, double durationStretch, Fe
     // approximants), whose F0 is heard; voiced stops and fricatives carry little of it.
     std::string ctype = ffeature(s, "ph_ctype").String().str();
     seg.voiced = seg.vowel || (ffeature(s, "ph_cvox").String() == "+" && (ctype == "n" || ctype == "l" || ctype == "r"));
+    if (voices_.at(currentVoice_).semivowels && ffeature(s, "ph_semi").String() == "+") seg.voiced = true;
     s->set("animconv_index", index);
     out.segments.push_back(seg);
   }
@@ -142,7 +184,13 @@ SynthesizedAudio FestivalEngine::speak(const std::vector<F0Target>& targets) {
     if (!seg) break;
     add_target(u, seg, static_cast<float>(t.time), static_cast<float>(t.f0));
   }
-  if (!eval("(begin (Wave_Synth animconv_utt) (set! animconv_wave (utt.wave animconv_utt)) t)"))
+  std::string modules;
+  bool after = false;
+  for (const auto& m : voices_.at(currentVoice_).modules) {
+    if (after && m != "Wave_Synth") modules += " (" + m + " animconv_utt)";
+    if (m == "Int_Targets") after = true;
+  }
+  if (!eval("(begin" + modules + " (Wave_Synth animconv_utt) (set! animconv_wave (utt.wave animconv_utt)) t)"))
     throw Error("Festival's Wave_Synth failed");
   EST_Wave* w = wave(siod_get_lval("animconv_wave", nullptr));
   SynthesizedAudio audio;

@@ -42,6 +42,9 @@ struct VoiceInfo {
   std::string name;
   double f0Mean = 105, f0Std = 14;   // the voice's int_lr_params target_f0_mean/std
   double durationStretch = 1;        // the voice's own Duration_Stretch
+  std::string phoneSet = "radio";    // Festival's phone set: the key of the lips' phone table
+  std::vector<std::string> modules;  // the voice's own Text utterance type, in order
+  bool semivowels = false;           // its phone set marks semivowels (Italian j, w)
 };
 
 struct SynthesizedAudio {
@@ -55,14 +58,20 @@ class FestivalEngine {
   std::unique_lock<std::mutex> lock() { return std::unique_lock<std::mutex>(mutex_); }
 
   std::vector<std::string> installedVoices();
+  // The language an installed voice speaks as its description says ("english", "italian"),
+  // without loading it; "" when the description does not say.
+  std::string voiceLanguage(const std::string& name);
   // Makes `name` the current voice; an unknown name is an InputError naming the installed ones.
   const VoiceInfo& useVoice(const std::string& name);
 
-  // Runs Festival's text-to-speech modules through Int_Targets on `text` (words separated by
-  // spaces, no punctuation) with the current voice. Returns false when Festival fails.
+  // Runs the current voice's text-to-speech modules through Int_Targets on `text` (UTF-8
+  // words separated by spaces, no punctuation; sent to Festival in ISO-8859-1, the coding of
+  // its voices). Silences of the voice's phone set come back as "pau". Returns false when
+  // Festival fails; a character outside ISO-8859-1 is an InputError.
   bool analyse(const std::string& text, double durationStretch, FestivalPhrase& out);
   // Replaces the analysed utterance's Target points with `targets` (in time order) and runs
-  // Wave_Synth.
+  // the voice's modules after Int_Targets (Italian MAP_segments renames diphones the voice
+  // lacks), then Wave_Synth.
   SynthesizedAudio speak(const std::vector<F0Target>& targets);
 
  private:

@@ -65,8 +65,8 @@ void shiftPhrase(Phrase& phrase, double dt) {
 }
 
 SpokenPhrase speakPhrase(FestivalEngine& festival, const language::IntonationalPhrase& ip,
-                         const PitchRange& range, double durationStretch, int sampleRate,
-                         const std::string& turn) {
+                         const PitchRange& range, const BoundaryHeights& heights, double durationStretch,
+                         int sampleRate, const std::string& turn) {
   std::string text;
   for (const auto& w : ip.words) text += (text.empty() ? "" : " ") + w.text;
   FestivalPhrase fp;
@@ -105,7 +105,7 @@ SpokenPhrase speakPhrase(FestivalEngine& festival, const language::IntonationalP
   }
   Contour contour;
   try {
-    contour = tobiContour(cp, range);
+    contour = tobiContour(cp, range, heights);
   } catch (const Error& e) {
     throw InputError(turn + ": " + e.message());
   }

@@ -22,8 +22,8 @@ struct SpokenPhrase {
 
 // `turn` names the turn in errors. The engine's lock must be held and the voice selected.
 SpokenPhrase speakPhrase(FestivalEngine& festival, const language::IntonationalPhrase& ip,
-                         const PitchRange& range, double durationStretch, int sampleRate,
-                         const std::string& turn);
+                         const PitchRange& range, const BoundaryHeights& heights, double durationStretch,
+                         int sampleRate, const std::string& turn);
 
 // Moves every time of a phrase by `dt` seconds.
 void shiftPhrase(Phrase& phrase, double dt);

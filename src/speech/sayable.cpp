@@ -11,14 +11,25 @@ bool isLetterOrDigit(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
 }
 
-// Letters and digits, and the few marks Festival's English text rules read inside a word
-// ("don't", "fifty-dollar", "U.S.", "$50", "80%"). Anything else (other scripts, symbols,
+// A UTF-8 letter of ISO-8859-1 at text[i] (à è é ì ò ù, their capitals, ç, ñ ...): the lead
+// byte 0xC3 and a second byte for U+00C0-U+00FF other than × and ÷.
+bool isLatin1Letter(const std::string& text, size_t i) {
+  if (i + 1 >= text.size() || static_cast<unsigned char>(text[i]) != 0xC3) return false;
+  auto second = static_cast<unsigned char>(text[i + 1]);
+  return second >= 0x80 && second <= 0xBF && second != 0x97 && second != 0xB7;
+}
+
+// Letters (of ISO-8859-1, the coding Festival's voices read: Italian's accented vowels) and
+// digits, and the few marks Festival's English text rules read inside a word ("don't",
+// "l'assegno", "fifty-dollar", "U.S.", "$50", "80%"). Anything else (other scripts, symbols,
 // control characters) Festival would drop or spell out silently, so it is refused.
 bool isSayableWord(const std::string& text) {
   bool any = false;
-  for (char c : text) {
-    if (isLetterOrDigit(c)) {
+  for (size_t i = 0; i < text.size(); ++i) {
+    char c = text[i];
+    if (isLetterOrDigit(c) || isLatin1Letter(text, i)) {
       any = true;
+      if (!isLetterOrDigit(c)) ++i;
       continue;
     }
     if (c != '\'' && c != '-' && c != '.' && c != '$' && c != '%') return false;

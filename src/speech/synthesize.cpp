@@ -5,9 +5,12 @@
 #include <cstdio>
 
 #include "core/error.h"
+#include "core/model_files.h"
+#include "language/languages.h"
 #include "speech/festival_engine.h"
 #include "speech/phrase_synthesis.h"
 #include "speech/sayable.h"
+#include "speech/voice_settings.h"
 #include "speech/wav_file.h"
 
 namespace animconv::speech {
@@ -42,22 +45,25 @@ struct SpokenTurn {
 
 // One turn: its phrases one after another, each IntonationalPhrase::pauseAfter of silence
 // between them (the last phrase's pause is the turn gap's business).
-SpokenTurn speakTurn(FestivalEngine& festival, const scene::Scene& scene, const language::Utterance& u) {
+SpokenTurn speakTurn(FestivalEngine& festival, const scene::Scene& scene, const language::Utterance& u,
+                     const VoiceSettings& settings) {
   const scene::Agent* agent = scene.findAgent(u.speaker);
   std::string name = turnName(u);
   if (!agent) throw InputError("utterances.json: " + name + ": the scene has no agent '" + u.speaker + "'");
-  const VoiceInfo& voice = festival.useVoice(agent->voice);
+  const VoiceInfo voice = withSettings(festival.useVoice(agent->voice), settings);
   PitchRange range =
       voicePitchRange(voice, agent->personality.get("pitchRange"), agent->personality.get("pitch"));
   double stretch = voice.durationStretch / agent->personality.get("speechRate");
+  const BoundaryHeights heights = boundaryHeights(voice.name, settings);
 
   SpokenTurn out;
   Turn& turn = out.turn;
   static_cast<language::UtteranceHeader&>(turn) = u;
   turn.text = spokenText(u);
   turn.wav = turnWavName(u.index);
+  turn.phoneSet = voice.phoneSet;
   for (size_t p = 0; p < u.phrases.size(); ++p) {
-    SpokenPhrase sp = speakPhrase(festival, u.phrases[p], range, stretch, kSpeechSampleRate, name);
+    SpokenPhrase sp = speakPhrase(festival, u.phrases[p], range, heights, stretch, kSpeechSampleRate, name);
     double offset = secondsOf(out.samples.size());
     shiftPhrase(sp.phrase, offset);
     for (Phoneme ph : sp.phonemes) turn.phonemes.push_back({ph.symbol, ph.start + offset, ph.end + offset});
@@ -87,15 +93,27 @@ void shiftTurn(Turn& turn, double dt) {
   }
 }
 
+// Every agent's voice is installed and speaks the scene's language, as Festival's own
+// description of the voice says (proclaim_voice's `language`).
 void checkVoicesLocked(FestivalEngine& festival, const scene::Scene& scene) {
   const std::vector<std::string> installed = festival.installedVoices();
-  std::string list;
-  for (const auto& v : installed) list += (list.empty() ? "" : ", ") + v;
-  for (size_t i = 0; i < scene.agents.size(); ++i)
-    if (std::find(installed.begin(), installed.end(), scene.agents[i].voice) == installed.end())
-      scene.fail("/agents/" + std::to_string(i) + "/voice",
-                 "no Festival voice '" + scene.agents[i].voice + "' is installed; installed voices: " +
-                     (list.empty() ? "none" : list));
+  const language::Language& language = language::languageOf(scene);
+  std::string list, speaking;
+  for (const auto& v : installed) {
+    list += (list.empty() ? "" : ", ") + v;
+    if (festival.voiceLanguage(v) == language.festivalName) speaking += (speaking.empty() ? "" : ", ") + v;
+  }
+  for (size_t i = 0; i < scene.agents.size(); ++i) {
+    const std::string& voice = scene.agents[i].voice;
+    const std::string at = "/agents/" + std::to_string(i) + "/voice";
+    if (std::find(installed.begin(), installed.end(), voice) == installed.end())
+      scene.fail(at, "no Festival voice '" + voice + "' is installed; installed voices: " + (list.empty() ? "none" : list));
+    const std::string speaks = festival.voiceLanguage(voice);
+    if (speaks != language.festivalName)
+      scene.fail(at, "the voice '" + voice + "' speaks " + (speaks.empty() ? "a language its description does not name" : speaks) +
+                         ", but the scene's language (/language) is " + language.code + "; " + language.name +
+                         " voices installed: " + (speaking.empty() ? "none" : speaking));
+  }
 }
 
 }  // namespace
@@ -114,6 +132,7 @@ Timeline synthesize(const scene::Scene& scene, const language::Utterances& utter
   // Every voice is checked before any turn is spoken.
   checkVoicesLocked(festival, scene);
   for (const auto& a : scene.agents) festival.useVoice(a.voice);
+  const auto settings = loadVoiceSettings(findModelFile(scene.file, "voices.json"));
 
   Timeline timeline;
   timeline.scene = utterances.scene.empty() ? scene.name : utterances.scene;
@@ -121,7 +140,7 @@ Timeline synthesize(const scene::Scene& scene, const language::Utterances& utter
   std::vector<int16_t> all;
   std::vector<std::vector<int16_t>> turnAudio;
   for (size_t i = 0; i < utterances.turns.size(); ++i) {
-    SpokenTurn st = speakTurn(festival, scene, utterances.turns[i]);
+    SpokenTurn st = speakTurn(festival, scene, utterances.turns[i], settings);
     if (i > 0) {  // the gap between turns (scene.speech.turnGap)
       double start = secondsOf(all.size());
       all.resize(all.size() + samplesFor(scene.speech.turnGap), 0);

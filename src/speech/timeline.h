@@ -56,7 +56,11 @@ struct Turn : language::UtteranceHeader {
   std::string wav;                       // its own WAV beside speech.wav: "turn-00.wav"
   std::vector<Phrase> phrases;
   std::vector<Phoneme> phonemes;         // every phoneme of the turn in order, "pau" for its pauses
+  std::string phoneSet = "radio";        // Festival's phone set the phonemes are of (the voice's)
 };
+
+// radio, Festival's English phone set, is the default and is not written.
+inline bool isNotRadio(const Turn& t) { return t.phoneSet != "radio"; }
 
 struct Timeline {
   std::string scene;
@@ -93,7 +97,7 @@ constexpr auto jsonFields(const Pause*) {
 constexpr auto jsonFields(const Turn*) {
   return std::tuple{jsonBase<language::UtteranceHeader>(), jsonField("text", &Turn::text), jsonField("start", &Turn::start),
                     jsonField("end", &Turn::end), jsonField("wav", &Turn::wav), jsonField("phrases", &Turn::phrases),
-                    jsonField("phonemes", &Turn::phonemes)};
+                    jsonField("phonemes", &Turn::phonemes), jsonFieldIf("phoneSet", &Turn::phoneSet, isNotRadio)};
 }
 constexpr auto jsonFields(const Timeline*) {
   return std::tuple{jsonField("scene", &Timeline::scene), jsonField("sampleRate", &Timeline::sampleRate),

@@ -18,6 +18,18 @@ TurnEnding turnEnding(const std::vector<PitchFrame>& track, const speech::Turn& 
   return e;
 }
 
+NuclearEnding nuclearEnding(const std::vector<PitchFrame>& track, const speech::Phrase& phrase) {
+  NuclearEnding e;
+  if (phrase.nucleus < 0) return e;
+  const speech::Word& w = phrase.words[static_cast<size_t>(phrase.nucleus)];
+  const speech::Syllable& s = w.syllables[static_cast<size_t>(std::max(0, w.stressedSyllable))];
+  e.nucleusMedian = medianF0(voicedBetween(track, s.vowelStart, s.vowelEnd));
+  std::vector<PitchFrame> voiced = voicedBetween(track, phrase.start, phrase.end);
+  const size_t n = std::min<size_t>(6, voiced.size());
+  e.finalMedian = medianF0(std::vector<PitchFrame>(voiced.end() - static_cast<std::ptrdiff_t>(n), voiced.end()));
+  return e;
+}
+
 double wordPeak(const std::vector<PitchFrame>& track, const speech::Word& word) {
   return peakF0(voicedBetween(track, word.start, word.end));
 }

@@ -22,6 +22,15 @@ struct TurnEnding {
 };
 TurnEnding turnEnding(const std::vector<PitchFrame>& track, const speech::Turn& turn);
 
+// How a phrase ends against its nucleus: the median F0 of the last 60 ms of the phrase's
+// voicing over the median of the nucleus's accented syllable. A rise after the nucleus (a
+// polar question's L* H-H%) is above 1, the fall of a statement's H* L-L% below.
+struct NuclearEnding {
+  double nucleusMedian = 0, finalMedian = 0;
+  double ratio() const { return nucleusMedian > 0 ? finalMedian / nucleusMedian : 0; }
+};
+NuclearEnding nuclearEnding(const std::vector<PitchFrame>& track, const speech::Phrase& phrase);
+
 // The F0 peak of a word, from the audio.
 double wordPeak(const std::vector<PitchFrame>& track, const speech::Word& word);
 
