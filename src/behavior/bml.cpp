@@ -69,6 +69,7 @@ std::vector<BmlBlock> bmlBlocks(const Score& score, const speech::Timeline& time
     b.turn = turn.index;
     b.id = fmt::format("turn-{:02}", turn.index);
     b.characterId = turn.speaker;
+    b.language = timeline.language;
     b.origin = turn.start;
     appendSpeech(b, turn);
     for (const auto& agent : score.agents)
@@ -82,8 +83,9 @@ std::vector<BmlBlock> bmlBlocks(const Score& score, const speech::Timeline& time
 
 std::string formatBml(const BmlBlock& block) {
   std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  out += fmt::format("<bml xmlns=\"{}\" xmlns:animconv=\"{}\" id=\"{}\" characterId=\"{}\">\n", kBmlNamespace,
-                     kAnimconvNamespace, block.id, xmlEscape(block.characterId));
+  out += fmt::format("<bml xmlns=\"{}\" xmlns:animconv=\"{}\" id=\"{}\" characterId=\"{}\" xml:lang=\"{}\">\n",
+                     kBmlNamespace, kAnimconvNamespace, block.id, xmlEscape(block.characterId),
+                     xmlEscape(block.language));
   for (const auto& e : block.elements) out += "  " + e + "\n";
   out += "</bml>\n";
   return out;

@@ -21,6 +21,7 @@ struct BmlBlock {
   int turn = 0;
   std::string id;                        // "turn-00"
   std::string characterId;               // the speaker
+  std::string language = "en";           // xml:lang: what the speech is in (speech.json)
   double origin = 0;                     // the block's start on the speech clock
   std::vector<std::string> elements;     // one XML element per behaviour, in order
 };

@@ -118,6 +118,7 @@ std::vector<BmlBlock> listenerBlocks(const Score& score, const speech::Timeline&
     b.turn = turn.index;
     b.id = fmt::format("turn-{:02}-{}", turn.index, a.agent);
     b.characterId = a.agent;
+    b.language = t.language;
     b.origin = turn.start;
     appendFaceGazeHead(b, a, turn.speaker, from, to);
     if (!b.elements.empty()) blocks.push_back(std::move(b));

@@ -29,6 +29,13 @@ void timeStroke(PlannedGesture& g, double vowel, double anticipation) {
 void timePreparation(PlannedGesture& g, const speech::Phrase& phrase, const SpeakingWindow& w) {
   GesturePhases& ph = g.phases;
   ph.start = std::max(w.earliest, std::min(phrase.start, ph.ready - g.preparationFull));
+  // A stroke timed before the turn begins (an accent on the turn's first syllables) has no
+  // time to prepare; GestNet aborts it (gest_net.cpp), and its phases still run in order.
+  if (ph.ready < ph.start) {
+    ph.ready = ph.strokeStart = ph.start;
+    ph.stroke = std::max(ph.stroke, ph.start);
+    ph.strokeEnd = std::max(ph.strokeEnd, ph.stroke);
+  }
 }
 
 void timeRelaxation(PlannedGesture& g, const speech::Phrase& phrase, double lastBeatEnd, const SpeakingWindow& w,

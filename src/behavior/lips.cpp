@@ -155,7 +155,12 @@ std::vector<LipKey> sampleAtFrameRate(const std::vector<LipTarget>& targets, dou
 }
 
 std::vector<LipKey> lipShapes(const speech::Timeline& t, const std::string& agent,
-                              const VisemeTable& table, double fps) {
+                              const VisemeTable& visemes, double fps) {
+  // The agent's phonemes are of its voice's phone set, the same in every turn it speaks.
+  std::string phoneSet = "radio";
+  for (const auto& turn : t.turns)
+    if (turn.speaker == agent) phoneSet = turn.phoneSet;
+  const VisemeTable table = visemes.forPhoneSet(phoneSet);
   std::vector<LipTarget> targets = characteristicShapes(agentPhonemes(t, agent), table);
   coarticulate(targets, table);
   return sampleAtFrameRate(targets, fps, t.duration);

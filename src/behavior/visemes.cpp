@@ -12,7 +12,7 @@ VisemeTable VisemeTable::load(const std::filesystem::path& file) {
 }
 
 VisemeTable VisemeTable::parse(const JsonNode& root) {
-  root.allowOnly({"description", "visemes", "phonemes"});
+  root.allowOnly({"description", "visemes", "phonemes", "phoneSets"});
   VisemeTable t;
   t.file_ = root.loc().file;
   for (const auto& [name, v] : root["visemes"].members()) {
@@ -23,21 +23,47 @@ VisemeTable VisemeTable::parse(const JsonNode& root) {
   }
   for (const auto& name : kVisemes)
     if (!t.visemes_.count(name)) root["visemes"].fail("missing viseme '" + name + "'");
-  for (const auto& [symbol, p] : root["phonemes"].members()) {
-    p.allowOnly({"viseme", "deformability", "maxOpen"});
-    PhonemeShape s;
-    s.viseme = p["viseme"].asEnum(kVisemes);
-    s.deformability = p["deformability"].asNumber(0, 1);
-    s.maxOpen = p.get("maxOpen", 1.0, 0.0, 1.0);
-    t.phonemes_[symbol] = s;
+  auto phonemes = [](const JsonNode& table) {
+    std::map<std::string, PhonemeShape> out;
+    for (const auto& [symbol, p] : table.members()) {
+      p.allowOnly({"viseme", "deformability", "maxOpen"});
+      PhonemeShape s;
+      s.viseme = p["viseme"].asEnum(kVisemes);
+      s.deformability = p["deformability"].asNumber(0, 1);
+      s.maxOpen = p.get("maxOpen", 1.0, 0.0, 1.0);
+      out[symbol] = s;
+    }
+    // The timeline's silence, whatever the phone set calls its own (speech.json).
+    if (!out.count("pau")) table.fail("missing the silence 'pau'");
+    return out;
+  };
+  t.phonemeSets_["radio"] = phonemes(root["phonemes"]);
+  if (auto sets = root.find("phoneSets"))
+    for (const auto& [name, table] : sets->members()) {
+      if (name == "radio") table.fail("radio is the 'phonemes' table");
+      t.phonemeSets_[name] = phonemes(table);
+    }
+  return t;
+}
+
+VisemeTable VisemeTable::forPhoneSet(const std::string& phoneSet) const {
+  if (!phonemeSets_.count(phoneSet)) {
+    std::string known;
+    for (const auto& [name, table] : phonemeSets_) known += (known.empty() ? "" : ", ") + name;
+    throw Error(file_ + ": no phoneme table for Festival's phone set '" + phoneSet + "' (known: " + known +
+                "; add it under phoneSets)");
   }
+  VisemeTable t = *this;
+  t.phoneSet_ = phoneSet;
   return t;
 }
 
 const PhonemeShape& VisemeTable::shapeOf(const std::string& phoneme) const {
-  auto it = phonemes_.find(phoneme);
-  if (it == phonemes_.end())
-    throw Error(file_ + ": no viseme for the phoneme '" + phoneme + "' (add it to the phonemes table)");
+  const auto& table = phonemes();
+  auto it = table.find(phoneme);
+  if (it == table.end())
+    throw Error(file_ + ": no viseme for the " + phoneSet_ + " phoneme '" + phoneme + "' (add it to the " +
+                (phoneSet_ == "radio" ? std::string("phonemes") : "phoneSets." + phoneSet_) + " table)");
   return it->second;
 }
 

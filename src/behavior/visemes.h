@@ -1,6 +1,8 @@
 #pragma once
 // The phoneme -> viseme table (models/visemes.json, §4.9); the visemes themselves and their
-// morph targets are named in face_vocabulary.h.
+// morph targets are named in face_vocabulary.h. Phonemes are keyed by Festival's phone set
+// (the voice's, recorded in speech.json): "phonemes" is radio, the English voices' set, and
+// "phoneSets" holds the others ("italian").
 #include <filesystem>
 #include <map>
 #include <string>
@@ -27,14 +29,18 @@ class VisemeTable {
  public:
   static VisemeTable load(const std::filesystem::path& file);  // located errors
   static VisemeTable parse(const JsonNode& root);
-  // The shape of a Festival phoneme; an unknown symbol is an Error naming it.
+  // The table with the phonemes of another phone set; an unknown set is an Error naming the known.
+  VisemeTable forPhoneSet(const std::string& phoneSet) const;
+  // The shape of a Festival phoneme of the table's phone set; an unknown symbol is an Error naming it.
   const PhonemeShape& shapeOf(const std::string& phoneme) const;
   const VisemeInfo& viseme(const std::string& name) const;
-  const std::map<std::string, PhonemeShape>& phonemes() const { return phonemes_; }
+  const std::map<std::string, PhonemeShape>& phonemes() const { return phonemeSets_.at(phoneSet_); }
+  const std::string& phoneSet() const { return phoneSet_; }
 
  private:
   std::map<std::string, VisemeInfo> visemes_;
-  std::map<std::string, PhonemeShape> phonemes_;
+  std::map<std::string, std::map<std::string, PhonemeShape>> phonemeSets_;
+  std::string phoneSet_ = "radio";
   std::string file_;
 };
 

@@ -136,6 +136,7 @@ Timeline synthesize(const scene::Scene& scene, const language::Utterances& utter
 
   Timeline timeline;
   timeline.scene = utterances.scene.empty() ? scene.name : utterances.scene;
+  timeline.language = utterances.language;
   timeline.sampleRate = kSpeechSampleRate;
   std::vector<int16_t> all;
   std::vector<std::vector<int16_t>> turnAudio;

@@ -64,12 +64,15 @@ inline bool isNotRadio(const Turn& t) { return t.phoneSet != "radio"; }
 
 struct Timeline {
   std::string scene;
+  std::string language = "en";           // the utterances' (language/languages.h); en is not written
   int sampleRate = 16000;
   double duration = 0;                   // of speech.wav
   std::string wav = "speech.wav";
   std::vector<Turn> turns;
   std::vector<Pause> pauses;
 };
+
+inline bool isNotEnglish(const Timeline& t) { return t.language != "en"; }
 
 constexpr auto jsonFields(const Phoneme*) {
   return std::tuple{jsonField("symbol", &Phoneme::symbol), jsonField("start", &Phoneme::start),
@@ -100,7 +103,8 @@ constexpr auto jsonFields(const Turn*) {
                     jsonField("phonemes", &Turn::phonemes), jsonFieldIf("phoneSet", &Turn::phoneSet, isNotRadio)};
 }
 constexpr auto jsonFields(const Timeline*) {
-  return std::tuple{jsonField("scene", &Timeline::scene), jsonField("sampleRate", &Timeline::sampleRate),
+  return std::tuple{jsonField("scene", &Timeline::scene), jsonFieldIf("language", &Timeline::language, isNotEnglish),
+                    jsonField("sampleRate", &Timeline::sampleRate),
                     jsonField("duration", &Timeline::duration), jsonField("wav", &Timeline::wav),
                     jsonField("turns", &Timeline::turns), jsonField("pauses", &Timeline::pauses)};
 }
