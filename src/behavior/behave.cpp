@@ -40,10 +40,11 @@ Score behave(const scene::Scene& scene, const speech::Timeline& timeline, const 
   return score;
 }
 
-void checkInputs(const scene::Scene& scene) {
+void checkInputs(const scene::Scene& scene, const std::map<std::string, std::vector<std::string>>& phoneSets) {
   withSceneGestures(loadGestureDictionary(findModelFile(scene.file, "gestures.json")), scene);
   loadGestureLimits(findModelFile(scene.file, "motion-limits.json"));
-  VisemeTable::load(findModelFile(scene.file, "visemes.json"));
+  const VisemeTable visemes = VisemeTable::load(findModelFile(scene.file, "visemes.json"));
+  for (const auto& [set, phones] : phoneSets) visemes.checkCovers(set, phones);
   DyadModel::load(scene, findModelFile(scene.file, "gaze-defaults.json"));
   for (const auto& agent : scene.agents) checkEmblems(agent);
 }

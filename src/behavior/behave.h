@@ -2,7 +2,10 @@
 // The behave stage (§4.2-4.10): every agent's timed behaviour on the speech clock. Each
 // generator (gestures, and face, gaze, head) adds its part of the Score.
 #include <filesystem>
+#include <map>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "behavior/score.h"
 #include "scene/scene.h"
@@ -22,7 +25,9 @@ Score behave(const scene::Scene& scene, const speech::Timeline& timeline, const 
 
 // Reads what behave will read besides speech.json (the gesture dictionary, the motion limits,
 // the visemes, the gaze tables against the agents' roles and own tables, the emblems' action
-// units), for `animconv check`: each problem is the error behave would give.
-void checkInputs(const scene::Scene& scene);
+// units), for `animconv check`: each problem is the error behave would give. `phoneSets`: the
+// phones of each Festival phone set the voices speak (speech::phoneSetsOf), which the lips'
+// tables must cover.
+void checkInputs(const scene::Scene& scene, const std::map<std::string, std::vector<std::string>>& phoneSets = {});
 
 }  // namespace animconv::behavior

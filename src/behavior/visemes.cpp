@@ -58,6 +58,11 @@ VisemeTable VisemeTable::forPhoneSet(const std::string& phoneSet) const {
   return t;
 }
 
+void VisemeTable::checkCovers(const std::string& phoneSet, const std::vector<std::string>& phones) const {
+  const VisemeTable t = forPhoneSet(phoneSet);
+  for (const auto& p : phones) t.shapeOf(p);
+}
+
 const PhonemeShape& VisemeTable::shapeOf(const std::string& phoneme) const {
   const auto& table = phonemes();
   auto it = table.find(phoneme);

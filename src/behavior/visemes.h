@@ -29,6 +29,8 @@ class VisemeTable {
  public:
   static VisemeTable load(const std::filesystem::path& file);  // located errors
   static VisemeTable parse(const JsonNode& root);
+  // Every phone of the phone set has a shape: an Error naming the first that has none.
+  void checkCovers(const std::string& phoneSet, const std::vector<std::string>& phones) const;
   // The table with the phonemes of another phone set; an unknown set is an Error naming the known.
   VisemeTable forPhoneSet(const std::string& phoneSet) const;
   // The shape of a Festival phoneme of the table's phone set; an unknown symbol is an Error naming it.

@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include "behavior/behave.h"
+#include "language/languages.h"
 #include "core/error.h"
 #include "motion/animate.h"
 #include "scene/placement.h"
@@ -11,19 +12,21 @@
 namespace animconv::cli {
 
 std::string preflight(const scene::Scene& scene) {
-  speech::checkVoices(scene);
+  language::checkLanguage(scene);
+  const auto phoneSets = speech::phoneSetsOf(scene);  // checks the voices first
   const std::vector<figure::FigureModel> figures = motion::loadFigures(scene);
   std::vector<scene::FigurePlace> places;
   for (const auto& f : figures) places.push_back({f.measures.shoulderWidth / 2, f.measures.height});
   scene::checkPlacement(scene, places);
-  behavior::checkInputs(scene);
+  behavior::checkInputs(scene, phoneSets);
   motion::checkInputs(scene);
   std::string voices, models;
   for (size_t i = 0; i < scene.agents.size(); ++i) {
     voices += (i ? ", " : "") + scene.agents[i].voice;
     models += (i ? ", " : "") + scene.agents[i].figure.model;
   }
-  return fmt::format("voices {} installed; figures {} read; agents and props apart; models/ read", voices, models);
+  return fmt::format("language {}; voices {} installed and speak it; figures {} read; agents and props apart; models/ read",
+                     scene.language, voices, models);
 }
 
 int checkScene(const std::string& path) {

@@ -85,6 +85,16 @@ std::vector<std::string> FestivalEngine::installedVoices() {
   return names;
 }
 
+std::vector<std::string> FestivalEngine::phones() {
+  std::vector<std::string> out;
+  if (!eval("(set! animconv_value (mapcar car (cadr (assoc 'phones (PhoneSet.description '(phones))))))")) return out;
+  for (LISP l = siod_get_lval("animconv_value", nullptr); l != NIL; l = cdr(l)) {
+    std::string phone = get_c_string(car(l));
+    out.push_back(ph_is_silence(phone.c_str()) ? "pau" : phone);
+  }
+  return out;
+}
+
 std::string FestivalEngine::voiceLanguage(const std::string& name) {
   return stringValue("(let ((d (assoc '" + name + " Voice_descriptions)))"
               " (if d (let ((l (assoc 'language (cadr d)))) (if l (cadr l) nil)) nil))");

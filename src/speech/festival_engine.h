@@ -61,6 +61,8 @@ class FestivalEngine {
   // The language an installed voice speaks as its description says ("english", "italian"),
   // without loading it; "" when the description does not say.
   std::string voiceLanguage(const std::string& name);
+  // The phones of the current voice's phone set, its silences named "pau" as the timeline does.
+  std::vector<std::string> phones();
   // Makes `name` the current voice; an unknown name is an InputError naming the installed ones.
   const VoiceInfo& useVoice(const std::string& name);
 

@@ -124,6 +124,18 @@ void checkVoices(const scene::Scene& scene) {
   checkVoicesLocked(festival, scene);
 }
 
+std::map<std::string, std::vector<std::string>> phoneSetsOf(const scene::Scene& scene) {
+  FestivalEngine& festival = FestivalEngine::instance();
+  auto lock = festival.lock();
+  checkVoicesLocked(festival, scene);
+  std::map<std::string, std::vector<std::string>> sets;
+  for (const auto& a : scene.agents) {
+    const VoiceInfo& v = festival.useVoice(a.voice);
+    if (!sets.count(v.phoneSet)) sets[v.phoneSet] = festival.phones();
+  }
+  return sets;
+}
+
 Timeline synthesize(const scene::Scene& scene, const language::Utterances& utterances,
                     const std::filesystem::path& outDir) {
   checkSayable(utterances);

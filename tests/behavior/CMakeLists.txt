@@ -5,7 +5,7 @@ animconv_test(behavior
   SOURCES synthetic_speech.cpp gesture_spec_test.cpp gesture_nets_test.cpp gesture_timing_test.cpp
           bml_test.cpp behave_cli_test.cpp bank_pipeline_test.cpp scene_gestures_test.cpp
           bank_scene.cpp lips_test.cpp face_signals_test.cpp dyad_test.cpp gaze_net_test.cpp
-          bank_fragment.cpp bank_section21_test.cpp group_gaze_test.cpp
+          bank_fragment.cpp bank_section21_test.cpp group_gaze_test.cpp italian_behave_test.cpp
   DEPS animconv::behavior animconv::patnet animconv::scene animconv::speech)
 
 # Not a test: finds the seeds that show the whole §2.1 fragment (docs/face-gaze.md).

@@ -1,3 +1,3 @@
 animconv_test(language
-  SOURCES intonation_test.cpp third_person_test.cpp
+  SOURCES intonation_test.cpp third_person_test.cpp italian_test.cpp
   DEPS animconv::dialogue animconv::language animconv::scene)

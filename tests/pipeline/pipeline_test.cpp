@@ -94,3 +94,36 @@ TEST_CASE("run makes an MP4 of the bank scene on the speech clock, with subtitle
   CHECK(png->spec().width > 100 * timeline.duration);
   CHECK(fs::exists(dir / "run.json"));
 }
+
+TEST_CASE("run makes banca.mp4 of the bank in Italian, with Italian subtitles and BML in Italian") {
+  const fs::path dir = test::scratchDir("pipeline-banca");
+  const char* banca = "scenes/banca.json";
+  const double fps = scene::loadScene(banca).render.fps;
+  for (const char* stage : {"plan", "say", "speak"}) {
+    const auto r = test::animconv(std::string(stage) + " " + banca + " -q", dir);
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+  }
+  // Gilda's question, the second turn: "Ha un assegno in bianco?"
+  const speech::Timeline timeline = speech::readTimeline(dir / "speech.json");
+  const auto& question = timeline.turns.at(1);
+  const auto first = static_cast<int64_t>(question.start * fps);
+  const auto last = static_cast<int64_t>(question.end * fps);
+  const auto run = test::animconv(std::string("run ") + banca + " --resolution 160x90 --spp 1 " +
+                                      test::framesOption({first, last}),
+                                  dir);
+  INFO(run.output);
+  REQUIRE(run.exitCode == 0);
+  const fs::path mp4 = dir / "banca.mp4";
+  REQUIRE(fs::exists(mp4));
+  const auto probe = test::ffprobe(mp4);
+  REQUIRE(probe.at("streams").size() == 2);
+  CHECK(probe["streams"][0].at("codec_name") == "h264");
+  CHECK(probe["streams"][1].at("codec_name") == "aac");
+  // The subtitles in UTF-8, the question as the grammar said it.
+  const std::string srt = textOf(dir / "banca.srt");
+  CHECK(srt.find("Gilda: Ha un assegno in bianco?") != std::string::npos);
+  const std::string bml = textOf(dir / "bml" / "turn-01.xml");
+  CHECK(bml.find("xml:lang=\"it\"") != std::string::npos);
+  CHECK(bml.find("assegno") != std::string::npos);
+}
