@@ -39,7 +39,7 @@ TEST_CASE("every phoneme of Festival's radio phone set has a viseme") {
   CHECK(t.shapeOf("uw").viseme == "F");
   CHECK(t.shapeOf("aa").viseme == "D");
   CHECK(t.shapeOf("pau").viseme == "X");
-  CHECK_THROWS_WITH(t.shapeOf("qq"), Catch::Contains("no viseme for the phoneme 'qq'"));
+  CHECK_THROWS_WITH(t.shapeOf("qq"), Catch::Contains("no viseme for the radio phoneme 'qq'"));
 }
 
 TEST_CASE("lips are closed on m, b and p at the frame rate") {
