@@ -13,14 +13,35 @@
 
 using namespace animconv;
 
+namespace {
+
+// banca planned, realized and spoken once for the file's test cases.
+struct Spoken {
+  scene::Scene scene;
+  speech::Timeline timeline;
+  test::Audio audio;
+};
+
+const Spoken& spokenBanca() {
+  static const Spoken run = [] {
+    scene::Scene s = scene::loadScene("scenes/banca.json");
+    auto utterances = language::realize(s, dialogue::planDialogue(s));
+    auto dir = test::scratchDir("speech-banca");
+    speech::Timeline t = speech::synthesize(s, utterances, dir);
+    if (t.turns.size() != utterances.turns.size()) FAIL("a turn was not spoken");
+    return Spoken{s, t, test::readWav(dir / "speech.wav")};
+  }();
+  return run;
+}
+
+}  // namespace
+
 TEST_CASE("banca: each polar question rises and each statement falls in both Italian voices", "[speech]") {
-  scene::Scene s = scene::loadScene("scenes/banca.json");
-  auto utterances = language::realize(s, dialogue::planDialogue(s));
-  auto dir = test::scratchDir("speech-banca");
-  speech::Timeline t = speech::synthesize(s, utterances, dir);
-  auto audio = test::readWav(dir / "speech.wav");
+  const Spoken& run = spokenBanca();
+  const scene::Scene& s = run.scene;
+  const speech::Timeline& t = run.timeline;
+  const auto& audio = run.audio;
   auto track = test::trackPitch(audio);
-  REQUIRE(t.turns.size() == utterances.turns.size());
 
   std::map<std::string, int> questions, statements;  // by voice
   for (const auto& turn : t.turns) {
@@ -48,11 +69,8 @@ TEST_CASE("banca: each polar question rises and each statement falls in both Ita
 }
 
 TEST_CASE("banca: Italian phonemes, silence as pau, and no silent hole inside a phrase", "[speech]") {
-  scene::Scene s = scene::loadScene("scenes/banca.json");
-  auto utterances = language::realize(s, dialogue::planDialogue(s));
-  auto dir = test::scratchDir("speech-banca-phones");
-  speech::Timeline t = speech::synthesize(s, utterances, dir);
-  auto audio = test::readWav(dir / "speech.wav");
+  const speech::Timeline& t = spokenBanca().timeline;
+  const auto& audio = spokenBanca().audio;
   bool stressedVowel = false;
   for (const auto& turn : t.turns) {
     CHECK(turn.phoneSet == "italian");
