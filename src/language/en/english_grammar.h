@@ -28,6 +28,10 @@ class EnglishGrammar final : public Grammar {
                  const std::string& unit);
   Tokens verbWords(const std::string& conceptName, const std::string& form, bool particleTakesObject);
   Tokens amount(const std::string& number, const std::string& unit);
+  Token personalPronoun(const std::string& agent, bool objectCase);
+  Tokens adjectivesOf(const std::string& term, const Reference& ref, const std::vector<Atom>& description);
+  Tokens modifiersOf(const std::string& term, const std::vector<Atom>& description,
+                     const std::map<std::string, std::string>& types);
   bool singularAgreement(const std::string& term) const;
   Token thirdPerson(const std::string& agent, bool objectCase);
 };

@@ -43,71 +43,72 @@ std::vector<std::string> splitWords(const std::string& s) {
 }
 }  // namespace
 
-Tokens EnglishGrammar::nounPhrase(const std::string& term, bool objectCase, const std::vector<Atom>& description,
-                           const std::map<std::string, std::string>& types, const std::string& unit) {
+// The speaker and the hearer: "I"/"me" and "you", always old.
+Token EnglishGrammar::personalPronoun(const std::string& agent, bool objectCase) {
+  std::string text = agent == speaker_ ? (objectCase ? "me" : "I") : "you";
+  Token t = word(text, TokenKind::Pronoun, agent == speaker_ ? "I" : "you");
+  t.word.referent = agent;
+  t.word.status = "old";
+  t.given = true;
+  return t;
+}
+
+// A new referent's properties said before its noun: "a BLANK check".
+Tokens EnglishGrammar::adjectivesOf(const std::string& term, const Reference& ref, const std::vector<Atom>& description) {
   Tokens out;
-  // The speaker and the hearer: pronouns, always old; an agent spoken of: thirdPerson.
-  if (scene_.findAgent(term)) {
-    if (isThirdPerson(term)) {
-      out.push_back(thirdPerson(term, objectCase));
-      return out;
-    }
-    std::string text = term == speaker_ ? (objectCase ? "me" : "I") : "you";
-    Token t = word(text, TokenKind::Pronoun, term == speaker_ ? "I" : "you");
-    t.word.referent = term;
-    t.word.status = "old";
-    t.given = true;
+  for (const Atom& a : description) {
+    if (a.size() < 2 || a[1] != term) continue;
+    const scene::Predicate& p = world_.predicate(a[0]);
+    if (p.adjective.empty()) continue;
+    const auto& adj = world_.entry(p.adjective);
+    Token t = contentWord(adj.form("adjective"), p.adjective, adj.form("adjective"));
+    t.word.referent = ref.variable ? std::optional<std::string>() : term;
+    t.word.status = ref.status;
     out.push_back(t);
-    return out;
-  }
-  // An amount: hearer-old (everyone knows what fifty dollars is), discourse-new at first (§4.2).
-  if (isNumber(term)) return amount(term, unit);
-  // An entity or a described variable.
-  const Reference ref = referenceTo(term, types);
-  const std::string& conceptName = ref.conceptName;
-  bool variable = ref.variable, old = ref.old, definite = ref.definite;
-  const std::string& status = ref.status;
-  const scene::LexicalEntry& entry = world_.entry(conceptName);
-  Tokens adjectives, modifiers;
-  if (!definite) {
-    for (const Atom& a : description) {
-      if (a.size() < 2 || a[1] != term) continue;
-      const scene::Predicate& p = world_.predicate(a[0]);
-      if (!p.adjective.empty()) {
-        const auto& adj = world_.entry(p.adjective);
-        Token t = contentWord(adj.form("adjective"), p.adjective, adj.form("adjective"));
-        t.word.referent = variable ? std::optional<std::string>() : term;
-        t.word.status = status;
-        adjectives.push_back(t);
-        model_.concepts.insert(p.adjective);
-      }
-    }
-  }
-  Token noun = contentWord(entry.form("noun"), conceptName, entry.form("noun"));
-  noun.given = old || noun.given;
-  noun.newReferent = !variable && !old;
-  if (!variable) noun.word.referent = term;
-  noun.word.status = status;
-  Tokens head = adjectives;
-  head.push_back(noun);
-  Token article = word(definite ? "the" : startsWithVowel(head.front().word.text) ? "an" : "a");
-  article.word.referent = noun.word.referent;
-  article.word.status = status;
-  out.push_back(article);
-  append(out, head);
-  mentioned(term, ref);
-  if (!definite) {
-    for (const Atom& a : description) {
-      if (a.size() != 3 || a[1] != term) continue;
-      const scene::Predicate& p = world_.predicate(a[0]);
-      if (p.preposition.empty()) continue;
-      out.push_back(word(p.preposition));
-      append(out, nounPhrase(a[2], true, description, types, p.unit));
-    }
+    model_.concepts.insert(p.adjective);
   }
   return out;
 }
 
+// A new referent's relations said after its noun: "an account FOR THE CHECK".
+Tokens EnglishGrammar::modifiersOf(const std::string& term, const std::vector<Atom>& description,
+                                   const std::map<std::string, std::string>& types) {
+  Tokens out;
+  for (const Atom& a : description) {
+    if (a.size() != 3 || a[1] != term) continue;
+    const scene::Predicate& p = world_.predicate(a[0]);
+    if (p.preposition.empty()) continue;
+    out.push_back(word(p.preposition));
+    append(out, nounPhrase(a[2], true, description, types, p.unit));
+  }
+  return out;
+}
+
+Tokens EnglishGrammar::nounPhrase(const std::string& term, bool objectCase, const std::vector<Atom>& description,
+                                  const std::map<std::string, std::string>& types, const std::string& unit) {
+  // The speaker and the hearer: pronouns; an agent spoken of: thirdPerson.
+  if (scene_.findAgent(term)) return {isThirdPerson(term) ? thirdPerson(term, objectCase) : personalPronoun(term, objectCase)};
+  // An amount: hearer-old (everyone knows what fifty dollars is), discourse-new at first (§4.2).
+  if (isNumber(term)) return amount(term, unit);
+  // An entity or a described variable: the article by its status, its description if it is new.
+  const Reference ref = referenceTo(term, types);
+  const scene::LexicalEntry& entry = world_.entry(ref.conceptName);
+  Tokens head = ref.definite ? Tokens{} : adjectivesOf(term, ref, description);
+  Token noun = contentWord(entry.form("noun"), ref.conceptName, entry.form("noun"));
+  noun.given = ref.old || noun.given;
+  noun.newReferent = !ref.variable && !ref.old;
+  if (!ref.variable) noun.word.referent = term;
+  noun.word.status = ref.status;
+  head.push_back(noun);
+  Token article = word(ref.definite ? "the" : startsWithVowel(head.front().word.text) ? "an" : "a");
+  article.word.referent = noun.word.referent;
+  article.word.status = ref.status;
+  Tokens out{article};
+  append(out, head);
+  mentioned(term, ref);
+  if (!ref.definite) append(out, modifiersOf(term, description, types));
+  return out;
+}
 
 // "fifty dollars": number words and the unit's noun, plural unless the number is one.
 Tokens EnglishGrammar::amount(const std::string& term, const std::string& unit) {
