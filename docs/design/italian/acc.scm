@@ -1,2 +1,0 @@
-(load "lib.scm")
-(show "sì è perché più città")

@@ -1,3 +1,0 @@
-(load "lib.scm")
-(show "si e perche piu citta")
-(show "perche'")

@@ -1,6 +1,0 @@
-(voice_pc_diphone)
-(set! u (Utterance Text "Ho un assegno"))
-(utt.synth u)
-(format t "relations %l\n" (utt.relationnames u))
-(format t "units %l\n" (mapcar item.name (utt.relation.items u (quote Unit))))
-(mapcar (lambda (x) (format t " %s:%l" (item.name x) (item.feat x "diphone_name"))) (utt.relation.items u (quote Unit)))

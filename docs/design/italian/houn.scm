@@ -1,7 +1,0 @@
-(voice_pc_diphone)
-(set! u (Utterance Text "Ho un assegno"))
-(Initialize u) (Text u) (Token_POS u) (Token u) (POS u) (Phrasify u) (Word u) (Pauses u) (Intonation u) (PostLex u) (Duration u) (Int_Targets u) (Wave_Synth u)
-(utt.save.wave u "houn-fixed.wav" (quote riff))
-(set! u (utt.synth (Utterance Text "Ho un assegno")))
-(utt.save.wave u "houn-own.wav" (quote riff))
-(mapcar (lambda (s) (format t "%s/%.3f " (item.name s) (item.feat s "end"))) (utt.relation.items u (quote Segment)))

@@ -1,5 +1,0 @@
-(load "lib.scm")
-(format t "coding lp: %l\n" (assoc 'coding (voice.description 'lp_diphone)))
-(format t "language lp: %l pc: %l slt: %l kal: %l\n" (assoc 'language (voice.description 'lp_diphone)) (assoc 'language (voice.description 'pc_diphone)) (assoc 'language (voice.description 'cmu_us_slt_arctic_hts)) (assoc 'language (voice.description 'kal_diphone)))
-(show "Sì È Lei")
-(show "ventimila quarantacinque ottanta euro dollari")

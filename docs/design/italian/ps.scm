@@ -1,6 +1,0 @@
-(voice_lp_diphone)
-(set! ps (PhoneSet.description (quote (phones))))
-(format t "%l\n" (length (cadr (car ps))))
-(format t "%l\n" (mapcar car (cadr (car ps))))
-(voice_kal_diphone)
-(format t "%l\n" (Parameter.get (quote PhoneSet)))

@@ -1,8 +1,0 @@
-(voice_lp_diphone)
-(format t "lp first: %d modules\n" (length (cdr (assoc (quote Text) UttTypes))))
-(voice_pc_diphone)
-(format t "pc after lp: %d\n" (length (cdr (assoc (quote Text) UttTypes))))
-(voice_kal_diphone)
-(format t "kal after pc: %d\n" (length (cdr (assoc (quote Text) UttTypes))))
-(voice_lp_diphone)
-(format t "lp after kal: %d\n" (length (cdr (assoc (quote Text) UttTypes))))

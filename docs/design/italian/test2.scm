@@ -1,5 +1,0 @@
-(load "synth.scm")
-(speak_with_contour "lp_diphone" "Ha un assegno in bianco" '((0 200) (0.5 190) (0.78 170) (1 300)) "lp-question.wav")
-(speak_with_contour "lp_diphone" "Ho un assegno in bianco" '((0 200) (0.4 210) (0.78 250) (1 150)) "lp-statement.wav")
-(speak_with_contour "pc_diphone" "Ha un assegno in bianco" '((0 120) (0.5 115) (0.78 105) (1 180)) "pc-question.wav")
-(speak_with_contour "pc_diphone" "Ho un assegno in bianco" '((0 120) (0.4 125) (0.78 150) (1 85)) "pc-statement.wav")

@@ -1,5 +1,0 @@
-(load "synth2.scm")
-(speak_with_contour2 "lp_diphone" "Ha un conto per l'assegno" '((0 200) (0.45 240) (0.75 175) (1 300)) "lp-q2.wav")
-(speak_with_contour2 "pc_diphone" "Ha un conto per l'assegno" '((0 120) (0.45 145) (0.75 105) (1 180)) "pc-q2.wav")
-(speak_with_contour2 "lp_diphone" "ho un conto per l'assegno" '((0 200) (0.45 250) (0.75 200) (1 150)) "lp-s2.wav")
-(speak_with_contour2 "pc_diphone" "ho un conto per l'assegno" '((0 120) (0.45 150) (0.75 115) (1 85)) "pc-s2.wav")

@@ -1,2 +1,0 @@
-(voice_pc_diphone)
-(format t "%l\n" (cdr (assoc (quote Text) UttTypes)))
