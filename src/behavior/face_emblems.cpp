@@ -15,16 +15,7 @@ std::string lower(std::string s) {
 }
 
 FacialAction emblemSpan(const std::string& au, double start, double end, double amount, std::string reason) {
-  FacialAction a;
-  a.au = au;
-  a.group = "emblem";
-  a.start = start;
-  a.end = std::max(end, start + 0.1);
-  a.attackPeak = start + 0.25 * (a.end - start);
-  a.relax = start + 0.75 * (a.end - start);
-  a.amount = amount;
-  a.reason = std::move(reason);
-  return a;
+  return facialSpan(au, "emblem", start, end, 0.1, 0.25, 0.75, amount, std::move(reason));
 }
 
 }  // namespace

@@ -47,6 +47,20 @@ bool endsSentence(const speech::Turn& turn, size_t p) {
 
 }  // namespace
 
+FacialAction facialSpan(const std::string& au, std::string group, double start, double end, double minSeconds,
+                        double attackShare, double relaxShare, double amount, std::string reason) {
+  FacialAction a;
+  a.au = au;
+  a.group = std::move(group);
+  a.start = start;
+  a.end = std::max(end, start + minSeconds);
+  a.attackPeak = start + attackShare * (a.end - start);
+  a.relax = start + relaxShare * (a.end - start);
+  a.amount = amount;
+  a.reason = std::move(reason);
+  return a;
+}
+
 FacialAction blinkAt(double start, double end, std::string group, std::string reason) {
   FacialAction a;
   a.au = kBlink;
@@ -98,16 +112,8 @@ std::vector<FacialAction> punctuators(const speech::Timeline& t, const scene::Ag
       if (endsSentence(turn, p)) {
         out.push_back(blinkAt(start, end, "punctuator", "pause after " + turn.phrases[p].boundary + " " + after));
       } else if (rng.bernoulli(frown)) {
-        FacialAction a;
-        a.au = kBrowLowerer;
-        a.group = "punctuator";
-        a.start = start;
-        a.end = std::max(end, start + 0.15);
-        a.attackPeak = start + 0.3 * (a.end - start);
-        a.relax = start + 0.7 * (a.end - start);
-        a.amount = 0.5;
-        a.reason = "continuation pause after " + after;
-        out.push_back(a);
+        out.push_back(facialSpan(kBrowLowerer, "punctuator", start, end, 0.15, 0.3, 0.7, 0.5,
+                                 "continuation pause after " + after));
       }
     }
   }

@@ -43,5 +43,9 @@ std::vector<FacialAction> facialExpression(const scene::Scene& scene, const spee
 // A blink fitted into [start, end): closing, closed, opening (§2.4: "some are more adapted
 // to the phoneme level, like an eye blink").
 FacialAction blinkAt(double start, double end, std::string group, std::string reason);
+// An action unit held from start to end (at least minSeconds), reaching its peak and starting
+// to relax at the given shares of its span.
+FacialAction facialSpan(const std::string& au, std::string group, double start, double end, double minSeconds,
+                        double attackShare, double relaxShare, double amount, std::string reason);
 
 }  // namespace animconv::behavior

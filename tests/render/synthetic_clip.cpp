@@ -23,18 +23,23 @@ struct Builder {
     model.buffers.emplace_back();
   }
 
-  int accessor(const std::vector<float>& data, int type, int components, bool minmax = false) {
+  // A buffer view of `bytes` bytes copied to the end of the buffer, 4-byte aligned.
+  int bufferView(const void* data, size_t bytes) {
     auto& buf = model.buffers[0].data;
     while (buf.size() % 4) buf.push_back(0);
     tinygltf::BufferView bv;
     bv.buffer = 0;
     bv.byteOffset = buf.size();
-    bv.byteLength = data.size() * 4;
+    bv.byteLength = bytes;
     buf.resize(buf.size() + bv.byteLength);
-    std::memcpy(buf.data() + bv.byteOffset, data.data(), bv.byteLength);
+    std::memcpy(buf.data() + bv.byteOffset, data, bv.byteLength);
     model.bufferViews.push_back(bv);
+    return static_cast<int>(model.bufferViews.size() - 1);
+  }
+
+  int accessor(const std::vector<float>& data, int type, int components, bool minmax = false) {
     tinygltf::Accessor a;
-    a.bufferView = static_cast<int>(model.bufferViews.size() - 1);
+    a.bufferView = bufferView(data.data(), data.size() * 4);
     a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
     a.type = type;
     a.count = data.size() / static_cast<size_t>(components);
@@ -52,17 +57,8 @@ struct Builder {
   }
 
   int indices(const std::vector<uint32_t>& idx) {
-    auto& buf = model.buffers[0].data;
-    while (buf.size() % 4) buf.push_back(0);
-    tinygltf::BufferView bv;
-    bv.buffer = 0;
-    bv.byteOffset = buf.size();
-    bv.byteLength = idx.size() * 4;
-    buf.resize(buf.size() + bv.byteLength);
-    std::memcpy(buf.data() + bv.byteOffset, idx.data(), bv.byteLength);
-    model.bufferViews.push_back(bv);
     tinygltf::Accessor a;
-    a.bufferView = static_cast<int>(model.bufferViews.size() - 1);
+    a.bufferView = bufferView(idx.data(), idx.size() * 4);
     a.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
     a.type = TINYGLTF_TYPE_SCALAR;
     a.count = idx.size();
