@@ -39,6 +39,7 @@ void writeRenderReport(const std::filesystem::path& path, const render::RenderRe
                              {"setLayerSeconds", r.setLayerSeconds},
                              {"setLayers", r.layerBuilds},
                              {"stillPlatesReused", r.platesReused},
+                             {"stillPlatesRead", r.platesRead},
                              {"updateSeconds", r.updateSeconds},
                              {"segmentEncoderSeconds", encoderWait}});
 }

@@ -38,13 +38,20 @@ void ClipFrames::layerFor(int64_t frame) {
   const size_t recordBudget = layerBudget_ - SetLayer::fixedBytesFor(settings_);
   const int64_t last = std::min(last_, shots_.at(frame).last);
   const auto known = plates_.find(cameraKey());
-  const std::shared_ptr<const StillPlate> plate = known == plates_.end() ? nullptr : known->second;
+  std::shared_ptr<const StillPlate> plate = known == plates_.end() ? nullptr : known->second;
+  const bool inMemory = plate != nullptr;
+  const std::string plateKey = plateFiles_ ? plateKeys_->at(frame).settings : std::string();
+  if (!plate && plateFiles_) {
+    plate = plateFiles_->load(plateKey, static_cast<size_t>(settings_.width) * static_cast<size_t>(settings_.height));
+    if (plate) ++platesRead_;
+  }
   for (int64_t length = last - frame + 1; length >= 1; length = length / 2) {
     auto layer = std::make_unique<SetLayer>(world_, camera_, lights_, settings_,
                                             world_.figureSpace(clip_, frame, frame + length - 1), recordBudget, plate);
     ++layersBuilt_;
     if (layer->complete()) {
-      if (plate) ++platesReused_;
+      if (inMemory) ++platesReused_;
+      if (!plate && plateFiles_) plateFiles_->save(plateKey, *layer->plate());
       keepPlate(layer->plate());
       layer_ = std::move(layer);
       spanFirst_ = frame, spanLast_ = frame + length - 1;

@@ -21,6 +21,8 @@
 #include "direction/shots.h"
 #include "render/animation_clip.h"
 #include "render/camera.h"
+#include "render/frame_key.h"
+#include "render/plate_files.h"
 #include "render/integrator.h"
 #include "render/lights.h"
 #include "render/render_scene.h"
@@ -68,6 +70,15 @@ class ClipFrames {
   int layersBuilt() const { return layersBuilt_; }
   // Layers that took their camera's still plate from an earlier one instead of tracing it.
   int platesReused() const { return platesReused_; }
+  // Plates are read from and written to `files` under each shot's settings key (`keys`), so
+  // that another render of the camera reads the plate instead of tracing it; both must outlive
+  // the clip's frames.
+  void keepPlatesIn(const PlateFiles& files, const FrameKeys& keys) {
+    plateFiles_ = &files;
+    plateKeys_ = &keys;
+  }
+  // Layers whose still plate was read from a file an earlier render wrote.
+  int platesRead() const { return platesRead_; }
 
  private:
   void layerFor(int64_t frame);
@@ -85,7 +96,9 @@ class ClipFrames {
   std::unique_ptr<SetLayer> layer_;
   int64_t spanFirst_ = 0, spanLast_ = -1;  // the frames layer_ serves (none yet)
   double layerSeconds_ = 0, updateSeconds_ = 0;
-  int layersBuilt_ = 0, platesReused_ = 0;
+  int layersBuilt_ = 0, platesReused_ = 0, platesRead_ = 0;
+  const PlateFiles* plateFiles_ = nullptr;
+  const FrameKeys* plateKeys_ = nullptr;
   // The still plates by camera (the shot's position, target and field of view), and the order
   // they were last used in, oldest first.
   using CameraKey = std::array<double, 7>;

@@ -137,6 +137,8 @@ RenderReport renderAnimation(const RenderJob& job) {
     const auto buildStart = std::chrono::steady_clock::now();
     const FrameRange room = layerFrames(job, clip, frames);
     ClipFrames drawing(scene, clip, shots, settings, room.first, room.last, job.setLayer);
+    const PlateFiles plates(job.framesDir);
+    drawing.keepPlatesIn(plates, keys);
     report.sceneBuildSeconds = secondsSince(buildStart);
     FrameWriter writer(job);
     ProgressReporter progress("render", frames.last - frames.first + 1, job.quiet);
@@ -156,6 +158,7 @@ RenderReport renderAnimation(const RenderJob& job) {
     report.updateSeconds = drawing.updateSeconds();
     report.layerBuilds = drawing.layersBuilt();
     report.platesReused = drawing.platesReused();
+    report.platesRead = drawing.platesRead();
     writer.finish();
     progress.done();
   });

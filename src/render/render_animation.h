@@ -46,6 +46,7 @@ struct RenderReport {
   double clipLoadSeconds = 0, sceneBuildSeconds = 0, setLayerSeconds = 0;
   int64_t layerBuilds = 0;                            // set layers traced (render/clip_frames.h)
   int64_t platesReused = 0;                           // of which took their camera's still plate from an earlier one
+  int64_t platesRead = 0;                             // of which read it from plates/ (an earlier render's)
   uint64_t rays = 0;
 };
 

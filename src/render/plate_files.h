@@ -1,0 +1,30 @@
+#pragma once
+// Still plates kept on disk beside the frames (<run>/plates/), so that another render of the
+// same camera at the same settings — a killed render resumed, a farm task after another of
+// the same shot, a render of more frames — reads the plate instead of tracing it again. A plate
+// is a pure function of its shot's settings key (render/frame_key.h: the stage, the render
+// settings, the renderer's version and the shot's camera), which names its file and is kept
+// inside it; a file with another key, size or damage is not used and is written again.
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "render/still_plate.h"
+
+namespace animconv::render {
+
+class PlateFiles {
+ public:
+  explicit PlateFiles(const std::filesystem::path& framesDir);
+  // The plate stored for `settingsKey`, of `pixels` pixels; null when there is none to use.
+  std::shared_ptr<const StillPlate> load(const std::string& settingsKey, size_t pixels) const;
+  // Writes the plate atomically; a failure to write (a full disk) only costs the next render
+  // the tracing, so it is not an error.
+  void save(const std::string& settingsKey, const StillPlate& plate) const;
+  std::filesystem::path pathFor(const std::string& settingsKey) const;
+
+ private:
+  std::filesystem::path dir_;
+};
+
+}  // namespace animconv::render

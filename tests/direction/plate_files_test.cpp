@@ -1,0 +1,89 @@
+// Still plates on disk (render/plate_files.h): a render writes each camera's plate beside the
+// frames, a later render of that camera reads it instead of tracing it, and its frames are the
+// bytes of a render that traced the plate; a damaged or foreign plate file is not used.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "bank_run.h"
+
+namespace fs = std::filesystem;
+using namespace animconv;
+
+namespace {
+
+std::string bytesOf(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+nlohmann::json render(const fs::path& dir, const std::string& frames) {
+  const auto r = test::animconvIn("render scenes/bank.json --quiet --resolution 96x54 --spp 2 --frames " + frames +
+                                      " --report " + (dir / "render-report.json").string(),
+                                  dir);
+  INFO(r.output);
+  REQUIRE(r.exitCode == 0);
+  return nlohmann::json::parse(bytesOf(dir / "render-report.json"));
+}
+
+// A fresh run folder of the bank up to direct.
+fs::path runFolder(const std::string& name) {
+  const fs::path dir = test::copyOfBankRun(name);
+  fs::copy_file(test::bankRun().dir / "shots.json", dir / "shots.json");
+  return dir;
+}
+
+std::vector<fs::path> plateFiles(const fs::path& dir) {
+  std::vector<fs::path> out;
+  if (fs::is_directory(dir / "plates"))
+    for (const auto& e : fs::directory_iterator(dir / "plates")) out.push_back(e.path());
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("a render reads the still plate an earlier render of its camera wrote, with the same frame bytes",
+          "[direction][render]") {
+  const fs::path fresh = runFolder("plates-fresh");
+  const fs::path again = runFolder("plates-again");
+  const auto first = render(fresh, "0:2");
+  CHECK(first["stillPlatesRead"] == 0);
+  const auto plates = plateFiles(fresh);
+  REQUIRE(plates.size() == 1);
+
+  // The same frames in another folder that holds the plate: read, not traced, the same bytes.
+  fs::create_directories(again / "plates");
+  fs::copy_file(plates.front(), again / "plates" / plates.front().filename());
+  const auto second = render(again, "0:2");
+  CHECK(second["stillPlatesRead"] == 1);
+  CHECK(second["setLayerSeconds"].get<double>() < first["setLayerSeconds"].get<double>());
+  for (const char* f : {"00000.png", "00001.png", "00002.png"}) {
+    INFO(f);
+    CHECK(bytesOf(again / "frames" / f) == bytesOf(fresh / "frames" / f));
+  }
+
+  // A damaged plate (cut short) is traced again and written whole; the frames do not change.
+  const fs::path damaged = runFolder("plates-damaged");
+  fs::create_directories(damaged / "plates");
+  const std::string whole = bytesOf(plates.front());
+  {
+    std::ofstream out(damaged / "plates" / plates.front().filename(), std::ios::binary);
+    out << whole.substr(0, whole.size() / 2);
+  }
+  const auto third = render(damaged, "0:2");
+  CHECK(third["stillPlatesRead"] == 0);
+  CHECK(bytesOf(damaged / "plates" / plates.front().filename()) == whole);
+  CHECK(bytesOf(damaged / "frames" / "00001.png") == bytesOf(fresh / "frames" / "00001.png"));
+
+  // Other settings (more samples) are another plate, not this one.
+  fs::remove_all(again / "frames");  // its plate stays
+  const auto r = test::animconvIn("render scenes/bank.json --quiet --resolution 96x54 --spp 4 --frames 0:0 --report " +
+                                      (again / "render-report.json").string(),
+                                  again);
+  REQUIRE(r.exitCode == 0);
+  CHECK(nlohmann::json::parse(bytesOf(again / "render-report.json"))["stillPlatesRead"] == 0);
+  CHECK(plateFiles(again).size() == 2);
+}
