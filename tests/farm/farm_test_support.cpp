@@ -33,8 +33,14 @@ std::vector<int> renderProcesses(const fs::path& runDir) {
   for (const auto& e : fs::directory_iterator("/proc")) {
     const std::string name = e.path().filename().string();
     if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::ifstream in(e.path() / "cmdline");
-    std::string cmdline((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    // A process may end between the listing and the read: its cmdline then reads as an error.
+    std::string cmdline;
+    try {
+      std::ifstream in(e.path() / "cmdline");
+      cmdline.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    } catch (const std::exception&) {
+      continue;
+    }
     std::vector<std::string> argv;
     std::istringstream words(cmdline);
     for (std::string w; std::getline(words, w, '\0');) argv.push_back(w);
