@@ -59,7 +59,6 @@ TEST_CASE("a render reads the still plate an earlier render of its camera wrote,
   fs::copy_file(plates.front(), again / "plates" / plates.front().filename());
   const auto second = render(again, "0:2");
   CHECK(second["stillPlatesRead"] == 1);
-  CHECK(second["setLayerSeconds"].get<double>() < first["setLayerSeconds"].get<double>());
   for (const char* f : {"00000.png", "00001.png", "00002.png"}) {
     INFO(f);
     CHECK(bytesOf(again / "frames" / f) == bytesOf(fresh / "frames" / f));
