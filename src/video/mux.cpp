@@ -191,9 +191,12 @@ class FrameSource {
 
 }  // namespace
 
-MuxResult muxClip(const MuxRequest& r) {
-  const bool streamed = r.streamFd >= 0;
-  const bool useSegmentFiles = !r.framesKey.empty() && !r.segmentsDir.empty();
+namespace {
+
+// The clip's segments this mux makes: all of them, or those whole within segmentsWithin (a
+// farm task's share), after what a killed task left of its own temporaries is removed
+// (never another task's, which may be writing) and the frames a segment needs are checked.
+std::vector<ClipRange> segmentsToMake(const MuxRequest& r, bool useSegmentFiles) {
   if (r.segmentsWithin && !useSegmentFiles) throw Error("muxClip: segmentsWithin needs segmentsDir and framesKey");
   const int64_t segmentFrames = r.segmentFrames > 0 ? r.segmentFrames : segmentFramesFor(r.clip.fps);
   std::vector<ClipRange> segments = clipSegments(r.clip, segmentFrames);
@@ -201,13 +204,39 @@ MuxResult muxClip(const MuxRequest& r) {
     std::erase_if(segments, [&](const ClipRange& s) {
       return s.first < r.segmentsWithin->first || s.last > r.segmentsWithin->second;
     });
-  auto segmentFile = [&](const ClipRange& s) { return segmentPath(r.segmentsDir, s.first); };
-  // What a killed task left of its own segments (never another task's, which may be writing).
   if (r.segmentsWithin)
-    for (const ClipRange& s : segments) removeStaleTemporaries(segmentFile(s));
-  if (!streamed)
+    for (const ClipRange& s : segments) removeStaleTemporaries(segmentPath(r.segmentsDir, s.first));
+  if (r.streamFd < 0)
     for (const ClipRange& s : segments)
-      if (!useSegmentFiles || !fs::exists(segmentFile(s))) requireFrames(r, s);
+      if (!useSegmentFiles || !fs::exists(segmentPath(r.segmentsDir, s.first))) requireFrames(r, s);
+  return segments;
+}
+
+// One segment encoded from its frames, all of the clip's first frame's size.
+EncodedSegment encodeSegment(const MuxRequest& r, const ClipRange& s, FrameSource& source, VideoSettings& vs,
+                             MuxResult& result, bool keyed, ProgressReporter& progress) {
+  source.startSegment(s);
+  const RgbImage& first = source.frame(s.first);
+  if (result.width == 0) result.width = first.width, result.height = first.height;
+  vs.width = result.width, vs.height = result.height;
+  SegmentEncoder encoder(vs, keyed ? segmentKey(r, s) : std::string());
+  for (int64_t f = s.first; f <= s.last; ++f) {
+    const RgbImage& img = f == s.first ? first : source.frame(f);
+    if (img.width != result.width || img.height != result.height)
+      throw InputError(fmt::format("{}: {}x{}, but the clip's first frame is {}x{}", framePath(r.framesDir, f).string(),
+                                   img.width, img.height, result.width, result.height));
+    encoder.addFrame(img.pixels.data(), static_cast<std::ptrdiff_t>(img.width) * 3);
+    progress.update();
+  }
+  return encoder.finish();
+}
+
+}  // namespace
+
+MuxResult muxClip(const MuxRequest& r) {
+  const bool useSegmentFiles = !r.framesKey.empty() && !r.segmentsDir.empty();
+  const std::vector<ClipRange> segments = segmentsToMake(r, useSegmentFiles);
+  auto segmentFile = [&](const ClipRange& s) { return segmentPath(r.segmentsDir, s.first); };
 
   std::optional<SpeechAudio> audio;
   std::optional<AtomicFile> file;
@@ -239,21 +268,7 @@ MuxResult muxClip(const MuxRequest& r) {
       ++result.segmentsJoined;
       progress.update(s.frames());
     } else {
-      source.startSegment(s);
-      const RgbImage& first = source.frame(s.first);
-      if (result.width == 0) result.width = first.width, result.height = first.height;
-      vs.width = result.width, vs.height = result.height;
-      SegmentEncoder encoder(vs, useSegmentFiles ? segmentKey(r, s) : std::string());
-      for (int64_t f = s.first; f <= s.last; ++f) {
-        const RgbImage& img = f == s.first ? first : source.frame(f);
-        if (img.width != result.width || img.height != result.height)
-          throw InputError(fmt::format("{}: {}x{}, but the clip's first frame is {}x{}",
-                                       framePath(r.framesDir, f).string(), img.width, img.height, result.width,
-                                       result.height));
-        encoder.addFrame(img.pixels.data(), static_cast<std::ptrdiff_t>(img.width) * 3);
-        progress.update();
-      }
-      segment = encoder.finish();
+      segment = encodeSegment(r, s, source, vs, result, useSegmentFiles, progress);
       ++result.segmentsEncoded;
       if (r.segmentsWithin) writeSegmentFile(segmentFile(s), *segment);
     }
