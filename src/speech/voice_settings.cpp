@@ -6,7 +6,10 @@ namespace animconv::speech {
 
 VoiceSettings loadVoiceSettings(const std::filesystem::path& file) {
   auto doc = JsonDocument::parseFile(file);
-  JsonNode root = doc->root();
+  return parseVoiceSettings(doc->root());
+}
+
+VoiceSettings parseVoiceSettings(const JsonNode& root) {
   if (!root.isObject()) root.fail("expected an object with 'voices'");
   root.allowOnly({"description", "voices"});
   VoiceSettings out;

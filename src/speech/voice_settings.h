@@ -10,6 +10,10 @@
 #include "speech/f0_contour.h"
 #include "speech/festival_engine.h"
 
+namespace animconv {
+class JsonNode;
+}
+
 namespace animconv::speech {
 
 struct VoiceSetting {
@@ -20,6 +24,7 @@ struct VoiceSetting {
 // Located errors for a malformed file.
 using VoiceSettings = std::map<std::string, VoiceSetting>;
 VoiceSettings loadVoiceSettings(const std::filesystem::path& file);
+VoiceSettings parseVoiceSettings(const JsonNode& root);
 // The voice with the file's statistics in place of its own, when the file gives them.
 VoiceInfo withSettings(VoiceInfo voice, const VoiceSettings& settings);
 // The voice's boundary heights: the file's, or the contour's defaults.

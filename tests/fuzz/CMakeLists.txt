@@ -10,7 +10,7 @@ animconv_test(fuzz SOURCES replay_test.cpp DEPS animconv_fuzz_targets)
 
 if(ANIMCONV_FUZZ)
   foreach(target scene dialogue utterances speech score animation-glb figure-glb gestures handshapes
-                 motion-limits visemes gaze-defaults figures)
+                 motion-limits visemes gaze-defaults figures voices)
     add_executable(fuzz-${target} fuzz_main.cpp)
     target_compile_definitions(fuzz-${target} PRIVATE ANIMCONV_FUZZ_TARGET="${target}")
     target_link_libraries(fuzz-${target} PRIVATE animconv_fuzz_targets)

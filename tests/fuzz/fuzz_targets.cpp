@@ -22,6 +22,7 @@
 #include "scene/motion_limits.h"
 #include "scene/scene.h"
 #include "speech/timeline.h"
+#include "speech/voice_settings.h"
 
 namespace animconv::fuzz {
 
@@ -115,6 +116,10 @@ void figuresFile(const uint8_t* data, size_t size) {
   json(data, size, "fuzz/figures.json", [](const JsonNode& root) { figure::parseFigureParams(root); });
 }
 
+void voicesFile(const uint8_t* data, size_t size) {
+  json(data, size, "fuzz/voices.json", [](const JsonNode& root) { speech::parseVoiceSettings(root); });
+}
+
 }  // namespace
 
 const std::vector<Target>& targets() {
@@ -132,6 +137,7 @@ const std::vector<Target>& targets() {
       {"visemes", visemesFile},
       {"gaze-defaults", gazeDefaultsFile},
       {"figures", figuresFile},
+      {"voices", voicesFile},
   };
   return all;
 }
