@@ -9,7 +9,7 @@ target_include_directories(animconv_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 set(ANIMCONV_TEST_SUPPORT ${CMAKE_CURRENT_SOURCE_DIR}/support)
 
 # One folder of tests per stage; a stage's tests live in tests/<stage>/.
-foreach(dir IN LISTS ANIMCONV_STAGES ITEMS cli pipeline farm fuzz)
+foreach(dir IN LISTS ANIMCONV_STAGES ITEMS cli models pipeline farm fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

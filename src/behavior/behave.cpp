@@ -20,8 +20,10 @@ static AgentScore& agentScore(Score& score, const std::string& name) {
 static void addGestures(Score& score, const scene::Scene& scene, const speech::Timeline& timeline,
                         const BehaveOptions& options) {
   const GestureDictionary dictionary = withSceneGestures(
-      loadGestureDictionary(options.gestureDictionary.value_or(findModelFile(scene.file, "gestures.json"))), scene);
-  const GestureLimits limits = loadGestureLimits(options.motionLimits.value_or(findModelFile(scene.file, "motion-limits.json")));
+      loadGestureDictionary(options.gestureDictionary.value_or(findModelFile(scene.file, "gestures.json")), options.handshapes),
+      scene, options.handshapes);
+  const GestureLimits limits =
+      loadGestureLimits(options.motionLimits.value_or(findModelFile(scene.file, "motion-limits.json")), options.handshapes);
   GestureResult result = generateGestures(scene, timeline, dictionary, limits);
   for (auto& [agent, gestures] : result.gestures) agentScore(score, agent).gestures = std::move(gestures);
   if (options.traceDir) patnet::writeTrace(*options.traceDir / "gestures.tsv", result.trace);
@@ -40,9 +42,10 @@ Score behave(const scene::Scene& scene, const speech::Timeline& timeline, const 
   return score;
 }
 
-void checkInputs(const scene::Scene& scene, const std::map<std::string, std::vector<std::string>>& phoneSets) {
-  withSceneGestures(loadGestureDictionary(findModelFile(scene.file, "gestures.json")), scene);
-  loadGestureLimits(findModelFile(scene.file, "motion-limits.json"));
+void checkInputs(const scene::Scene& scene, const std::map<std::string, std::vector<std::string>>& phoneSets,
+                 const HandshapeNames& handshapes) {
+  withSceneGestures(loadGestureDictionary(findModelFile(scene.file, "gestures.json"), handshapes), scene, handshapes);
+  loadGestureLimits(findModelFile(scene.file, "motion-limits.json"), handshapes);
   const VisemeTable visemes = VisemeTable::load(findModelFile(scene.file, "visemes.json"));
   for (const auto& [set, phones] : phoneSets) visemes.checkCovers(set, phones);
   DyadModel::load(scene, findModelFile(scene.file, "gaze-defaults.json"));

@@ -17,6 +17,9 @@ struct BehaveOptions {
   // Data files; by default models/gestures.json and models/motion-limits.json (core/model_files.h).
   std::optional<std::filesystem::path> gestureDictionary;
   std::optional<std::filesystem::path> motionLimits;
+  // The handshapes animate knows (models/handshapes.json): when given, a pose naming another is
+  // an error located in the gesture dictionary or the motion limits, not in score.json later.
+  HandshapeNames handshapes;
   // When set, each PaT-Net scheduler writes its transitions there (gestures.tsv, ...).
   std::optional<std::filesystem::path> traceDir;
 };
@@ -28,6 +31,8 @@ Score behave(const scene::Scene& scene, const speech::Timeline& timeline, const 
 // units), for `animconv check`: each problem is the error behave would give. `phoneSets`: the
 // phones of each Festival phone set the voices speak (speech::phoneSetsOf), which the lips'
 // tables must cover.
-void checkInputs(const scene::Scene& scene, const std::map<std::string, std::vector<std::string>>& phoneSets = {});
+// `handshapes`: as BehaveOptions::handshapes.
+void checkInputs(const scene::Scene& scene, const std::map<std::string, std::vector<std::string>>& phoneSets = {},
+                 const HandshapeNames& handshapes = {});
 
 }  // namespace animconv::behavior

@@ -28,7 +28,7 @@ static std::string parseDirection(const JsonNode& node) {
   return text;
 }
 
-HandPose parseHandPose(const JsonNode& node) {
+HandPose parseHandPose(const JsonNode& node, const HandshapeNames& handshapes) {
   node.allowOnly({"height", "distance", "lateral", "fingers", "palm", "handshape"});
   HandPose p;
   if (auto v = node.find("height")) p.height = v->asEnum(kHeights);
@@ -36,12 +36,12 @@ HandPose parseHandPose(const JsonNode& node) {
   if (auto v = node.find("lateral")) p.lateral = v->asEnum(kLaterals);
   if (auto v = node.find("fingers")) p.fingers = parseDirection(*v);
   if (auto v = node.find("palm")) p.palm = parseDirection(*v);
-  if (auto v = node.find("handshape")) p.handshape = v->asNonEmptyString();
+  if (auto v = node.find("handshape")) p.handshape = handshapes.empty() ? v->asNonEmptyString() : v->asEnum(handshapes);
   return p;
 }
 
 static GesturePrototype parsePrototype(const std::string& name, const JsonNode& node,
-                                       const std::vector<std::string>& types) {
+                                       const std::vector<std::string>& types, const HandshapeNames& handshapes) {
   node.allowOnly({"type", "hands", "meaning", "strokeDuration", "strokePeak", "preparation", "relaxation",
                   "trajectory"});
   GesturePrototype g;
@@ -62,8 +62,8 @@ static GesturePrototype parsePrototype(const std::string& name, const JsonNode& 
     key.at = k["at"].asNumber(0.0, 1.0);
     if (key.at <= last) k["at"].fail("expected 'at' to increase along the trajectory");
     last = key.at;
-    if (auto v = k.find("left")) key.left = parseHandPose(*v);
-    if (auto v = k.find("right")) key.right = parseHandPose(*v);
+    if (auto v = k.find("left")) key.left = parseHandPose(*v, handshapes);
+    if (auto v = k.find("right")) key.right = parseHandPose(*v, handshapes);
     const bool needsLeft = g.hands != "right", needsRight = g.hands != "left";
     if ((!needsLeft && key.left) || (!needsRight && key.right))
       k.fail("poses a hand the gesture does not use (hands: " + g.hands + ")");
@@ -78,7 +78,7 @@ static GesturePrototype parsePrototype(const std::string& name, const JsonNode& 
   return g;
 }
 
-GestureDictionary parseGestureDictionary(const JsonNode& root) {
+GestureDictionary parseGestureDictionary(const JsonNode& root, const HandshapeNames& handshapes) {
   root.allowOnly({"$schema", "description", "timing", "gestures", "beat"});
   GestureDictionary d;
   if (auto timing = root.find("timing")) {
@@ -87,17 +87,18 @@ GestureDictionary parseGestureDictionary(const JsonNode& root) {
     d.maxHold = timing->get("maxHold", d.maxHold, 0.0, 10.0);
   }
   for (const auto& [name, node] : root["gestures"].members())
-    d.gestures.emplace(name, parsePrototype(name, node, {"iconic", "metaphoric", "deictic"}));
-  d.beat = parsePrototype("beat", root["beat"], {"beat"});
+    d.gestures.emplace(name, parsePrototype(name, node, {"iconic", "metaphoric", "deictic"}, handshapes));
+  d.beat = parsePrototype("beat", root["beat"], {"beat"}, handshapes);
   return d;
 }
 
-GestureDictionary loadGestureDictionary(const std::filesystem::path& path) {
+GestureDictionary loadGestureDictionary(const std::filesystem::path& path, const HandshapeNames& handshapes) {
   auto doc = JsonDocument::parseFile(path);
-  return parseGestureDictionary(doc->root());
+  return parseGestureDictionary(doc->root(), handshapes);
 }
 
-GestureDictionary withSceneGestures(GestureDictionary dictionary, const scene::Scene& scene) {
+GestureDictionary withSceneGestures(GestureDictionary dictionary, const scene::Scene& scene,
+                                    const HandshapeNames& handshapes) {
   if (!scene.document) return dictionary;
   const auto section = scene.document->root().find("gestures");
   if (!section) return dictionary;
@@ -106,7 +107,7 @@ GestureDictionary withSceneGestures(GestureDictionary dictionary, const scene::S
     const auto entry = scene.world.lexicon.find(name);
     if (entry == scene.world.lexicon.end())
       node.fail("no concept '" + name + "' in world.lexicon; a scene's gesture is for one of its world's concepts");
-    GesturePrototype g = parsePrototype(name, node, {"iconic", "metaphoric", "deictic"});
+    GesturePrototype g = parsePrototype(name, node, {"iconic", "metaphoric", "deictic"}, handshapes);
     const std::string semanticClass = scene::toString(entry->second.semanticClass);
     const std::string calledFor = representationalType(semanticClass);
     if (g.type != calledFor)

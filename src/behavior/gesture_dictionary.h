@@ -38,8 +38,9 @@ struct GestureDictionary {
   const GesturePrototype* find(const std::string& conceptName) const;
 };
 
-GestureDictionary loadGestureDictionary(const std::filesystem::path& path);
-GestureDictionary parseGestureDictionary(const JsonNode& root);
+// `handshapes`: the names a pose's handshape may take (score.h); when empty, any non-empty name.
+GestureDictionary loadGestureDictionary(const std::filesystem::path& path, const HandshapeNames& handshapes = {});
+GestureDictionary parseGestureDictionary(const JsonNode& root, const HandshapeNames& handshapes = {});
 
 // The dictionary with the scene's own `gestures` section merged over it: an object of
 // prototypes by concept in the format of models/gestures.json's `gestures`, so that a new
@@ -47,9 +48,10 @@ GestureDictionary parseGestureDictionary(const JsonNode& root);
 // replaces the dictionary's for the same concept. Each names a concept of the scene's
 // world.lexicon, of the type its semantic class calls for (§4.2); errors are located in the
 // scene file.
-GestureDictionary withSceneGestures(GestureDictionary dictionary, const scene::Scene& scene);
+GestureDictionary withSceneGestures(GestureDictionary dictionary, const scene::Scene& scene,
+                                    const HandshapeNames& handshapes = {});
 
 // A hand pose in the gesture-space vocabulary of score.h; unknown words are located errors.
-HandPose parseHandPose(const JsonNode& node);
+HandPose parseHandPose(const JsonNode& node, const HandshapeNames& handshapes = {});
 
 }  // namespace animconv::behavior

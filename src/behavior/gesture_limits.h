@@ -26,7 +26,8 @@ struct GestureLimits : scene::MotionLimits {
   double seconds(double metres) const { return metres / handSpeed; }
 };
 
-GestureLimits loadGestureLimits(const std::filesystem::path& path);
-GestureLimits parseGestureLimits(const JsonNode& root);
+// `handshapes`: the names the rest poses' handshapes may take (gesture_dictionary.h).
+GestureLimits loadGestureLimits(const std::filesystem::path& path, const HandshapeNames& handshapes = {});
+GestureLimits parseGestureLimits(const JsonNode& root, const HandshapeNames& handshapes = {});
 
 }  // namespace animconv::behavior

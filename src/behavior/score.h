@@ -30,6 +30,9 @@ inline const std::vector<std::string> kHands = {"left", "right", "both"};
 inline const std::vector<std::string> kFaceGroups = {"conversational-signal", "punctuator", "manipulator", "emblem"};
 inline const std::vector<std::string> kHeadLexemes = {"NOD", "SHAKE", "TILT"};
 
+// The names of models/handshapes.json's shapes, which animate reads (motion/handshapes.h).
+using HandshapeNames = std::vector<std::string>;
+
 struct HandPose {
   std::string height = "abdomen";
   std::string distance = "slightly-forward";

@@ -6,6 +6,11 @@
 
 namespace animconv::behavior {
 
+namespace {
+// Where a phone set's table is in visemes.json.
+std::string tableKey(const std::string& phoneSet) { return phoneSet == "radio" ? "phonemes" : "phoneSets." + phoneSet; }
+}  // namespace
+
 VisemeTable VisemeTable::load(const std::filesystem::path& file) {
   auto doc = JsonDocument::parseFile(file);
   return parse(doc->root());
@@ -14,7 +19,7 @@ VisemeTable VisemeTable::load(const std::filesystem::path& file) {
 VisemeTable VisemeTable::parse(const JsonNode& root) {
   root.allowOnly({"description", "visemes", "phonemes", "phoneSets"});
   VisemeTable t;
-  t.file_ = root.loc().file;
+  t.place_ = root.place();
   for (const auto& [name, v] : root["visemes"].members()) {
     if (std::find(kVisemes.begin(), kVisemes.end(), name) == kVisemes.end())
       v.fail("unknown viseme '" + name + "'; expected one of A, B, C, D, E, F, G, H, X");
@@ -38,10 +43,12 @@ VisemeTable VisemeTable::parse(const JsonNode& root) {
     return out;
   };
   t.phonemeSets_["radio"] = phonemes(root["phonemes"]);
+  t.tablePlaces_.emplace("radio", root["phonemes"].place());
   if (auto sets = root.find("phoneSets"))
     for (const auto& [name, table] : sets->members()) {
       if (name == "radio") table.fail("radio is the 'phonemes' table");
       t.phonemeSets_[name] = phonemes(table);
+      t.tablePlaces_.emplace(name, table.place());
     }
   return t;
 }
@@ -50,7 +57,7 @@ VisemeTable VisemeTable::forPhoneSet(const std::string& phoneSet) const {
   if (!phonemeSets_.count(phoneSet)) {
     std::string known;
     for (const auto& [name, table] : phonemeSets_) known += (known.empty() ? "" : ", ") + name;
-    throw Error(file_ + ": no phoneme table for Festival's phone set '" + phoneSet + "' (known: " + known +
+    place_.fail("no phoneme table for Festival's phone set '" + phoneSet + "' (known: " + known +
                 "; add it under phoneSets)");
   }
   VisemeTable t = *this;
@@ -67,8 +74,8 @@ const PhonemeShape& VisemeTable::shapeOf(const std::string& phoneme) const {
   const auto& table = phonemes();
   auto it = table.find(phoneme);
   if (it == table.end())
-    throw Error(file_ + ": no viseme for the " + phoneSet_ + " phoneme '" + phoneme + "' (add it to the " +
-                (phoneSet_ == "radio" ? std::string("phonemes") : "phoneSets." + phoneSet_) + " table)");
+    tablePlaces_.at(phoneSet_).fail("no viseme for the " + phoneSet_ + " phoneme '" + phoneme + "' (add it to the " +
+                                    tableKey(phoneSet_) + " table)");
   return it->second;
 }
 

@@ -29,11 +29,14 @@ class VisemeTable {
  public:
   static VisemeTable load(const std::filesystem::path& file);  // located errors
   static VisemeTable parse(const JsonNode& root);
-  // Every phone of the phone set has a shape: an Error naming the first that has none.
+  // Every phone of the phone set has a shape: an Error at the set's table naming the first that
+  // has none.
   void checkCovers(const std::string& phoneSet, const std::vector<std::string>& phones) const;
-  // The table with the phonemes of another phone set; an unknown set is an Error naming the known.
+  // The table with the phonemes of another phone set; an unknown set is an input error naming
+  // the known, located at the file's top.
   VisemeTable forPhoneSet(const std::string& phoneSet) const;
-  // The shape of a Festival phoneme of the table's phone set; an unknown symbol is an Error naming it.
+  // The shape of a Festival phoneme of the table's phone set; an unknown symbol is an input error
+  // naming it, located at the set's table.
   const PhonemeShape& shapeOf(const std::string& phoneme) const;
   const VisemeInfo& viseme(const std::string& name) const;
   const std::map<std::string, PhonemeShape>& phonemes() const { return phonemeSets_.at(phoneSet_); }
@@ -43,7 +46,8 @@ class VisemeTable {
   std::map<std::string, VisemeInfo> visemes_;
   std::map<std::string, std::map<std::string, PhonemeShape>> phonemeSets_;
   std::string phoneSet_ = "radio";
-  std::string file_;
+  JsonPlace place_;                               // the file's top
+  std::map<std::string, JsonPlace> tablePlaces_;  // each phone set's table in the file
 };
 
 }  // namespace animconv::behavior

@@ -5,20 +5,23 @@
 #include "behavior/behave.h"
 #include "language/languages.h"
 #include "core/error.h"
+#include "core/model_files.h"
 #include "motion/animate.h"
 #include "scene/placement.h"
 #include "speech/synthesize.h"
+#include "speech/voice_settings.h"
 
 namespace animconv::cli {
 
 std::string preflight(const scene::Scene& scene) {
   language::checkLanguage(scene);
   const auto phoneSets = speech::phoneSetsOf(scene);  // checks the voices first
+  speech::loadVoiceSettings(findModelFile(scene.file, "voices.json"));
   const std::vector<figure::FigureModel> figures = motion::loadFigures(scene);
   std::vector<scene::FigurePlace> places;
   for (const auto& f : figures) places.push_back({f.measures.shoulderWidth / 2, f.measures.height});
   scene::checkPlacement(scene, places);
-  behavior::checkInputs(scene, phoneSets);
+  behavior::checkInputs(scene, phoneSets, motion::handshapeNames(scene));
   motion::checkInputs(scene);
   std::string voices, models;
   for (size_t i = 0; i < scene.agents.size(); ++i) {

@@ -34,6 +34,11 @@ std::vector<FigureParams> parseFigureParams(const JsonNode& root) {
     const JsonNode colors = node["colors"];
     if (!colors.isObject()) colors.fail("expected an object of material name -> [r, g, b]");
     for (const auto& [material, value] : colors.members()) {
+      if (std::find(kFigureMaterials.begin(), kFigureMaterials.end(), material) == kFigureMaterials.end()) {
+        std::string known;
+        for (const auto& m : kFigureMaterials) known += (known.empty() ? "'" : ", '") + m + "'";
+        value.fail("expected one of the figures' materials " + known + ", found '" + material + "'");
+      }
       if (!value.isArray() || value.size() != 3) value.fail("expected [r, g, b] with components in 0..1");
       p.colors[material] = glm::vec3(float(value.at(0).asNumber(0, 1)), float(value.at(1).asNumber(0, 1)),
                                      float(value.at(2).asNumber(0, 1)));

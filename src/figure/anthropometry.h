@@ -12,6 +12,11 @@
 
 namespace animconv::figure {
 
+// The materials the generator makes a figure's parts of (segments.cpp, head.cpp), which a
+// figure's colors name.
+inline const std::vector<std::string> kFigureMaterials = {"skin",      "hair", "brows", "shirt", "trousers", "shoes",
+                                                          "eye-white", "iris", "pupil", "lips",  "teeth",    "mouth"};
+
 struct FigureParams {
   std::string name;              // the model name: "jack-tall"
   std::string description;

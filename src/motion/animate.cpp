@@ -58,6 +58,10 @@ void checkInputs(const scene::Scene& scene) {
   jawDegreesFromVisemes(findModelFile(scene.file, "visemes.json"));
 }
 
+std::vector<std::string> handshapeNames(const scene::Scene& scene) {
+  return HandshapeLibrary::load(findModelFile(scene.file, "handshapes.json")).names();
+}
+
 AnimateResult animate(const scene::Scene& scene, const behavior::Score& score, const AnimateOptions& options) {
   if (!(score.duration > 0)) throw InputError("score.json: duration must be positive, found " + std::to_string(score.duration));
   const double fps = scene.render.fps;

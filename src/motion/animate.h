@@ -32,5 +32,7 @@ std::vector<figure::FigureModel> loadFigures(const scene::Scene& scene);
 // Reads what animate will read besides score.json and the figures (handshapes, motion limits,
 // visemes), for `animconv check`.
 void checkInputs(const scene::Scene& scene);
+// The shapes of models/handshapes.json, which behave's poses may name (BehaveOptions::handshapes).
+std::vector<std::string> handshapeNames(const scene::Scene& scene);
 
 }  // namespace animconv::motion

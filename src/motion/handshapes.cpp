@@ -80,6 +80,12 @@ HandshapeLibrary HandshapeLibrary::parse(const JsonNode& root) {
   return lib;
 }
 
+std::vector<std::string> HandshapeLibrary::names() const {
+  std::vector<std::string> out;
+  for (const auto& [name, angles] : shapes_) out.push_back(name);
+  return out;
+}
+
 const HandAngles& HandshapeLibrary::shape(const std::string& name) const {
   auto it = shapes_.find(name);
   if (it == shapes_.end()) throw Error("handshape '" + name + "' is not in models/handshapes.json");

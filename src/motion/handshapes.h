@@ -46,6 +46,7 @@ class HandshapeLibrary {
   // The degrees of relaxation for a shape: its own "relaxation" entry, else the library's.
   const Relaxation& relaxation(const std::string& name) const;
   const std::map<std::string, HandAngles>& shapes() const { return shapes_; }
+  std::vector<std::string> names() const;
 
  private:
   std::map<std::string, HandAngles> shapes_;
