@@ -9,6 +9,7 @@
 #include "cli/stage_context.h"
 #include "core/error.h"
 #include "core/json_io.h"
+#include "render/plate_pass.h"
 #include "render/render_animation.h"
 #include "video/frame_stream.h"
 
@@ -40,8 +41,30 @@ void writeRenderReport(const std::filesystem::path& path, const render::RenderRe
                              {"setLayers", r.layerBuilds},
                              {"stillPlatesReused", r.platesReused},
                              {"stillPlatesRead", r.platesRead},
+                             {"stillPlatesTraced", r.platesTraced},
                              {"updateSeconds", r.updateSeconds},
                              {"segmentEncoderSeconds", encoderWait}});
+}
+
+// render --plates-only --report: the plates made and found, under the names a render's report
+// gives them.
+void writePlatePassReport(const std::filesystem::path& path, const render::PlatePassReport& r) {
+  writeJsonAtomic(path, Json{{"platesOnly", true},
+                             {"rendered", 0},
+                             {"stillPlatesTraced", r.traced},
+                             {"stillPlatesExisted", r.existed},
+                             {"seconds", r.seconds}});
+}
+
+// render --plates-only: the still plates of the shots of --frames, and no frame.
+void makePlates(const StageContext& ctx, const render::RenderJob& job) {
+  if (ctx.encodeSegmentsOf)
+    throw InputError("render --plates-only draws no frame: --encode-segments has nothing to encode");
+  const render::PlatePassReport r = render::makeStillPlates(job);
+  if (!ctx.quiet)
+    fmt::print(stderr, "render: {} still plates traced, {} already in plates/, {:.1f} s ({}x{}, {} spp)\n", r.traced,
+               r.existed, r.seconds, job.width, job.height, job.spp);
+  if (!ctx.renderReport.empty()) writePlatePassReport(ctx.renderReport, r);
 }
 
 // render --encode-segments: the mux child that encodes the video segments of the clip that
@@ -60,7 +83,8 @@ std::unique_ptr<ChildStage> startSegmentEncoder(const StageContext& ctx, const r
 
 }  // namespace
 
-// Reads animation.glb and shots.json from the run folder and writes frames/NNNNN.png (docs/render.md).
+// Reads animation.glb and shots.json from the run folder and writes frames/NNNNN.png (docs/render.md),
+// or with --plates-only the still plates alone.
 void stageRender(const StageContext& ctx) {
   keepFreedMemory();
   render::RenderJob job;
@@ -77,6 +101,7 @@ void stageRender(const StageContext& ctx) {
   job.threads = ctx.threads;
   job.quiet = ctx.quiet;
   job.onFrame = ctx.frameSink;
+  if (ctx.platesOnly) return makePlates(ctx, job);
   std::unique_ptr<ChildStage> encoder;
   if (ctx.encodeSegmentsOf) {
     const auto within = ctx.frames.value_or(*ctx.encodeSegmentsOf);

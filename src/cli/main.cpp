@@ -54,6 +54,9 @@ void addRunCommand(CLI::App& app, Options& o, int& exitCode) {
 void addRenderStageOptions(CLI::App* cmd, Options& o) {
   addRenderOptions(cmd, o);
   cmd->add_option("--report", o.renderReport, "Write the render's counts and timings to this JSON file");
+  cmd->add_flag("--plates-only", o.platesOnly,
+                "Only trace the still plate of each shot of --frames into plates/ (those not there yet) and "
+                "render no frame; later renders read them, as a farm's tasks do (docs/farm.md)");
   cmd->add_option("--set-layer-frames", o.layerFrames,
                   "Build the set layer for the figures of frames FIRST:LAST (default: --frames); a chunk of a "
                   "clip gives the clip's, to draw the bytes a render of the whole clip draws");

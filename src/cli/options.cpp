@@ -25,6 +25,7 @@ StageContext makeContext(const Options& o) {
   ctx.framesFromStdin = o.framesFromStdin;
   ctx.verifyFrames = o.verifyFrames;
   ctx.renderReport = o.renderReport;
+  ctx.platesOnly = o.platesOnly;
   if (o.camera == "fixed") ctx.scene.stage.camera = scene::Camera{};  // the default two-shot
   if (o.camera == "auto") ctx.scene.stage.camera.direction = scene::CameraDirection::Auto;
   ProgressReporter::setQuietByDefault(o.quiet);

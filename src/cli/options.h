@@ -22,6 +22,7 @@ struct Options {
   bool framesFromStdin = false;
   bool verifyFrames = false;
   std::string renderReport;
+  bool platesOnly = false;
   std::string layerFrames;
   std::string encodeSegmentsOf;
   std::string segmentsWithin;

@@ -30,6 +30,7 @@ struct StageContext {
   bool framesFromStdin = false;                            // mux: run hands the frames over
   bool verifyFrames = false;                               // mux: refuse a missing or stale frame
   std::filesystem::path renderReport;                      // render --report: its timings as JSON
+  bool platesOnly = false;                                 // render --plates-only: the still plates, no frame
   // render --encode-segments A:B: the video segments of clip A:B within --frames are encoded
   // as they are drawn, by a mux child (mux --segments-within), for a farm's mux to join.
   std::optional<std::pair<int64_t, int64_t>> encodeSegmentsOf;

@@ -1,7 +1,7 @@
 # The Embree renderer (docs/render.md): animation.glb + the scene's stage -> frames/NNNNN.png.
 animconv_library(render
   SOURCES mesh.cpp animation_clip.cpp gltf_accessor.cpp set_builder.cpp render_scene.cpp camera.cpp
-          lights.cpp cmj_table.cpp light_sampling.cpp ray_packets.cpp hit_batch.cpp tile_lanes.cpp shadow_filter.cpp set_tracer.cpp set_layer.cpp integrator.cpp shading.cpp png_file.cpp image_io.cpp frame_key.cpp plate_files.cpp clip_frames.cpp render_animation.cpp
+          lights.cpp cmj_table.cpp light_sampling.cpp ray_packets.cpp hit_batch.cpp tile_lanes.cpp shadow_filter.cpp set_tracer.cpp set_layer.cpp integrator.cpp shading.cpp png_file.cpp image_io.cpp frame_key.cpp plate_files.cpp clip_frames.cpp render_animation.cpp plate_pass.cpp
   DEPS animconv::core animconv::scene animconv::figure animconv::direction embree TBB::tbb OpenImageIO::OpenImageIO
        OpenEXR::OpenEXR PkgConfig::LIBDEFLATE TinyGLTF::TinyGLTF glm::glm fmt::fmt)
 

@@ -18,10 +18,14 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 float aspectOf(const FrameSettings& s) { return static_cast<float>(s.width) / static_cast<float>(s.height); }
 }  // namespace
 
+bool drawsWithSetLayers(const FrameSettings& settings, bool setLayer, size_t layerBudget) {
+  return setLayer && SetLayer::fixedBytesFor(settings) <= layerBudget;
+}
+
 ClipFrames::ClipFrames(const scene::Scene& scene, const AnimationClip& clip, direction::ShotList shots,
                        const FrameSettings& settings, int64_t first, int64_t last, bool setLayer, size_t layerBudget)
     : clip_(clip), shots_(std::move(shots)), settings_(settings), first_(first), last_(last),
-      useLayer_(setLayer && SetLayer::fixedBytesFor(settings) <= layerBudget), layerBudget_(layerBudget),
+      useLayer_(drawsWithSetLayers(settings, setLayer, layerBudget)), layerBudget_(layerBudget),
       world_(clip, buildSet(scene.stage)), camera_(cameraOf(shots_.at(first), aspectOf(settings))),
       shot_(shots_.indexAt(first)), lights_(lightsFor(scene)) {}
 
@@ -51,6 +55,7 @@ void ClipFrames::layerFor(int64_t frame) {
     ++layersBuilt_;
     if (layer->complete()) {
       if (inMemory) ++platesReused_;
+      if (!plate) ++platesTraced_;
       if (!plate && plateFiles_) plateFiles_->save(plateKey, *layer->plate());
       keepPlate(layer->plate());
       layer_ = std::move(layer);

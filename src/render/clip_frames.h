@@ -40,6 +40,10 @@ inline constexpr size_t kSetLayerBudget = size_t{384} << 20;
 // the camera drawn longest ago is let go (and traced again if its camera returns).
 inline constexpr size_t kStillPlateBudget = size_t{256} << 20;
 
+// Whether frames at these settings are drawn through set layers (and so need still plates):
+// not when even a layer's per-sample part would pass its budget.
+bool drawsWithSetLayers(const FrameSettings& settings, bool setLayer = true, size_t layerBudget = kSetLayerBudget);
+
 class ClipFrames {
  public:
   // Frames first..last of `clip` in `scene`'s set, filmed by `shots` (which must cover them);
@@ -79,6 +83,8 @@ class ClipFrames {
   }
   // Layers whose still plate was read from a file an earlier render wrote.
   int platesRead() const { return platesRead_; }
+  // Layers that traced their still plate (no earlier layer or file had it).
+  int platesTraced() const { return platesTraced_; }
 
  private:
   void layerFor(int64_t frame);
@@ -96,7 +102,7 @@ class ClipFrames {
   std::unique_ptr<SetLayer> layer_;
   int64_t spanFirst_ = 0, spanLast_ = -1;  // the frames layer_ serves (none yet)
   double layerSeconds_ = 0, updateSeconds_ = 0;
-  int layersBuilt_ = 0, platesReused_ = 0, platesRead_ = 0;
+  int layersBuilt_ = 0, platesReused_ = 0, platesRead_ = 0, platesTraced_ = 0;
   const PlateFiles* plateFiles_ = nullptr;
   const FrameKeys* plateKeys_ = nullptr;
   // The still plates by camera (the shot's position, target and field of view), and the order

@@ -42,7 +42,7 @@ std::filesystem::path PlateFiles::pathFor(const std::string& settingsKey) const 
 // The file: the magic line, the key's length and the key, the pixel count, then the light,
 // normal and depth arrays as the machine lays them out (a plate is a cache of this machine's
 // renders, like the frames it serves).
-void PlateFiles::save(const std::string& settingsKey, const StillPlate& plate) const {
+bool PlateFiles::save(const std::string& settingsKey, const StillPlate& plate) const {
   std::string out(kMagic);
   const uint64_t keyBytes = settingsKey.size(), pixels = plate.depth.size();
   put(out, &keyBytes, 1);
@@ -54,7 +54,9 @@ void PlateFiles::save(const std::string& settingsKey, const StillPlate& plate) c
   try {
     writeFileAtomic(pathFor(settingsKey), out);
   } catch (const Error&) {
+    return false;
   }
+  return true;
 }
 
 std::shared_ptr<const StillPlate> PlateFiles::load(const std::string& settingsKey, size_t pixels) const {

@@ -18,9 +18,9 @@ class PlateFiles {
   explicit PlateFiles(const std::filesystem::path& framesDir);
   // The plate stored for `settingsKey`, of `pixels` pixels; null when there is none to use.
   std::shared_ptr<const StillPlate> load(const std::string& settingsKey, size_t pixels) const;
-  // Writes the plate atomically; a failure to write (a full disk) only costs the next render
-  // the tracing, so it is not an error.
-  void save(const std::string& settingsKey, const StillPlate& plate) const;
+  // Writes the plate atomically; returns false when it could not (a full disk). To a render
+  // that only costs the next render the tracing, so it is not an error there.
+  bool save(const std::string& settingsKey, const StillPlate& plate) const;
   std::filesystem::path pathFor(const std::string& settingsKey) const;
 
  private:

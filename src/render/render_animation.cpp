@@ -46,16 +46,6 @@ struct FrameRange {
   int64_t first = 0, last = -1;  // inclusive
 };
 
-// The clip's frames, or those --frames asks for clamped to the clip.
-FrameRange framesToRender(const AnimationClip& clip, const std::optional<std::pair<int64_t, int64_t>>& asked) {
-  FrameRange r{0, clip.frameCount - 1};
-  if (!asked) return r;
-  if (asked->first > r.last)
-    throw InputError(
-        fmt::format("--frames {}:{}: the animation has frames 0 to {} only", asked->first, asked->second, r.last));
-  return {asked->first, std::min(r.last, asked->second)};
-}
-
 // The frames the first set layer makes room for: job.layerFrames, never less than the frames
 // drawn, clamped to the clip. Only how long a layer serves depends on it, not a byte of any
 // frame (render/clip_frames.h).
@@ -63,17 +53,6 @@ FrameRange layerFrames(const RenderJob& job, const AnimationClip& clip, FrameRan
   if (!job.layerFrames) return drawn;
   return {std::clamp<int64_t>(job.layerFrames->first, 0, drawn.first),
           std::clamp(job.layerFrames->second, drawn.last, clip.frameCount - 1)};
-}
-
-// shots.json, which must have been directed for this animation.
-direction::ShotList shotsOf(const RenderJob& job, const AnimationClip& clip) {
-  direction::ShotList shots = direction::readShots(job.shots, job.scene);
-  if (shots.frameCount != clip.frameCount || (!shots.animation.empty() && shots.animation != clip.hash))
-    throw InputError(fmt::format("{}: directed for another animation ({} frames, hash '{}') than {} ({} frames, hash "
-                                 "'{}'); run 'animconv direct' again",
-                                 job.shots.string(), shots.frameCount, shots.animation, job.animation.string(),
-                                 clip.frameCount, clip.hash));
-  return shots;
 }
 
 // Writes frames in order, each while the next one renders: encoding a PNG would otherwise
@@ -116,6 +95,25 @@ class FrameWriter {
 
 }  // namespace
 
+std::pair<int64_t, int64_t> framesToRender(const RenderJob& job, const AnimationClip& clip) {
+  const int64_t last = clip.frameCount - 1;
+  if (!job.frames) return {0, last};
+  if (job.frames->first > last)
+    throw InputError(
+        fmt::format("--frames {}:{}: the animation has frames 0 to {} only", job.frames->first, job.frames->second, last));
+  return {job.frames->first, std::min(last, job.frames->second)};
+}
+
+direction::ShotList shotsOf(const RenderJob& job, const AnimationClip& clip) {
+  direction::ShotList shots = direction::readShots(job.shots, job.scene);
+  if (shots.frameCount != clip.frameCount || (!shots.animation.empty() && shots.animation != clip.hash))
+    throw InputError(fmt::format("{}: directed for another animation ({} frames, hash '{}') than {} ({} frames, hash "
+                                 "'{}'); run 'animconv direct' again",
+                                 job.shots.string(), shots.frameCount, shots.animation, job.animation.string(),
+                                 clip.frameCount, clip.hash));
+  return shots;
+}
+
 RenderReport renderAnimation(const RenderJob& job) {
   const auto start = std::chrono::steady_clock::now();
   const scene::Scene& scene = *job.scene;
@@ -126,7 +124,8 @@ RenderReport renderAnimation(const RenderJob& job) {
     std::fprintf(stderr, "animconv: warning: %s was animated for scene '%s', rendering it in '%s'\n",
                  job.animation.string().c_str(), clip.sceneName.c_str(), scene.name.c_str());
   const direction::ShotList shots = shotsOf(job, clip);
-  const FrameRange frames = framesToRender(clip, job.frames);
+  const auto [firstFrame, lastFrame] = framesToRender(job, clip);
+  const FrameRange frames{firstFrame, lastFrame};
   const FrameSettings settings = frameSettingsFor(scene, job.width, job.height, job.spp);
   const FrameKeys keys(clip.hash, scene, settings, shots);
   removeStaleTemporaries(job.framesDir, frames.first, frames.last, job.extension);
@@ -159,6 +158,7 @@ RenderReport renderAnimation(const RenderJob& job) {
     report.layerBuilds = drawing.layersBuilt();
     report.platesReused = drawing.platesReused();
     report.platesRead = drawing.platesRead();
+    report.platesTraced = drawing.platesTraced();
     writer.finish();
     progress.done();
   });

@@ -12,6 +12,7 @@
 #include <string>
 #include <utility>
 
+#include "render/animation_clip.h"
 #include "render/frame_files.h"
 #include "direction/shots.h"
 #include "scene/scene.h"
@@ -47,9 +48,17 @@ struct RenderReport {
   int64_t layerBuilds = 0;                            // set layers traced (render/clip_frames.h)
   int64_t platesReused = 0;                           // of which took their camera's still plate from an earlier one
   int64_t platesRead = 0;                             // of which read it from plates/ (an earlier render's)
+  int64_t platesTraced = 0;                           // layers that traced their plate (and wrote it to plates/)
   uint64_t rays = 0;
 };
 
 RenderReport renderAnimation(const RenderJob& job);
+
+// What a render job reads before it draws, shared by the passes over its frames
+// (render/plate_pass.h): the frames it draws (job.frames clamped to the clip, first..last
+// inclusive; InputError when they start past its end), and shots.json, which must have been
+// directed for this animation.
+std::pair<int64_t, int64_t> framesToRender(const RenderJob& job, const AnimationClip& clip);
+direction::ShotList shotsOf(const RenderJob& job, const AnimationClip& clip);
 
 }  // namespace animconv::render

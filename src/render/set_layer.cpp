@@ -176,4 +176,10 @@ SetLayer::TileReach SetLayer::reach(const FigureReach& figures, int x0, int y0, 
   return r;
 }
 
+std::shared_ptr<const StillPlate> traceStillPlate(const RenderScene& scene, const CameraRig& camera,
+                                                  const LightRig& lights, const FrameSettings& s) {
+  const std::vector<Box> noFigures;
+  return SetLayer(scene, camera, lights, s, noFigures).plate();
+}
+
 }  // namespace animconv::render

@@ -145,4 +145,10 @@ class SetLayer {
   bool complete_ = true;
 };
 
+// The camera's still plate alone, as `render --plates-only` makes it: a layer with no figure
+// to make room for, whose plate is the bytes a layer for any figures traces (only the
+// samples' records depend on the figures, and none are kept).
+std::shared_ptr<const StillPlate> traceStillPlate(const RenderScene& scene, const CameraRig& camera,
+                                                  const LightRig& lights, const FrameSettings& s);
+
 }  // namespace animconv::render

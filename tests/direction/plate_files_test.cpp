@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "bank_run.h"
@@ -85,4 +86,52 @@ TEST_CASE("a render reads the still plate an earlier render of its camera wrote,
   REQUIRE(r.exitCode == 0);
   CHECK(nlohmann::json::parse(bytesOf(again / "render-report.json"))["stillPlatesRead"] == 0);
   CHECK(plateFiles(again).size() == 2);
+}
+
+TEST_CASE("render --plates-only traces every shot's plate and no frame: a render of those frames then traces none",
+          "[direction][render]") {
+  // The last frame of the first shot and the first of the second: two cameras.
+  const auto& shots = test::bankRun().shots;
+  REQUIRE(shots.shots.size() >= 2);
+  const int64_t cut = shots.shots[1].first;
+  const std::string frames = std::to_string(cut - 1) + ":" + std::to_string(cut);
+  const bool oneCamera = shots.shots[0].position == shots.shots[1].position &&
+                         shots.shots[0].target == shots.shots[1].target &&
+                         shots.shots[0].fovDegrees == shots.shots[1].fovDegrees;
+  const int64_t cameras = oneCamera ? 1 : 2;
+
+  const fs::path dir = runFolder("plates-pass");
+  const auto platesOnly = [&dir, &frames] {
+    const auto r = test::animconvIn("render scenes/bank.json --resolution 96x54 --spp 2 --plates-only --frames " +
+                                        frames + " --report " + (dir / "plates-report.json").string(),
+                                    dir);
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    CHECK(r.output.find("still plates traced") != std::string::npos);
+    return nlohmann::json::parse(bytesOf(dir / "plates-report.json"));
+  };
+  const auto pass = platesOnly();
+  CHECK(pass["stillPlatesTraced"] == cameras);
+  CHECK(pass["stillPlatesExisted"] == 0);
+  CHECK(plateFiles(dir).size() == static_cast<size_t>(cameras));
+  CHECK_FALSE(fs::exists(dir / "frames" / (fmt::format("{:05d}.png", cut))));
+
+  // The frames read every plate and trace none, and are the bytes of a render that traced them.
+  const auto drawn = render(dir, frames);
+  CHECK(drawn["rendered"] == 2);
+  CHECK(drawn["stillPlatesTraced"] == 0);
+  CHECK(drawn["stillPlatesRead"] == cameras);
+  const fs::path traced = runFolder("plates-pass-traced");
+  const auto itself = render(traced, frames);
+  CHECK(itself["stillPlatesTraced"] == cameras);
+  for (const int64_t f : {cut - 1, cut}) {
+    const std::string name = fmt::format("{:05d}.png", f);
+    INFO(name);
+    CHECK(bytesOf(dir / "frames" / name) == bytesOf(traced / "frames" / name));
+  }
+
+  // Run again, the pass finds them all.
+  const auto again = platesOnly();
+  CHECK(again["stillPlatesTraced"] == 0);
+  CHECK(again["stillPlatesExisted"] == cameras);
 }

@@ -1,0 +1,70 @@
+#include "render/plate_pass.h"
+
+#include <tbb/task_arena.h>
+
+#include <chrono>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "core/progress.h"
+#include "render/camera.h"
+#include "render/clip_frames.h"
+#include "render/frame_key.h"
+#include "render/lights.h"
+#include "render/plate_files.h"
+#include "render/render_scene.h"
+#include "render/set_builder.h"
+#include "render/set_layer.h"
+
+namespace animconv::render {
+
+PlatePassReport makeStillPlates(const RenderJob& job) {
+  const auto start = std::chrono::steady_clock::now();
+  const scene::Scene& scene = *job.scene;
+  const AnimationClip clip = AnimationClip::load(job.animation);
+  const direction::ShotList shots = shotsOf(job, clip);
+  const auto [first, last] = framesToRender(job, clip);
+  const FrameSettings settings = frameSettingsFor(scene, job.width, job.height, job.spp);
+  PlatePassReport report;
+  if (!drawsWithSetLayers(settings, job.setLayer)) return report;
+  const FrameKeys keys(clip.hash, scene, settings, shots);
+  const PlateFiles files(job.framesDir);
+  const size_t pixels = static_cast<size_t>(settings.width) * static_cast<size_t>(settings.height);
+
+  // One plate per settings key: shots of one camera setup (a cut back to it) share theirs.
+  std::vector<size_t> toTrace;
+  std::set<std::string> seen;
+  for (size_t i = shots.indexAt(first); i <= shots.indexAt(last); ++i) {
+    const std::string key = keys.at(std::max(first, shots.shots[i].first)).settings;
+    if (!seen.insert(key).second) continue;
+    if (files.load(key, pixels)) ++report.existed;
+    else toTrace.push_back(i);
+  }
+
+  if (!toTrace.empty()) {
+    tbb::task_arena arena(job.threads > 0 ? job.threads : tbb::task_arena::automatic);
+    arena.execute([&] {
+      // The set as the render's frames see it (render/clip_frames.h); the plate traces the set alone.
+      const RenderScene world(clip, buildSet(scene.stage));
+      const LightRig lights = lightsFor(scene);
+      const float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
+      ProgressReporter progress("plates", static_cast<int64_t>(toTrace.size()), job.quiet);
+      for (const size_t i : toTrace) {
+        const direction::Shot& shot = shots.shots[i];
+        const std::string key = keys.at(std::max(first, shot.first)).settings;
+        const auto plate = traceStillPlate(world, cameraOf(shot, aspect), lights, settings);
+        if (!files.save(key, *plate))
+          throw Error(files.pathFor(key).string() + ": could not write the still plate");
+        ++report.traced;
+        progress.update();
+      }
+      progress.done();
+    });
+  }
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+
+}  // namespace animconv::render

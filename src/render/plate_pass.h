@@ -1,0 +1,23 @@
+#pragma once
+// `animconv render --plates-only`: the still plate of every shot a render of these frames
+// draws through a set layer, traced and written to plates/ (render/plate_files.h), and no
+// frame. A farm runs it once before its render tasks (docs/farm.md), which all start at once
+// and would otherwise each trace the plates of their shots; then every task reads them. A
+// plate already in plates/ under its shot's settings key is kept, so the pass resumes too.
+#include <cstdint>
+
+#include "render/render_animation.h"
+
+namespace animconv::render {
+
+struct PlatePassReport {
+  int64_t traced = 0;   // plates traced and written now
+  int64_t existed = 0;  // plates already in plates/, whole and of these settings
+  double seconds = 0;
+};
+
+// The plates of job.frames' shots; none when the settings draw no set layer (its budget, or
+// job.setLayer false). Throws Error when a traced plate cannot be written.
+PlatePassReport makeStillPlates(const RenderJob& job);
+
+}  // namespace animconv::render
