@@ -11,6 +11,7 @@ fs::path farmRecordPath(const fs::path& runDir) { return runDir / "farm.json"; }
 
 fs::path FarmRun::taskLog(int task) const { return logsDir() / ("render-" + taskJobId(task) + ".log"); }
 fs::path FarmRun::muxLog() const { return logsDir() / ("mux-" + muxJob + ".log"); }
+fs::path FarmRun::platesLog() const { return logsDir() / ("plates-" + platesJob + ".log"); }
 
 void writeFarmRun(const FarmRun& r) {
   Json chunks = Json::array();
@@ -31,6 +32,12 @@ void writeFarmRun(const FarmRun& r) {
       {"retries", r.retries},
       {"retryBy", r.retryBy},
       {"prepare", r.prepare},
+      {"platesJob", r.hasPlatesJob() ? Json{{"id", r.platesJob},
+                                            {"script", fs::relative(r.platesScript(), r.runDir).string()},
+                                            {"sbatch", r.platesSbatch},
+                                            {"command", r.platesCommand},
+                                            {"log", fs::relative(r.platesLog(), r.runDir).string()}}
+                                      : Json()},
       {"renderJob",
        {{"id", r.renderJob}, {"script", fs::relative(r.renderScript(), r.runDir).string()}, {"sbatch", r.renderSbatch}}},
       {"chunks", chunks},
@@ -66,6 +73,12 @@ FarmRun readFarmRun(const fs::path& runDir) {
     r.retries = j.at("retries").get<int>();
     r.retryBy = j.at("retryBy").get<std::string>();
     r.prepare = j.at("prepare").get<std::vector<std::string>>();
+    // null, or missing from a record written before there were plates jobs: none.
+    if (const auto plates = j.find("platesJob"); plates != j.end() && !plates->is_null()) {
+      r.platesJob = plates->at("id").get<std::string>();
+      r.platesSbatch = plates->at("sbatch").get<std::vector<std::string>>();
+      r.platesCommand = plates->at("command").get<std::vector<std::string>>();
+    }
     r.renderJob = j.at("renderJob").at("id").get<std::string>();
     r.renderSbatch = j.at("renderJob").at("sbatch").get<std::vector<std::string>>();
     for (const Json& c : j.at("chunks"))

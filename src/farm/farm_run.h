@@ -6,11 +6,13 @@
 //
 // A run folder's farm files:
 //   farm.json                          this record
-//   farm/render.sbatch, farm/mux.sbatch the batch scripts the jobs run
+//   farm/plates.sbatch, farm/render.sbatch, farm/mux.sbatch the batch scripts the jobs run
+//   farm/logs/plates-<job>.log         the plates job's log (every attempt, appended)
 //   farm/logs/render-<job>_<task>.log  each render task's log (every attempt, appended)
 //   farm/logs/mux-<job>.log            the mux job's log
 //   farm/tasks/<task>.json             what each task last did (farm/task_state.h)
 //   farm/tasks/<task>.render.json      the last attempt's `render --report`
+//   farm/plates.json, farm/plates.render.json  the same of the plates job
 //   farm/mux.json                      what the mux job did
 #include <cstdint>
 #include <filesystem>
@@ -38,6 +40,12 @@ struct FarmRun {
   int retries = 0;                    // attempts a task may take after its first
   std::string retryBy;                // "requeue" (RequeueExit=75) or "in-place"
   std::vector<std::string> prepare;   // the command that ran the stages before the render
+  // The plates job (`render --plates-only`), which the array's tasks wait for so that they
+  // read the still plates instead of each tracing them; no command when the clip draws no
+  // set layer, so needs no plate, and then no job.
+  std::vector<std::string> platesCommand;
+  std::string platesJob;
+  std::vector<std::string> platesSbatch;
   std::string renderJob;              // the array's job id
   std::vector<std::string> renderSbatch;
   std::vector<ChunkJob> chunks;
@@ -46,12 +54,16 @@ struct FarmRun {
   std::vector<std::string> muxCommand;
 
   int64_t frames() const { return last - first + 1; }
-  std::filesystem::path renderScript() const { return runDir / "farm" / "render.sbatch"; }
+  bool hasPlatesJob() const { return !platesCommand.empty(); }
+  std::filesystem::path platesScript() const { return runDir / "farm" / "plates.sbatch"; }  std::filesystem::path renderScript() const { return runDir / "farm" / "render.sbatch"; }
   std::filesystem::path muxScript() const { return runDir / "farm" / "mux.sbatch"; }
   std::filesystem::path logsDir() const { return runDir / "farm" / "logs"; }
   std::filesystem::path tasksDir() const { return runDir / "farm" / "tasks"; }
   std::filesystem::path taskLog(int task) const;
   std::filesystem::path muxLog() const;
+  std::filesystem::path platesLog() const;
+  std::filesystem::path platesState() const { return runDir / "farm" / "plates.json"; }
+  std::filesystem::path platesReport() const { return runDir / "farm" / "plates.render.json"; }
   std::filesystem::path taskState(int task) const { return tasksDir() / (std::to_string(task) + ".json"); }
   std::filesystem::path taskReport(int task) const { return tasksDir() / (std::to_string(task) + ".render.json"); }
   std::filesystem::path muxState() const { return runDir / "farm" / "mux.json"; }

@@ -15,6 +15,52 @@ constexpr const char* kThreadsFromAllocation =
     "threads=\"${SLURM_CPUS_PER_TASK:-${SLURM_JOB_CPUS_PER_NODE:-0}}\"\n"
     "threads=\"${threads%%[!0-9]*}\"\n";
 
+// What a retried job (a render task, the plates job) runs once its script has set cmd,
+// $what (how its log names it), $state_file and $report_file: the command with the job's
+// threads and --report, retried as FarmRun::retries and retryBy say, and its state noted
+// at each step (farm/task_state.h).
+std::string retryLoop(const FarmRun& run) {
+  return fmt::format(R"sh(retries={retries}
+retry_by={retryBy}
+{threads}attempt=$((${{SLURM_RESTART_COUNT:-0}} + 1))
+started="$(date +%s.%N)"
+{note}
+trap 'note failed 143 "$(date +%s.%N)"; exit 143' TERM
+while :; do
+  echo "animconv farm: $what, attempt $attempt of $((retries + 1)), on $(hostname -s) at $(date -u +%FT%TZ), $threads threads"
+  note running null null
+  "${{cmd[@]}}" --threads "$threads" --report "$report_file"
+  code=$?
+  ended="$(date +%s.%N)"
+  if ((code == 0)); then
+    echo "animconv farm: $what done"
+    note done 0 "$ended"
+    exit 0
+  fi
+  if ((code == 2 || attempt > retries)); then
+    echo "animconv farm: $what failed with exit $code on attempt $attempt; not retried"
+    note failed "$code" "$ended"
+    exit "$code"
+  fi
+  echo "animconv farm: $what failed with exit $code on attempt $attempt; retrying"
+  if [[ "$retry_by" == requeue ]]; then
+    note retrying "$code" "$ended"
+    exit {requeueExit}
+  fi
+  attempt=$((attempt + 1))
+  started="$(date +%s.%N)"
+done
+)sh",
+                     fmt::arg("retries", run.retries), fmt::arg("retryBy", run.retryBy),
+                     fmt::arg("requeueExit", kRequeueExit), fmt::arg("threads", kThreadsFromAllocation),
+                     fmt::arg("note", noteFunctionScript()));
+}
+
+std::string retryPolicy(const FarmRun& run) {
+  return run.retryBy == "requeue" ? fmt::format("it exits {0} and Slurm requeues it, RequeueExit={0}", kRequeueExit)
+                                  : std::string("again in the same allocation");
+}
+
 }  // namespace
 
 std::string renderScript(const FarmRun& run) {
@@ -30,45 +76,30 @@ task="${{SLURM_ARRAY_TASK_ID:?not a Slurm array task}}"
 case "$task" in
 {chunks}  *) echo "animconv farm: no chunk $task" >&2; exit 2 ;;
 esac
-retries={retries}
-retry_by={retryBy}
-{threads}state_file={stateDir}/"$task".json
-attempt=$((${{SLURM_RESTART_COUNT:-0}} + 1))
-started="$(date +%s.%N)"
-{note}
-trap 'note failed 143 "$(date +%s.%N)"; exit 143' TERM
-while :; do
-  echo "animconv farm: task $task, attempt $attempt of $((retries + 1)), on $(hostname -s) at $(date -u +%FT%TZ), $threads threads"
-  note running null null
-  "${{cmd[@]}}" --threads "$threads" --report {stateDir}/"$task".render.json
-  code=$?
-  ended="$(date +%s.%N)"
-  if ((code == 0)); then
-    echo "animconv farm: task $task done"
-    note done 0 "$ended"
-    exit 0
-  fi
-  if ((code == 2 || attempt > retries)); then
-    echo "animconv farm: task $task failed with exit $code on attempt $attempt; not retried"
-    note failed "$code" "$ended"
-    exit "$code"
-  fi
-  echo "animconv farm: task $task failed with exit $code on attempt $attempt; retrying"
-  if [[ "$retry_by" == requeue ]]; then
-    note retrying "$code" "$ended"
-    exit {requeueExit}
-  fi
-  attempt=$((attempt + 1))
-  started="$(date +%s.%N)"
-done
-)sh",
-                     fmt::arg("scene", run.sceneName), fmt::arg("retries", run.retries),
-                     fmt::arg("how", run.retryBy == "requeue" ? fmt::format("it exits {0} and Slurm requeues it, RequeueExit={0}", kRequeueExit)
-                                                              : std::string("again in the same allocation")),
-                     fmt::arg("requeueExit", kRequeueExit),
-                     fmt::arg("chunks", chunks), fmt::arg("retryBy", run.retryBy),
-                     fmt::arg("threads", kThreadsFromAllocation), fmt::arg("stateDir", shellQuote(run.tasksDir().string())),
-                     fmt::arg("note", noteFunctionScript()));
+what="task $task"
+state_file={stateDir}/"$task".json
+report_file={stateDir}/"$task".render.json
+{loop})sh",
+                     fmt::arg("scene", run.sceneName), fmt::arg("retries", run.retries), fmt::arg("how", retryPolicy(run)),
+                     fmt::arg("chunks", chunks), fmt::arg("stateDir", shellQuote(run.tasksDir().string())),
+                     fmt::arg("loop", retryLoop(run)));
+}
+
+std::string platesScript(const FarmRun& run) {
+  return fmt::format(R"sh(#!/bin/bash
+# The plates job of scene '{scene}' (docs/farm.md), written by `animconv farm submit`: it
+# traces the still plate of every shot into plates/ before the render tasks start, which
+# then read them. A failed attempt is retried at most {retries} times ({how}); an attempt
+# keeps the plates already written. Bad input (exit 2) is not retried.
+set -u
+cmd=({command})
+what="plates job"
+state_file={state}
+report_file={report}
+{loop})sh",
+                     fmt::arg("scene", run.sceneName), fmt::arg("retries", run.retries), fmt::arg("how", retryPolicy(run)),
+                     fmt::arg("command", shellWords(run.platesCommand)), fmt::arg("state", shellQuote(run.platesState().string())),
+                     fmt::arg("report", shellQuote(run.platesReport().string())), fmt::arg("loop", retryLoop(run)));
 }
 
 std::string muxScript(const FarmRun& run) {

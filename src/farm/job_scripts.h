@@ -8,6 +8,9 @@
 // requeue that code, again inside the same allocation; each attempt resumes from the frames
 // on disk (render skips a frame whose key matches). Bad input (exit 2) is never retried.
 //
+// farm/plates.sbatch: `animconv render ... --plates-only`, retried as a render task is; the
+// array's tasks start once it has succeeded.
+//
 // farm/mux.sbatch: `animconv mux --verify-frames` with the render's size and samples, which
 // refuses a frame set with a missing or stale frame before writing anything.
 #include <string>
@@ -20,6 +23,7 @@ namespace animconv::farm {
 inline constexpr int kRequeueExit = 75;
 
 std::string renderScript(const FarmRun& run);
+std::string platesScript(const FarmRun& run);
 std::string muxScript(const FarmRun& run);
 
 }  // namespace animconv::farm

@@ -32,10 +32,12 @@ std::string relativeToCwd(const fs::path& p) {
   return ec || rel.empty() || rel.string().rfind("..", 0) == 0 ? p.string() : rel.string();
 }
 
-TaskStatus taskStatus(const FarmRun& run, const ChunkJob& chunk, const std::optional<QueueView>& queue) {
-  TaskStatus t{chunk, Phase::Pending, {}, readTaskState(run.taskState(chunk.chunk.task))};
+// A job that its script retries (a render task, the plates job), from its state file and the queue.
+JobStatus retriedJobStatus(const FarmRun& run, const fs::path& stateFile, const std::string& jobId,
+                           const std::optional<QueueView>& queue) {
+  JobStatus t{Phase::Pending, {}, readTaskState(stateFile)};
   const std::optional<TaskState>& s = t.state;
-  const std::optional<QueuedJob> q = queued(run, queue, run.taskJobId(chunk.chunk.task));
+  const std::optional<QueuedJob> q = queued(run, queue, jobId);
   if (s && s->state == "done") {
     t.phase = Phase::Done;
     t.detail = fmt::format("{}, {:.1f} s", attemptText(run, *s), s->ended - s->started);
@@ -77,8 +79,13 @@ TaskStatus taskStatus(const FarmRun& run, const ChunkJob& chunk, const std::opti
   return t;
 }
 
-MuxStatus muxStatus(const FarmRun& run, const std::optional<QueueView>& queue) {
-  MuxStatus m{Phase::Pending, {}, readTaskState(run.muxState())};
+TaskStatus taskStatus(const FarmRun& run, const ChunkJob& chunk, const std::optional<QueueView>& queue) {
+  JobStatus j = retriedJobStatus(run, run.taskState(chunk.chunk.task), run.taskJobId(chunk.chunk.task), queue);
+  return {chunk, j.phase, std::move(j.detail), std::move(j.state)};
+}
+
+JobStatus muxStatus(const FarmRun& run, const std::optional<QueueView>& queue) {
+  JobStatus m{Phase::Pending, {}, readTaskState(run.muxState())};
   const std::optional<TaskState>& s = m.state;
   const std::optional<QueuedJob> q = queued(run, queue, run.muxJob);
   if (s && s->state == "done") {
@@ -170,7 +177,8 @@ bool hasEnded(const std::string& state) {
 }
 
 bool isOurs(const FarmRun& run, const QueuedJob& job) {
-  return job.command == run.renderScript().string() || job.command == run.muxScript().string();
+  return job.command == run.renderScript().string() || job.command == run.muxScript().string() ||
+         job.command == run.platesScript().string();
 }
 
 RunStatus runStatus(const FarmRun& run, const std::optional<QueueView>& queue, FrameCounter& frames) {
@@ -178,7 +186,18 @@ RunStatus runStatus(const FarmRun& run, const std::optional<QueueView>& queue, F
   s.run = &run;
   s.slurmAnswered = queue.has_value();
   s.framesOnDisk = frames.count();
-  for (const ChunkJob& c : run.chunks) s.tasks.push_back(taskStatus(run, c, queue));
+  if (run.hasPlatesJob()) s.plates = retriedJobStatus(run, run.platesState(), run.platesJob, queue);
+  const bool platesFailed = s.plates && s.plates->phase == Phase::Failed;
+  for (const ChunkJob& c : run.chunks) {
+    s.tasks.push_back(taskStatus(run, c, queue));
+    // Slurm cancels the tasks once the plates job they wait for has failed (or will, at a
+    // later scheduling pass): say why, rather than "cancelled".
+    TaskStatus& t = s.tasks.back();
+    if (platesFailed && !t.state && t.phase != Phase::Done) {
+      t.phase = Phase::Failed;
+      t.detail = "not run: the plates job failed";
+    }
+  }
   s.mux = muxStatus(run, queue);
   // A mux still waiting on its dependency after a render task failed for good can never run;
   // Slurm marks it DependencyNeverSatisfied only at a later scheduling pass.
@@ -188,6 +207,9 @@ RunStatus runStatus(const FarmRun& run, const std::optional<QueueView>& queue, F
   }
   std::error_code ec;
   s.mp4 = s.mux.phase == Phase::Done && fs::is_regular_file(run.mp4(), ec);
+  if (platesFailed)
+    s.failure = fmt::format("{}: the plates job failed: {}; log: {}", run.sceneName, s.plates->detail,
+                            relativeToCwd(run.platesLog()));
   for (const TaskStatus& t : s.tasks)
     if (t.phase == Phase::Failed && s.failure.empty())
       s.failure = fmt::format("{}: task {} (frames {}:{}) failed: {}; log: {}", run.sceneName, t.chunk.chunk.task,
@@ -206,9 +228,13 @@ RunStatus runStatus(const FarmRun& run, const std::optional<QueueView>& queue, F
 
 std::string describe(const RunStatus& s, bool everyTask) {
   const FarmRun& run = *s.run;
+  const std::string plates =
+      s.plates ? fmt::format("plates: {}{}; ", phaseName(s.plates->phase),
+                             s.plates->detail.empty() ? "" : " (" + s.plates->detail + ")")
+               : std::string();
   std::string text = fmt::format(
-      "{} ({}): {}; frames {}/{} on disk; tasks: {} pending, {} running, {} done, {} failed; mux: {}{}\n",
-      relativeToCwd(run.runDir), run.sceneName, phaseName(s.outcome), s.framesOnDisk, run.frames(),
+      "{} ({}): {}; frames {}/{} on disk; {}tasks: {} pending, {} running, {} done, {} failed; mux: {}{}\n",
+      relativeToCwd(run.runDir), run.sceneName, phaseName(s.outcome), s.framesOnDisk, run.frames(), plates,
       s.count(Phase::Pending), s.count(Phase::Running), s.count(Phase::Done), s.count(Phase::Failed),
       phaseName(s.mux.phase), s.mux.detail.empty() ? "" : " (" + s.mux.detail + ")");
   for (const TaskStatus& t : s.tasks)

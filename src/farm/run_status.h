@@ -19,14 +19,15 @@ namespace animconv::farm {
 enum class Phase { Pending, Running, Done, Failed };
 const char* phaseName(Phase p);
 
-struct TaskStatus {
-  ChunkJob chunk;
+// One job's standing: the plates job, the mux.
+struct JobStatus {
   Phase phase = Phase::Pending;
   std::string detail;   // "attempt 2 of 3 on node07", "exit 1 on attempt 3", ...
   std::optional<TaskState> state;
 };
 
-struct MuxStatus {
+struct TaskStatus {
+  ChunkJob chunk;
   Phase phase = Phase::Pending;
   std::string detail;
   std::optional<TaskState> state;
@@ -35,8 +36,9 @@ struct MuxStatus {
 struct RunStatus {
   const FarmRun* run = nullptr;
   int64_t framesOnDisk = 0;   // frames of the clip on disk that are this run's (their frame key)
+  std::optional<JobStatus> plates;  // when the run has a plates job
   std::vector<TaskStatus> tasks;
-  MuxStatus mux;
+  JobStatus mux;
   bool slurmAnswered = true;
   bool mp4 = false;           // the MP4 of this run is there
   Phase outcome = Phase::Pending;  // Done: the MP4 is made; Failed: it will not be

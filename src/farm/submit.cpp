@@ -17,6 +17,8 @@
 #include "farm/run_status.h"
 #include "farm/slurm.h"
 #include "render/animation_clip.h"
+#include "render/clip_frames.h"
+#include "render/frame_key.h"
 #include "render/render_size.h"
 #include "scene/scene.h"
 #include "video/clip.h"
@@ -82,15 +84,17 @@ void refuseActiveRun(const fs::path& runDir, const Slurm& slurm) {
   } catch (const Error&) {
     return;  // not a record we can follow: nothing of ours to protect
   }
-  const std::optional<QueueView> queue = slurm.queue({old.renderJob, old.muxJob});
+  std::vector<std::string> jobs{old.renderJob, old.muxJob};
+  if (old.hasPlatesJob()) jobs.push_back(old.platesJob);
+  const std::optional<QueueView> queue = slurm.queue(jobs);
   if (!queue) throw Error(fmt::format("{}: cannot tell whether its farm run is still going: squeue does not answer",
                                       runDir.string()));
   for (const auto& [id, job] : *queue)
     if (isOurs(old, job) && !hasEnded(job.state))
-      throw InputError(fmt::format("{}: the farm run submitted {} is still going (jobs {} and {}): wait for it with "
-                                   "'animconv farm wait {}' or cancel it with 'scancel {} {}'",
-                                   runDir.string(), old.submitted, old.renderJob, old.muxJob, runDir.string(),
-                                   old.renderJob, old.muxJob));
+      throw InputError(fmt::format("{}: the farm run submitted {} is still going (jobs {}): wait for it with "
+                                   "'animconv farm wait {}' or cancel it with 'scancel {}'",
+                                   runDir.string(), old.submitted, fmt::join(jobs, ", "), runDir.string(),
+                                   fmt::join(jobs, " ")));
 }
 
 // `animconv run SCENE --stop-before render` for every scene, at most as many at once as
@@ -145,6 +149,11 @@ void planJobs(Planned& p, const SubmitRequest& r) {
     if (run.preview) command.push_back("--preview");  // the encoder's preset
     run.chunks.push_back({c, command});
   }
+  // One job traces the still plates before the tasks, which all start at once and would each
+  // trace their shots' plates; none when the clip draws no set layer (render/clip_frames.h).
+  if (render::drawsWithSetLayers(render::frameSettingsFor(p.scene, run.width, run.height, run.spp)))
+    run.platesCommand = {r.animconv.string(), "render", run.scene.string(), "--out", run.runDir.string(),
+                         "--plates-only", "--frames", clipFrames, "--resolution", size, "--spp", spp};
   run.muxCommand = {r.animconv.string(), "mux", run.scene.string(), "--out", run.runDir.string(),
                     "--verify-frames", "--resolution", size, "--spp", spp};
   if (run.preview) run.muxCommand.push_back("--preview");
@@ -162,6 +171,8 @@ void clearEarlierRecord(const FarmRun& run) {
   fs::remove(farmRecordPath(run.runDir), ec);
   fs::remove_all(run.tasksDir(), ec);
   fs::remove(run.muxState(), ec);
+  fs::remove(run.platesState(), ec);
+  fs::remove(run.platesReport(), ec);
 }
 
 std::vector<std::string> siteOptions(const SubmitRequest& r) {
@@ -175,19 +186,34 @@ void submitScene(FarmRun& run, const SubmitRequest& r, const Slurm& slurm, std::
   clearEarlierRecord(run);
   fs::create_directories(run.logsDir());
   fs::create_directories(run.tasksDir());
-  writeScript(run.renderScript(), renderScript(run));
   const std::vector<std::string> site = siteOptions(r);
   const std::string chdir = "--chdir=" + fs::current_path().string();
+  stampNow(run);
 
+  // The plates job, retried as the tasks are (so requeued too), before the array that waits for it.
+  if (run.hasPlatesJob()) {
+    writeScript(run.platesScript(), platesScript(run));
+    run.platesSbatch = {"--job-name=animconv-plates-" + run.sceneName,
+                        "--output=" + (run.logsDir() / "plates-%j.log").string(), "--open-mode=append", "--requeue",
+                        chdir};
+    run.platesSbatch.insert(run.platesSbatch.end(), site.begin(), site.end());
+    run.platesSbatch.push_back(run.platesScript().string());
+    run.platesJob = slurm.submit(run.platesSbatch);
+    submitted.push_back(run.platesJob);
+  }
+
+  writeScript(run.renderScript(), renderScript(run));
   run.renderSbatch = {"--job-name=animconv-render-" + run.sceneName,
                       fmt::format("--array=0-{}", run.chunks.size() - 1),
                       "--output=" + (run.logsDir() / "render-%A_%a.log").string(),
                       "--open-mode=append",
                       "--requeue",
                       chdir};
+  // A failed plates job cancels the tasks, instead of leaving them pending for ever.
+  if (run.hasPlatesJob())
+    run.renderSbatch.insert(run.renderSbatch.end(), {"--dependency=afterok:" + run.platesJob, "--kill-on-invalid-dep=yes"});
   run.renderSbatch.insert(run.renderSbatch.end(), site.begin(), site.end());
   run.renderSbatch.push_back(run.renderScript().string());
-  stampNow(run);
   run.renderJob = slurm.submit(run.renderSbatch);
   submitted.push_back(run.renderJob);
 

@@ -34,7 +34,10 @@ std::vector<Followed> readRuns(const std::vector<std::filesystem::path>& dirs) {
 
 std::vector<std::string> jobIdsOf(const std::vector<Followed>& runs) {
   std::vector<std::string> ids;
-  for (const auto& f : runs) ids.insert(ids.end(), {f.run.renderJob, f.run.muxJob});
+  for (const auto& f : runs) {
+    if (f.run.hasPlatesJob()) ids.push_back(f.run.platesJob);
+    ids.insert(ids.end(), {f.run.renderJob, f.run.muxJob});
+  }
   return ids;
 }
 
@@ -59,8 +62,12 @@ std::string summary(const RunStatus& s) {
   for (const auto& t : s.tasks)
     if (t.state) retried += t.state->attempt > 1, taskSeconds += t.state->ended - t.state->started;
   const double wall = s.mux.state ? s.mux.state->ended - run.submittedEpoch : 0;
-  return fmt::format("{}: {} frames in {} tasks ({} retried, {:.1f} task-seconds), {:.1f} s from submit to MP4: {}",
-                     run.sceneName, run.frames(), s.tasks.size(), retried, taskSeconds, wall, run.mp4().string());
+  const std::string plates = s.plates && s.plates->state
+                                 ? fmt::format(" after a plates job of {:.1f} s", s.plates->state->ended - s.plates->state->started)
+                                 : std::string();
+  return fmt::format("{}: {} frames in {} tasks{} ({} retried, {:.1f} task-seconds), {:.1f} s from submit to MP4: {}",
+                     run.sceneName, run.frames(), s.tasks.size(), plates, retried, taskSeconds, wall,
+                     run.mp4().string());
 }
 
 }  // namespace

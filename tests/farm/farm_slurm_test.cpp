@@ -52,6 +52,32 @@ void requireJobLayout(const fs::path& run, int chunks, int64_t first, int64_t la
   CHECK(std::find(sbatch.begin(), sbatch.end(), dependency) != sbatch.end());
 }
 
+// The plates job ran, traced the clip's still plates, and ended before any task started;
+// every task read its plates and traced none.
+void requirePlatesBeforeTasks(const fs::path& run) {
+  const auto record = farmRecord(run);
+  REQUIRE(record.at("platesJob").is_object());
+  const std::string plates = record.at("platesJob").at("id");
+  const auto sbatch = record.at("renderJob").at("sbatch").get<std::vector<std::string>>();
+  CHECK(std::find(sbatch.begin(), sbatch.end(), "--dependency=afterok:" + plates) != sbatch.end());
+  CHECK(std::find(sbatch.begin(), sbatch.end(), "--kill-on-invalid-dep=yes") != sbatch.end());
+  const std::string log = readFile(run / record.at("platesJob").at("log").get<std::string>());
+  INFO(log);
+  CHECK(log.find("animconv farm: plates job done") != std::string::npos);
+  const auto state = nlohmann::json::parse(readFile(run / "farm" / "plates.json"));
+  CHECK(state.at("state") == "done");
+  const auto made = nlohmann::json::parse(readFile(run / "farm" / "plates.render.json"));
+  CHECK(made.at("stillPlatesTraced").get<int>() >= 1);
+  for (size_t i = 0; i < record.at("chunks").size(); ++i) {
+    INFO("task " << i);
+    const auto task = nlohmann::json::parse(readFile(run / "farm" / "tasks" / (std::to_string(i) + ".json")));
+    CHECK(task.at("started").get<double>() >= state.at("ended").get<double>());
+    const auto report = nlohmann::json::parse(readFile(run / "farm" / "tasks" / (std::to_string(i) + ".render.json")));
+    CHECK(report.at("stillPlatesTraced") == 0);
+    CHECK(report.at("stillPlatesRead").get<int>() >= 1);
+  }
+}
+
 }  // namespace
 
 TEST_CASE("a clip rendered in 1, 3 and 7 chunks has the frames and MP4 bytes of one machine's run") {
@@ -74,7 +100,7 @@ TEST_CASE("a clip rendered in 1, 3 and 7 chunks has the frames and MP4 bytes of 
     const auto r = submit(std::string(kBank) + clip + " --chunks " + std::to_string(chunks) + " --out " + shellPath(run));
     INFO(r.output);
     REQUIRE(r.exitCode == 0);
-    CHECK(std::regex_search(r.output, std::regex("bank: render job [0-9]+ \\(" + std::to_string(chunks) +
+    CHECK(std::regex_search(r.output, std::regex("bank: plates job [0-9]+, render job [0-9]+ \\(" + std::to_string(chunks) +
                                                  " tasks, frames 10:100 at 64x36, 1 spp\\), mux job [0-9]+")));
     runs += " " + shellPath(run);
   }
@@ -86,6 +112,7 @@ TEST_CASE("a clip rendered in 1, 3 and 7 chunks has the frames and MP4 bytes of 
     const fs::path run = base / ("chunks-" + std::to_string(chunks));
     INFO(chunks << " chunks");
     requireJobLayout(run, chunks, 10, 100);
+    requirePlatesBeforeTasks(run);
     CHECK(frameBytes(run) == expectedFrames);
     CHECK(readFile(run / "bank.mp4") == expectedMp4);
     // Who encoded which segment: the tasks when the chunks hold whole segments, else the mux.
@@ -108,7 +135,8 @@ TEST_CASE("a clip rendered in 1, 3 and 7 chunks has the frames and MP4 bytes of 
     const auto status = animconvCommand("farm status " + shellPath(run));
     INFO(status.output);
     CHECK(status.exitCode == 0);
-    CHECK(status.output.find("done; frames 91/91 on disk; tasks: 0 pending, 0 running, " + std::to_string(chunks) +
+    CHECK(status.output.find("done; frames 91/91 on disk; plates: done") != std::string::npos);
+    CHECK(status.output.find("tasks: 0 pending, 0 running, " + std::to_string(chunks) +
                              " done, 0 failed; mux: done") != std::string::npos);
     // Without Slurm (its jobs forgotten, or the controller gone), the run folder still tells.
     const auto offline = runCommand("PATH=/nonexistent " + animconvBinary() + " farm status " + shellPath(run));
@@ -138,7 +166,12 @@ TEST_CASE("a batch of two scenes: each mux waits only for its own scene's chunks
     CHECK(shown.find("Dependency=afterok:" + own + "_0(unfulfilled),afterok:" + own + "_1(unfulfilled)") !=
           std::string::npos);
     CHECK(shown.find(foreign + "_") == std::string::npos);
-    jobs.insert(jobs.end(), {own, mux});
+    // The array waits for its own scene's plates job.
+    const std::string plates = record->at("platesJob").at("id");
+    const std::string array = slurmOutput("scontrol show job " + own);
+    INFO(array);
+    CHECK(array.find("Dependency=afterok:" + plates + "(unfulfilled)") != std::string::npos);
+    jobs.insert(jobs.end(), {plates, own, mux});
   }
   const auto pending = animconvCommand("farm status " + shellPath(base / "bank") + " " + shellPath(base / "train"));
   INFO(pending.output);
@@ -238,7 +271,15 @@ TEST_CASE("a task that fails for good fails its scene: status and wait name the 
   INFO(r.output);
   REQUIRE(r.exitCode == 0);
   const auto record = farmRecord(run);
-  // The animation is damaged before the tasks start: bad input, which no retry mends.
+  // The plates job runs first; then the animation is damaged before the tasks start: bad
+  // input, which no retry mends.
+  slurmOutput("scontrol release " + record.at("platesJob").at("id").get<std::string>());
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(2);
+  while (!fs::exists(run / "farm" / "plates.json") ||
+         nlohmann::json::parse(readFile(run / "farm" / "plates.json")).at("state") != "done") {
+    REQUIRE(std::chrono::steady_clock::now() < deadline);
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
   std::ofstream(run / "animation.glb") << "not a glTF";
   slurmOutput("scontrol release " + record.at("renderJob").at("id").get<std::string>() + " " +
               record.at("muxJob").at("id").get<std::string>());
@@ -256,6 +297,54 @@ TEST_CASE("a task that fails for good fails its scene: status and wait name the 
   CHECK(status.exitCode == 1);
   CHECK(status.output.find("mux: failed") != std::string::npos);
   CHECK_FALSE(fs::exists(run / "bank.mp4"));
+}
+
+TEST_CASE("a plates job that fails fails its scene: its tasks never run, and status and wait name its log") {
+  useTestCluster();
+  const fs::path run = scratchDir("farm-plates-failed") / "bank";
+  const auto r = submit(std::string(kBank) + " --frames 0:9 --chunks 2 --sbatch-arg=--hold" + kTiny + " --out " + shellPath(run));
+  INFO(r.output);
+  REQUIRE(r.exitCode == 0);
+  CHECK(std::regex_search(r.output, std::regex("bank: plates job [0-9]+, render job [0-9]+")));
+  const auto record = farmRecord(run);
+  // Damaged before anything runs: the plates job, which reads the animation first, fails.
+  std::ofstream(run / "animation.glb") << "not a glTF";
+  slurmOutput("scontrol release " + record.at("platesJob").at("id").get<std::string>() + " " +
+              record.at("renderJob").at("id").get<std::string>() + " " + record.at("muxJob").at("id").get<std::string>());
+  const auto waited = animconvCommand("farm wait -q " + shellPath(run));
+  INFO(waited.output);
+  CHECK(waited.exitCode == 1);
+  const std::regex named("bank: the plates job failed: exit 2 on attempt 1 of 3 on [^;]+; log: (\\S+)");
+  std::smatch m;
+  REQUIRE(std::regex_search(waited.output, m, named));
+  const std::string log = readFile(m[1].str());
+  CHECK(log.find("not a readable glTF binary") != std::string::npos);
+  CHECK(log.find("plates job failed with exit 2 on attempt 1; not retried") != std::string::npos);
+  const auto status = animconvCommand("farm status " + shellPath(run));
+  INFO(status.output);
+  CHECK(status.exitCode == 1);
+  CHECK(status.output.find("plates: failed") != std::string::npos);
+  CHECK(status.output.find("0 done, 2 failed; mux: failed") != std::string::npos);
+  CHECK(status.output.find("task 0 (frames 0:4): failed, not run: the plates job failed") != std::string::npos);
+  CHECK_FALSE(fs::exists(run / "farm" / "tasks" / "0.json"));  // no task started
+  CHECK_FALSE(fs::exists(run / "bank.mp4"));
+}
+
+TEST_CASE("a clip drawn without set layers needs no still plate: no plates job") {
+  useTestCluster();
+  const fs::path run = scratchDir("farm-no-plates") / "bank";
+  // At this size a set layer's per-sample part alone passes its budget (render/clip_frames.h).
+  const auto r = submit(std::string(kBank) + " --frames 0:9 --chunks 2 --sbatch-arg=--hold --resolution 7680x4320 --spp 1 --out " +
+                        shellPath(run));
+  INFO(r.output);
+  REQUIRE(r.exitCode == 0);
+  const auto record = farmRecord(run);
+  CHECK(record.at("platesJob").is_null());
+  CHECK_FALSE(fs::exists(run / "farm" / "plates.sbatch"));
+  for (const auto& arg : record.at("renderJob").at("sbatch")) CHECK(arg.get<std::string>().find("--dependency") != 0);
+  CHECK(r.output.find("plates job") == std::string::npos);
+  slurmOutput("scancel " + record.at("renderJob").at("id").get<std::string>() + " " +
+              record.at("muxJob").at("id").get<std::string>());
 }
 
 TEST_CASE("a bad scene in a batch is refused at submit, and nothing is submitted") {

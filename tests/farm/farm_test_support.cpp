@@ -1,5 +1,6 @@
 #include "farm_test_support.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -45,6 +46,7 @@ std::vector<int> renderProcesses(const fs::path& runDir) {
     std::istringstream words(cmdline);
     for (std::string w; std::getline(words, w, '\0');) argv.push_back(w);
     if (argv.size() < 2 || fs::path(argv[0]).filename() != "animconv" || argv[1] != "render") continue;
+    if (std::find(argv.begin(), argv.end(), "--plates-only") != argv.end()) continue;  // the plates job
     for (size_t i = 0; i + 1 < argv.size(); ++i)
       if (argv[i] == "--out" && fs::path(argv[i + 1]) == runDir) pids.push_back(std::stoi(name));
   }

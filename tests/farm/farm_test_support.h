@@ -26,7 +26,7 @@ std::map<std::string, std::string> frameBytes(const std::filesystem::path& runDi
 
 nlohmann::json farmRecord(const std::filesystem::path& runDir);
 
-// The PIDs of the `animconv render` processes writing into runDir.
+// The PIDs of the `animconv render` processes drawing frames into runDir (not the plates job's).
 std::vector<int> renderProcesses(const std::filesystem::path& runDir);
 
 // The output of a Slurm client command run against the test cluster.
