@@ -10,6 +10,8 @@
 #include <glm/geometric.hpp>
 #include <tiny_gltf.h>
 
+#include "figure/gltf_buffer.h"
+
 namespace animconv::figure {
 namespace {
 
@@ -37,24 +39,16 @@ double tidy(double v) { return double(std::llround(v * 1e4)) / 1e4; }
 class GltfBuilder {
  public:
   tinygltf::Model model;
-
-  GltfBuilder() { model.buffers.emplace_back(); }
+  GltfBuffer buffer{model};
 
   int vec3Accessor(const std::vector<glm::vec3>& v, bool withBounds) {
-    const int view = addView(v.data(), v.size() * sizeof(glm::vec3), TINYGLTF_TARGET_ARRAY_BUFFER);
-    tinygltf::Accessor a;
-    a.bufferView = view;
-    a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
-    a.count = v.size();
-    a.type = TINYGLTF_TYPE_VEC3;
-    if (withBounds) {
-      glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-      for (const auto& p : v) lo = glm::min(lo, p), hi = glm::max(hi, p);
-      a.minValues = {lo.x, lo.y, lo.z};
-      a.maxValues = {hi.x, hi.y, hi.z};
-    }
-    model.accessors.push_back(a);
-    return int(model.accessors.size()) - 1;
+    const size_t size = v.size() * sizeof(glm::vec3);
+    if (!withBounds)
+      return buffer.accessor(v.data(), size, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, v.size(),
+                             TINYGLTF_TARGET_ARRAY_BUFFER);
+    std::vector<float> flat(3 * v.size());
+    if (size) std::memcpy(flat.data(), v.data(), size);
+    return buffer.boundedFloats(flat, TINYGLTF_TYPE_VEC3, 3, TINYGLTF_TARGET_ARRAY_BUFFER);
   }
 
   int zeroAccessor(size_t count) {
@@ -63,20 +57,15 @@ class GltfBuilder {
     return it->second;
   }
 
+  // Two-byte indices where the vertices allow.
   int indexAccessor(const std::vector<uint32_t>& idx, size_t vertexCount) {
-    tinygltf::Accessor a;
     if (vertexCount < 65535) {
       std::vector<uint16_t> small(idx.begin(), idx.end());
-      a.bufferView = addView(small.data(), small.size() * 2, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-      a.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
-    } else {
-      a.bufferView = addView(idx.data(), idx.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-      a.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+      return buffer.accessor(small.data(), small.size() * 2, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                             TINYGLTF_TYPE_SCALAR, idx.size(), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
     }
-    a.count = idx.size();
-    a.type = TINYGLTF_TYPE_SCALAR;
-    model.accessors.push_back(a);
-    return int(model.accessors.size()) - 1;
+    return buffer.accessor(idx.data(), idx.size() * 4, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
+                           idx.size(), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
   }
 
   int material(const std::string& name, const glm::vec3& color, double roughness) {
@@ -93,20 +82,6 @@ class GltfBuilder {
 
  private:
   std::map<size_t, int> zeros_;
-
-  int addView(const void* data, size_t bytes, int target) {
-    auto& buf = model.buffers[0].data;
-    while (buf.size() % 4) buf.push_back(0);
-    tinygltf::BufferView view;
-    view.buffer = 0;
-    view.byteOffset = buf.size();
-    view.byteLength = bytes;
-    view.target = target;
-    const auto* p = static_cast<const unsigned char*>(data);
-    buf.insert(buf.end(), p, p + bytes);
-    model.bufferViews.push_back(view);
-    return int(model.bufferViews.size()) - 1;
-  }
 };
 
 // Glossy eyes and teeth catch a specular highlight; cloth and skin are matte.

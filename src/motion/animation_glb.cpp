@@ -8,6 +8,8 @@
 #include "core/error.h"
 #include "core/rng.h"
 #include "core/time.h"
+#include "figure/gltf_buffer.h"
+#include "figure/gltf_channel.h"
 
 namespace animconv::motion {
 
@@ -15,44 +17,12 @@ namespace {
 
 constexpr const char* kHashPlaceholder = "0000000000000000";
 
-// Appends raw little-endian floats to the one buffer, each view 4-byte aligned.
-class BinaryWriter {
- public:
-  explicit BinaryWriter(tinygltf::Model& m) : m_(m) {
-    if (m_.buffers.empty()) m_.buffers.emplace_back();
-  }
-  std::vector<unsigned char>& data() { return m_.buffers[0].data; }
+using figure::addLinearChannel;
 
-  void align() {
-    while (data().size() % 4) data().push_back(0);
-  }
-
-  // A float accessor of `count` elements of `type` (TINYGLTF_TYPE_*), `components` each.
-  int floats(const std::vector<float>& values, int type, size_t count, bool withBounds = false) {
-    align();
-    tinygltf::BufferView view;
-    view.buffer = 0;
-    view.byteOffset = data().size();
-    view.byteLength = values.size() * sizeof(float);
-    const auto* bytes = reinterpret_cast<const unsigned char*>(values.data());
-    data().insert(data().end(), bytes, bytes + view.byteLength);
-    m_.bufferViews.push_back(view);
-    tinygltf::Accessor acc;
-    acc.bufferView = static_cast<int>(m_.bufferViews.size()) - 1;
-    acc.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
-    acc.count = count;
-    acc.type = type;
-    if (withBounds && !values.empty()) {  // sampler inputs need min and max
-      acc.minValues = {static_cast<double>(values.front())};
-      acc.maxValues = {static_cast<double>(values.back())};
-    }
-    m_.accessors.push_back(acc);
-    return static_cast<int>(m_.accessors.size()) - 1;
-  }
-
- private:
-  tinygltf::Model& m_;
-};
+// A float accessor of `count` elements of `type` (TINYGLTF_TYPE_*).
+int floats(figure::GltfBuffer& bin, const std::vector<float>& values, int type, size_t count) {
+  return bin.accessor(values.data(), values.size() * sizeof(float), TINYGLTF_COMPONENT_TYPE_FLOAT, type, count);
+}
 
 struct Offsets {
   int node = 0, mesh = 0, accessor = 0, view = 0, material = 0;
@@ -64,12 +34,12 @@ int addFigure(tinygltf::Model& out, const AgentTrack& agent, std::vector<int>& j
   const tinygltf::Model& in = agent.figure->gltf;
   if (!in.textures.empty() || !in.images.empty() || !in.skins.empty() || in.buffers.size() > 1)
     throw Error(agent.figure->file.string() + ": animate copies untextured, unskinned figures with one buffer");
-  BinaryWriter bin(out);
+  figure::GltfBuffer bin(out);
   bin.align();
   Offsets o{static_cast<int>(out.nodes.size()), static_cast<int>(out.meshes.size()),
             static_cast<int>(out.accessors.size()), static_cast<int>(out.bufferViews.size()),
-            static_cast<int>(out.materials.size()), bin.data().size()};
-  if (!in.buffers.empty()) bin.data().insert(bin.data().end(), in.buffers[0].data.begin(), in.buffers[0].data.end());
+            static_cast<int>(out.materials.size()), bin.bytes().size()};
+  if (!in.buffers.empty()) bin.bytes().insert(bin.bytes().end(), in.buffers[0].data.begin(), in.buffers[0].data.end());
   for (auto v : in.bufferViews) {
     v.buffer = 0;
     v.byteOffset += o.byte;
@@ -121,22 +91,9 @@ int addFigure(tinygltf::Model& out, const AgentTrack& agent, std::vector<int>& j
   return static_cast<int>(out.nodes.size()) - 1;
 }
 
-void addChannel(tinygltf::Animation& anim, int node, const char* path, int input, int output) {
-  tinygltf::AnimationSampler s;
-  s.input = input;
-  s.output = output;
-  s.interpolation = "LINEAR";
-  anim.samplers.push_back(s);
-  tinygltf::AnimationChannel c;
-  c.sampler = static_cast<int>(anim.samplers.size()) - 1;
-  c.target_node = node;
-  c.target_path = path;
-  anim.channels.push_back(c);
-}
-
 void addTracks(tinygltf::Model& out, tinygltf::Animation& anim, const AgentTrack& agent,
                const std::vector<int>& jointNode, int timeAccessor) {
-  BinaryWriter bin(out);
+  figure::GltfBuffer bin(out);
   const auto& fig = *agent.figure;
   const size_t frames = agent.frames.size();
   for (size_t j = 0; j < fig.joints.size(); ++j) {
@@ -149,14 +106,14 @@ void addTracks(tinygltf::Model& out, tinygltf::Animation& anim, const AgentTrack
       prev = r;
       for (double c : {r.x, r.y, r.z, r.w}) q.push_back(static_cast<float>(c));
     }
-    addChannel(anim, jointNode[j], "rotation", timeAccessor, bin.floats(q, TINYGLTF_TYPE_VEC4, frames));
+    addLinearChannel(anim, jointNode[j], "rotation", timeAccessor, floats(bin, q, TINYGLTF_TYPE_VEC4, frames));
     if (fig.joints[j].parent < 0) {
       std::vector<float> t;
       for (size_t f = 0; f < frames; ++f) {
         const Vec3& v = agent.frames[f].pose.rootTranslation;
         for (double c : {v.x, v.y, v.z}) t.push_back(static_cast<float>(c));
       }
-      addChannel(anim, jointNode[j], "translation", timeAccessor, bin.floats(t, TINYGLTF_TYPE_VEC3, frames));
+      addLinearChannel(anim, jointNode[j], "translation", timeAccessor, floats(bin, t, TINYGLTF_TYPE_VEC3, frames));
     }
   }
   // One weights channel per node whose mesh has the face's targets.
@@ -168,8 +125,8 @@ void addTracks(tinygltf::Model& out, tinygltf::Animation& anim, const AgentTrack
         auto it = agent.frames[f].weights.find(name);
         w.push_back(static_cast<float>(it == agent.frames[f].weights.end() ? 0.0 : it->second));
       }
-    addChannel(anim, jointNode[static_cast<size_t>(j)], "weights", timeAccessor,
-               bin.floats(w, TINYGLTF_TYPE_SCALAR, frames * fig.targetNames.size()));
+    addLinearChannel(anim, jointNode[static_cast<size_t>(j)], "weights", timeAccessor,
+               floats(bin, w, TINYGLTF_TYPE_SCALAR, frames * fig.targetNames.size()));
   }
 }
 
@@ -207,10 +164,10 @@ std::string buildAnimationGlb(const std::vector<AgentTrack>& agents, const Anima
   out.defaultScene = 0;
 
   if (info.frameCount > 0) {
-    BinaryWriter bin(out);
+    figure::GltfBuffer bin(out);
     std::vector<float> times;
     for (int64_t i = 0; i < info.frameCount; ++i) times.push_back(static_cast<float>(frameTime(i, info.fps)));
-    int input = bin.floats(times, TINYGLTF_TYPE_SCALAR, times.size(), true);
+    int input = bin.boundedFloats(times, TINYGLTF_TYPE_SCALAR, 1);
     tinygltf::Animation anim;
     anim.name = "conversation";
     for (size_t a = 0; a < agents.size(); ++a) addTracks(out, anim, agents[a], jointNodes[a], input);

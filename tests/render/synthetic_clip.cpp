@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "direction/direct.h"
+#include "figure/gltf_buffer.h"
+#include "figure/gltf_channel.h"
 #include "render/set_builder.h"
 #include "test_support.h"
 
@@ -15,55 +17,24 @@ namespace animconv::test {
 
 namespace {
 
+using figure::addLinearChannel;
+
 struct Builder {
   tinygltf::Model model;
+  figure::GltfBuffer buffer{model};
 
-  Builder() {
-    model.asset.version = "2.0";
-    model.buffers.emplace_back();
-  }
+  Builder() { model.asset.version = "2.0"; }
 
-  // A buffer view of `bytes` bytes copied to the end of the buffer, 4-byte aligned.
-  int bufferView(const void* data, size_t bytes) {
-    auto& buf = model.buffers[0].data;
-    while (buf.size() % 4) buf.push_back(0);
-    tinygltf::BufferView bv;
-    bv.buffer = 0;
-    bv.byteOffset = buf.size();
-    bv.byteLength = bytes;
-    buf.resize(buf.size() + bv.byteLength);
-    std::memcpy(buf.data() + bv.byteOffset, data, bv.byteLength);
-    model.bufferViews.push_back(bv);
-    return static_cast<int>(model.bufferViews.size() - 1);
-  }
-
+  // Positions and samplers' inputs carry their bounds.
   int accessor(const std::vector<float>& data, int type, int components, bool minmax = false) {
-    tinygltf::Accessor a;
-    a.bufferView = bufferView(data.data(), data.size() * 4);
-    a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
-    a.type = type;
-    a.count = data.size() / static_cast<size_t>(components);
-    if (minmax || type == TINYGLTF_TYPE_VEC3) {
-      a.minValues.assign(static_cast<size_t>(components), 1e30);
-      a.maxValues.assign(static_cast<size_t>(components), -1e30);
-      for (size_t i = 0; i < data.size(); ++i) {
-        auto c = i % static_cast<size_t>(components);
-        a.minValues[c] = std::min(a.minValues[c], static_cast<double>(data[i]));
-        a.maxValues[c] = std::max(a.maxValues[c], static_cast<double>(data[i]));
-      }
-    }
-    model.accessors.push_back(a);
-    return static_cast<int>(model.accessors.size() - 1);
+    if (minmax || type == TINYGLTF_TYPE_VEC3) return buffer.boundedFloats(data, type, components);
+    return buffer.accessor(data.data(), data.size() * sizeof(float), TINYGLTF_COMPONENT_TYPE_FLOAT, type,
+                           data.size() / static_cast<size_t>(components));
   }
 
   int indices(const std::vector<uint32_t>& idx) {
-    tinygltf::Accessor a;
-    a.bufferView = bufferView(idx.data(), idx.size() * 4);
-    a.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
-    a.type = TINYGLTF_TYPE_SCALAR;
-    a.count = idx.size();
-    model.accessors.push_back(a);
-    return static_cast<int>(model.accessors.size() - 1);
+    return buffer.accessor(idx.data(), idx.size() * sizeof(uint32_t), TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
+                           TINYGLTF_TYPE_SCALAR, idx.size());
   }
 
   int material(const std::string& name, double r, double g, double b) {
@@ -72,6 +43,18 @@ struct Builder {
     m.pbrMetallicRoughness.baseColorFactor = {r, g, b, 1.0};
     model.materials.push_back(m);
     return static_cast<int>(model.materials.size() - 1);
+  }
+
+  // A mesh of one triangle primitive.
+  int mesh(const std::string& name, tinygltf::Primitive prim, const std::vector<uint32_t>& idx, int material) {
+    prim.indices = indices(idx);
+    prim.material = material;
+    prim.mode = TINYGLTF_MODE_TRIANGLES;
+    tinygltf::Mesh m;
+    m.name = name;
+    m.primitives.push_back(std::move(prim));
+    model.meshes.push_back(std::move(m));
+    return static_cast<int>(model.meshes.size() - 1);
   }
 
   // A box centred at c with half sizes h (no normals: the renderer computes them).
@@ -83,14 +66,7 @@ struct Builder {
                                  2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
     tinygltf::Primitive prim;
     prim.attributes["POSITION"] = accessor(p, TINYGLTF_TYPE_VEC3, 3);
-    prim.indices = indices(idx);
-    prim.material = mat;
-    prim.mode = TINYGLTF_MODE_TRIANGLES;
-    tinygltf::Mesh mesh;
-    mesh.name = name;
-    mesh.primitives.push_back(prim);
-    model.meshes.push_back(mesh);
-    return static_cast<int>(model.meshes.size() - 1);
+    return mesh(name, prim, idx, mat);
   }
 
   // A UV sphere with normals and one morph target that opens the lower half ("jaw").
@@ -116,18 +92,13 @@ struct Builder {
     prim.attributes["POSITION"] = accessor(p, TINYGLTF_TYPE_VEC3, 3);
     prim.attributes["NORMAL"] = accessor(n, TINYGLTF_TYPE_VEC3, 3);
     prim.targets.push_back({{"POSITION", accessor(d, TINYGLTF_TYPE_VEC3, 3)}});
-    prim.indices = indices(idx);
-    prim.material = skin;
-    prim.mode = TINYGLTF_MODE_TRIANGLES;
-    tinygltf::Mesh mesh;
-    mesh.name = name;
-    mesh.primitives.push_back(prim);
-    mesh.weights = {0.0};
+    const int id = mesh(name, prim, idx, skin);
+    auto& m = model.meshes.back();
+    m.weights = {0.0};
     tinygltf::Value::Object extras;
     extras["targetNames"] = tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(std::string("AU26"))});
-    mesh.extras = tinygltf::Value(extras);
-    model.meshes.push_back(mesh);
-    return static_cast<int>(model.meshes.size() - 1);
+    m.extras = tinygltf::Value(extras);
+    return id;
   }
 
   int node(const std::string& name, int mesh, std::vector<double> t, int parent) {
@@ -139,19 +110,6 @@ struct Builder {
     const int id = static_cast<int>(model.nodes.size() - 1);
     if (parent >= 0) model.nodes[static_cast<size_t>(parent)].children.push_back(id);
     return id;
-  }
-
-  void channel(tinygltf::Animation& anim, int node, const std::string& path, int input, int output) {
-    tinygltf::AnimationSampler s;
-    s.input = input;
-    s.output = output;
-    s.interpolation = "LINEAR";
-    anim.samplers.push_back(s);
-    tinygltf::AnimationChannel c;
-    c.sampler = static_cast<int>(anim.samplers.size() - 1);
-    c.target_node = node;
-    c.target_path = path;
-    anim.channels.push_back(c);
   }
 };
 
@@ -204,9 +162,9 @@ void writeSyntheticClip(const std::filesystem::path& glb, const SyntheticClipOpt
     const double step = o.georgeStepMetres * i / std::max(1, o.frames - 1);
     trans.insert(trans.end(), {0.0f, static_cast<float>(-0.02 * std::sin(i * 0.9)), static_cast<float>(step)});
   }
-  b.channel(anim, gilbertArm, "rotation", input, b.accessor(rot, TINYGLTF_TYPE_VEC4, 4));
-  b.channel(anim, gilbertHead, "weights", input, b.accessor(weights, TINYGLTF_TYPE_SCALAR, 1));
-  b.channel(anim, georgeRoot, "translation", input, b.accessor(trans, TINYGLTF_TYPE_VEC3, 3));
+  addLinearChannel(anim, gilbertArm, "rotation", input, b.accessor(rot, TINYGLTF_TYPE_VEC4, 4));
+  addLinearChannel(anim, gilbertHead, "weights", input, b.accessor(weights, TINYGLTF_TYPE_SCALAR, 1));
+  addLinearChannel(anim, georgeRoot, "translation", input, b.accessor(trans, TINYGLTF_TYPE_VEC3, 3));
   b.model.animations.push_back(anim);
   tinygltf::Scene scene;
   scene.nodes = {0, static_cast<int>(b.model.nodes.size() / 2)};
