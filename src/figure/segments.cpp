@@ -11,71 +11,68 @@ namespace {
 
 const glm::vec3 kX(1, 0, 0), kY(0, 1, 0), kZ(0, 0, 1);
 
-
 // The torso is lofted in four pieces that overlap at the spine joints, so bending opens no
 // gap. Stations: height fraction, half-width, half-depth, forward shift (V = -z here).
+// One piece, lofted up the body's axis from y0 to y1 (metres); each station's t is given as a
+// fraction of the body's height and placed between the piece's ends.
+Segment torsoPiece(const char* joint, float height, float y0, float y1, std::vector<Station> stations,
+                   float capFraction, const char* material) {
+  for (auto& st : stations) st.t = (st.t * height - y0) / (y1 - y0);
+  Segment s{joint, {}, false};
+  addPart(s, loft({0, y0, 0}, {0, y1, 0}, kX, stations, capFraction, 40, material));
+  return s;
+}
+
 Segment pelvis(const BodyLandmarks& b) {
-  Segment s{"sacroiliac", {}, false};
   const float H = b.height, hw = b.hipHalfWidth, hd = 0.060f * H * b.girth;
   const float y0 = b.crotchY - 0.01f * H, y1 = 0.612f * H;
-  auto t = [&](float y) { return (y * H - y0) / (y1 - y0); };
-  addPart(s, loft({0, y0, 0}, {0, y1, 0}, kX,
-                  {{t(0.472f), 0.55f * hw, 0.62f * hd, 2.4f, 0.0f},
-                   {t(0.500f), 0.86f * hw, 0.86f * hd, 2.6f, 0.0f},
-                   {t(0.530f), 0.98f * hw, 0.96f * hd, 2.6f, 0.0f},
-                   {t(0.565f), 0.93f * hw, 0.96f * hd, 2.6f, -0.2f * b.bellyDepth},
-                   {t(0.605f), b.waistHalfWidth, 0.95f * hd + 0.5f * b.bellyDepth, 2.4f, -0.5f * b.bellyDepth}},
-                  0.45f, 40, "trousers"));
-  return s;
+  return torsoPiece("sacroiliac", H, y0, y1,
+                    {{0.472f, 0.55f * hw, 0.62f * hd, 2.4f, 0.0f},
+                     {0.500f, 0.86f * hw, 0.86f * hd, 2.6f, 0.0f},
+                     {0.530f, 0.98f * hw, 0.96f * hd, 2.6f, 0.0f},
+                     {0.565f, 0.93f * hw, 0.96f * hd, 2.6f, -0.2f * b.bellyDepth},
+                     {0.605f, b.waistHalfWidth, 0.95f * hd + 0.5f * b.bellyDepth, 2.4f, -0.5f * b.bellyDepth}},
+                    0.45f, "trousers");
 }
 
 Segment abdomen(const BodyLandmarks& b) {
-  Segment s{"vl5", {}, false};
   const float H = b.height, hd = 0.057f * H * b.girth, bd = b.bellyDepth;
   const float cw = b.chestHalfWidth, cd = b.chestHalfDepth;
   const float y0 = 0.585f * H, y1 = 0.725f * H;
-  auto t = [&](float y) { return (y * H - y0) / (y1 - y0); };
   // The top covers the chest's rounded lower end and goes just inside the chest where both
   // run straight, so the two meet at a shallow angle and show no seam (the belly, when there
   // is one, curves in under the chest).
-  addPart(s, loft({0, y0, 0}, {0, y1, 0}, kX,
-                  {{t(0.590f), b.waistHalfWidth * 0.98f, hd + 0.5f * bd, 2.4f, -0.5f * bd},
-                   {t(0.630f), b.waistHalfWidth * 1.02f + 0.2f * bd, hd + bd, 2.4f, -0.9f * bd},
-                   {t(0.660f), 0.5f * (b.waistHalfWidth + cw) + 0.2f * bd, hd + 0.85f * bd, 2.4f, -0.75f * bd},
-                   {t(0.685f), 0.97f * cw + 0.1f * bd, 0.98f * cd + 0.4f * bd, 2.4f, -0.35f * bd},
-                   {t(0.720f), 0.975f * cw, 0.975f * cd, 2.4f, -0.03f * cd}},
-                  0.3f, 40, "shirt"));
-  return s;
+  return torsoPiece("vl5", H, y0, y1,
+                    {{0.590f, b.waistHalfWidth * 0.98f, hd + 0.5f * bd, 2.4f, -0.5f * bd},
+                     {0.630f, b.waistHalfWidth * 1.02f + 0.2f * bd, hd + bd, 2.4f, -0.9f * bd},
+                     {0.660f, 0.5f * (b.waistHalfWidth + cw) + 0.2f * bd, hd + 0.85f * bd, 2.4f, -0.75f * bd},
+                     {0.685f, 0.97f * cw + 0.1f * bd, 0.98f * cd + 0.4f * bd, 2.4f, -0.35f * bd},
+                     {0.720f, 0.975f * cw, 0.975f * cd, 2.4f, -0.03f * cd}},
+                    0.3f, "shirt");
 }
 
 Segment chest(const BodyLandmarks& b) {
-  Segment s{"vt10", {}, false};
   const float H = b.height, cw = b.chestHalfWidth, cd = b.chestHalfDepth;
   const float y0 = 0.680f * H, y1 = 0.800f * H;
-  auto t = [&](float y) { return (y * H - y0) / (y1 - y0); };
-  addPart(s, loft({0, y0, 0}, {0, y1, 0}, kX,
-                  {{t(0.685f), 0.96f * cw, 0.97f * cd, 2.4f, 0.0f},
-                   {t(0.730f), cw, cd, 2.4f, -0.05f * cd},
-                   {t(0.770f), 1.02f * cw, 1.02f * cd, 2.5f, -0.08f * cd},
-                   {t(0.798f), 1.02f * cw, 0.98f * cd, 2.5f, -0.06f * cd}},
-                  0.3f, 40, "shirt"));
-  return s;
+  return torsoPiece("vt10", H, y0, y1,
+                    {{0.685f, 0.96f * cw, 0.97f * cd, 2.4f, 0.0f},
+                     {0.730f, cw, cd, 2.4f, -0.05f * cd},
+                     {0.770f, 1.02f * cw, 1.02f * cd, 2.5f, -0.08f * cd},
+                     {0.798f, 1.02f * cw, 0.98f * cd, 2.5f, -0.06f * cd}},
+                    0.3f, "shirt");
 }
 
 // The shoulder yoke: from the chest up to the base of the neck, as wide as the shoulders.
 Segment yoke(const BodyLandmarks& b) {
-  Segment s{"vt1", {}, false};
   const float H = b.height, cw = b.chestHalfWidth, cd = b.chestHalfDepth;
   const float y0 = 0.770f * H, y1 = 0.846f * H;
-  auto t = [&](float y) { return (y * H - y0) / (y1 - y0); };
-  addPart(s, loft({0, y0, 0}, {0, y1, 0}, kX,
-                  {{t(0.775f), 1.02f * cw, 1.0f * cd, 2.5f, -0.08f * cd},
-                   {t(0.800f), 0.5f * (cw + b.shoulderX), 0.92f * cd, 2.8f, -0.02f * cd},
-                   {t(0.818f), 0.92f * b.shoulderX, 0.78f * cd, 3.0f, 0.06f * cd},
-                   {t(0.834f), 0.55f * b.shoulderX, 0.62f * cd, 2.4f, 0.10f * cd},
-                   {t(0.844f), 1.25f * b.neckRadius, 1.1f * b.neckRadius, 2.0f, 0.15f * cd}},
-                  0.4f, 40, "shirt"));
-  return s;
+  return torsoPiece("vt1", H, y0, y1,
+                    {{0.775f, 1.02f * cw, 1.0f * cd, 2.5f, -0.08f * cd},
+                     {0.800f, 0.5f * (cw + b.shoulderX), 0.92f * cd, 2.8f, -0.02f * cd},
+                     {0.818f, 0.92f * b.shoulderX, 0.78f * cd, 3.0f, 0.06f * cd},
+                     {0.834f, 0.55f * b.shoulderX, 0.62f * cd, 2.4f, 0.10f * cd},
+                     {0.844f, 1.25f * b.neckRadius, 1.1f * b.neckRadius, 2.0f, 0.15f * cd}},
+                    0.4f, "shirt");
 }
 
 Segment neck(const BodyLandmarks& b, const std::vector<JointSpec>& j) {
