@@ -12,8 +12,7 @@ std::string tableKey(const std::string& phoneSet) { return phoneSet == "radio" ?
 }  // namespace
 
 VisemeTable VisemeTable::load(const std::filesystem::path& file) {
-  auto doc = JsonDocument::parseFile(file);
-  return parse(doc->root());
+  return parse(JsonDocument::parseFile(file)->root());
 }
 
 VisemeTable VisemeTable::parse(const JsonNode& root) {

@@ -62,8 +62,7 @@ double largestDifference(const HandAngles& a, const HandAngles& b) {
 }
 
 HandshapeLibrary HandshapeLibrary::load(const std::filesystem::path& path) {
-  auto doc = JsonDocument::parseFile(path);
-  return parse(doc->root());
+  return parse(JsonDocument::parseFile(path)->root());
 }
 
 HandshapeLibrary HandshapeLibrary::parse(const JsonNode& root) {
