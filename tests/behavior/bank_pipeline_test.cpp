@@ -34,10 +34,6 @@ const BankRun& bankRun() {
   return run;
 }
 
-bool hasWord(const Gesture& g, const std::string& text) {
-  return std::any_of(g.words.begin(), g.words.end(), [&](const WordRef& w) { return w.text == text; });
-}
-
 const Gesture* find(const std::vector<Gesture>& list, int turn, const std::string& conceptName) {
   for (const auto& g : list)
     if (!g.words.empty() && g.words.front().turn == turn && g.conceptName == conceptName) return &g;

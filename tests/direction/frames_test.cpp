@@ -48,8 +48,7 @@ double meanAbsoluteDifference(const std::vector<float>& a, const std::vector<flo
 
 TEST_CASE("cuts detected in the rendered frames fall exactly on shots.json's boundaries", "[direction][render]") {
   const auto& run = test::bankRun();
-  const auto dir = test::copyOfBankRun("direction-cuts");
-  std::filesystem::copy_file(run.dir / "shots.json", dir / "shots.json");
+  const auto dir = test::copyOfDirectedBankRun("direction-cuts");
   const auto r = test::animconvIn("render scenes/bank.json --quiet --resolution 96x54 --spp 2", dir);
   INFO(r.output);
   REQUIRE(r.exitCode == 0);
@@ -89,8 +88,7 @@ TEST_CASE("frames rendered in chunks that cross shots are the bytes of one rende
       {fmt::format("{}:{}", first, cut1), fmt::format("{}:{}", cut1 + 1, last)},
       {fmt::format("{}:{}", first, cut2 + 1)}};
   for (size_t c = 0; c < chunkings.size(); ++c) {
-    const auto dir = test::copyOfBankRun("direction-chunks-" + std::to_string(c));
-    std::filesystem::copy_file(run.dir / "shots.json", dir / "shots.json");
+    const auto dir = test::copyOfDirectedBankRun("direction-chunks-" + std::to_string(c));
     for (const auto& chunk : chunkings[c]) {
       const auto r = test::animconvIn("render scenes/bank.json --quiet --resolution 96x54 --spp 2 --frames " + chunk +
                                           (c == 2 ? " --threads 1" : ""),
@@ -121,9 +119,8 @@ TEST_CASE("a cut back to a camera setup reuses its still plate, with the bytes o
     }
   REQUIRE(back > 0);
   const int64_t first = run.shots.shots[before].last, last = run.shots.shots[back].first + 1;
-  const auto whole = test::copyOfBankRun("direction-plate-whole");
-  const auto alone = test::copyOfBankRun("direction-plate-alone");
-  for (const auto& dir : {whole, alone}) std::filesystem::copy_file(run.dir / "shots.json", dir / "shots.json");
+  const auto whole = test::copyOfDirectedBankRun("direction-plate-whole");
+  const auto alone = test::copyOfDirectedBankRun("direction-plate-alone");
   const auto r = test::animconvIn(fmt::format("render scenes/bank.json --quiet --resolution 96x54 --spp 2 --frames {}:{} --report '{}'",
                                               first, last, (whole / "report.json").string()),
                                   whole);
@@ -197,8 +194,7 @@ TEST_CASE("a chunk that cuts through a shot gives the bytes of the shot drawn wh
 
 TEST_CASE("a frame is rendered again when its shot's camera changes", "[direction][render]") {
   const auto& run = test::bankRun();
-  const auto dir = test::copyOfBankRun("direction-reshoot");
-  std::filesystem::copy_file(run.dir / "shots.json", dir / "shots.json");
+  const auto dir = test::copyOfDirectedBankRun("direction-reshoot");
   const int64_t f = run.shots.shots[1].first;
   const std::string frames = fmt::format(" --frames {}:{}", f, f + 1);
   REQUIRE(test::animconvIn("render scenes/bank.json --quiet --resolution 64x36 --spp 1" + frames, dir).exitCode == 0);

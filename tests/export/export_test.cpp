@@ -36,9 +36,7 @@ std::vector<float> floats(const tinygltf::Model& m, int accessor) {
 }  // namespace
 
 TEST_CASE("animconv export writes the whole scene as glTF that the Khronos validator accepts", "[export]") {
-  const auto& run = test::bankRun();
-  const auto dir = test::copyOfBankRun("export-bank");
-  std::filesystem::copy_file(run.dir / "shots.json", dir / "shots.json");
+  const auto dir = test::copyOfDirectedBankRun("export-bank");
   const auto r = test::animconvIn("export scenes/bank.json --quiet", dir);
   INFO(r.output);
   REQUIRE(r.exitCode == 0);
@@ -51,6 +49,7 @@ TEST_CASE("animconv export writes the whole scene as glTF that the Khronos valid
   tinygltf::Model m;
   std::string err, warn;
   REQUIRE(loader.LoadBinaryFromFile(&m, &err, &warn, (dir / "scene.glb").string()));
+  const auto& run = test::bankRun();
   // The figures are animation.glb's.
   CHECK(nodeNamed(m, "Gilbert/skullbase") >= 0);
   CHECK(nodeNamed(m, "George/r_radiocarpal") >= 0);

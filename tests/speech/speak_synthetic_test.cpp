@@ -18,45 +18,39 @@ using test::makeWord;
 
 namespace {
 
+// A hand-built turn with its header as the plan and say stages write it.
+language::Utterance utterance(int index, std::string speaker, std::string addressee, std::string act,
+                              std::string mood, std::string text, std::vector<language::IntonationalPhrase> phrases) {
+  language::Utterance u;
+  u.index = index;
+  u.speaker = std::move(speaker);
+  u.addressee = std::move(addressee);
+  u.act = std::move(act);
+  u.mood = std::move(mood);
+  u.text = std::move(text);
+  u.phrases = std::move(phrases);
+  return u;
+}
+
+// A phrase whose last word carries its punctuation.
+language::IntonationalPhrase phrase(std::vector<language::Word> words, std::string punctuation, std::string boundary,
+                                    int nucleus, double pauseAfter = 0) {
+  words.back().punctuation = std::move(punctuation);
+  return {std::move(words), std::move(boundary), nucleus, pauseAfter};
+}
+
 language::Utterances questionAndAnswer() {
   language::Utterances u;
   u.scene = "bank";
-  language::Utterance q;
-  q.index = 0;
-  q.speaker = "Gilbert";
-  q.addressee = "George";
-  q.act = "ask";
-  q.mood = "question";
-  q.text = "Do you have a blank check?";
-  language::IntonationalPhrase qp;
-  qp.words = {makeWord("Do"), makeWord("you"), makeWord("have", "have"), makeWord("a"),
-              makeWord("blank", "blank"), makeWord("check", "check", "H*")};
-  qp.words.back().punctuation = "?";
-  qp.boundary = "H-H%";
-  qp.nucleus = 5;
-  q.phrases = {qp};
-
-  language::Utterance a;
-  a.index = 1;
-  a.speaker = "George";
-  a.addressee = "Gilbert";
-  a.act = "answer";
-  a.mood = "statement";
-  a.text = "Yes, I have a blank check.";
-  language::IntonationalPhrase yes;
-  yes.words = {makeWord("Yes", "", "H*")};
-  yes.words[0].punctuation = ",";
-  yes.boundary = "L-H%";
-  yes.nucleus = 0;
-  yes.pauseAfter = 0.2;
-  language::IntonationalPhrase rest;
-  rest.words = {makeWord("I"), makeWord("have", "have", "H*"), makeWord("a"), makeWord("blank", "blank"),
-                makeWord("check", "check")};
-  rest.words.back().punctuation = ".";
-  rest.boundary = "L-L%";
-  rest.nucleus = 1;
-  a.phrases = {yes, rest};
-  u.turns = {q, a};
+  auto question = phrase({makeWord("Do"), makeWord("you"), makeWord("have", "have"), makeWord("a"),
+                          makeWord("blank", "blank"), makeWord("check", "check", "H*")},
+                         "?", "H-H%", 5);
+  auto yes = phrase({makeWord("Yes", "", "H*")}, ",", "L-H%", 0, 0.2);
+  auto rest = phrase({makeWord("I"), makeWord("have", "have", "H*"), makeWord("a"), makeWord("blank", "blank"),
+                      makeWord("check", "check")},
+                     ".", "L-L%", 1);
+  u.turns = {utterance(0, "Gilbert", "George", "ask", "question", "Do you have a blank check?", {question}),
+             utterance(1, "George", "Gilbert", "answer", "statement", "Yes, I have a blank check.", {yes, rest})};
   return u;
 }
 

@@ -94,4 +94,10 @@ std::filesystem::path copyOfBankRun(const std::string& name) {
   return dir;
 }
 
+std::filesystem::path copyOfDirectedBankRun(const std::string& name) {
+  const auto dir = copyOfBankRun(name);
+  std::filesystem::copy_file(bankRun().dir / "shots.json", dir / "shots.json");
+  return dir;
+}
+
 }  // namespace animconv::test

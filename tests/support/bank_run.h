@@ -37,4 +37,7 @@ glm::dvec3 onFilm(const direction::Shot& shot, double aspect, glm::dvec3 p);
 // A fresh run folder holding the shared run's speech.json, score.json and animation.glb.
 std::filesystem::path copyOfBankRun(const std::string& name);
 
+// The same with the shared run's shots.json: a folder ready for render and export.
+std::filesystem::path copyOfDirectedBankRun(const std::string& name);
+
 }  // namespace animconv::test

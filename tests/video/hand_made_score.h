@@ -17,39 +17,43 @@ inline speech::Word word(const std::string& text, double start, double end, std:
   return w;
 }
 
+// One intonational phrase spoken from its first word's start to its last word's end.
+inline speech::Phrase spokenPhrase(std::string boundary, std::vector<speech::Word> words, int nucleus) {
+  speech::Phrase p;
+  p.boundary = std::move(boundary);
+  p.start = words.front().start;
+  p.end = words.back().end;
+  p.nucleus = nucleus;
+  p.words = std::move(words);
+  return p;
+}
+
+// A turn of one phrase, timed by it.
+inline speech::Turn spokenTurn(int index, std::string speaker, std::string addressee, std::string text,
+                               speech::Phrase phrase) {
+  speech::Turn t;
+  t.index = index;
+  t.speaker = std::move(speaker);
+  t.addressee = std::move(addressee);
+  t.text = std::move(text);
+  t.start = phrase.start;
+  t.end = phrase.end;
+  t.phrases = {std::move(phrase)};
+  return t;
+}
+
 inline speech::Timeline handMadeTimeline() {
   speech::Timeline t;
   t.scene = "bank";
   t.duration = 3.0;
-  speech::Turn ask;
-  ask.index = 0;
-  ask.speaker = "Gilbert";
-  ask.addressee = "George";
-  ask.text = "Do you have a blank check?";
-  ask.start = 0.1;
-  ask.end = 1.5;
-  speech::Phrase q;
-  q.boundary = "H-H%";
-  q.start = 0.1;
-  q.end = 1.5;
-  q.words = {word("do", 0.1, 0.25), word("you", 0.25, 0.4), word("have", 0.4, 0.6), word("a", 0.6, 0.7),
-             word("blank", 0.7, 1.0), word("check", 1.0, 1.5, "H*")};
-  q.nucleus = 5;
-  ask.phrases = {q};
-  speech::Turn answer;
-  answer.index = 1;
-  answer.speaker = "George";
-  answer.addressee = "Gilbert";
-  answer.text = "Yes, I do.";
-  answer.start = 1.9;
-  answer.end = 2.8;
-  speech::Phrase a;
-  a.boundary = "L-L%";
-  a.start = 1.9;
-  a.end = 2.8;
-  a.words = {word("yes", 1.9, 2.2, "H*"), word("i", 2.3, 2.5), word("do", 2.5, 2.8)};
-  answer.phrases = {a};
-  t.turns = {ask, answer};
+  t.turns = {spokenTurn(0, "Gilbert", "George", "Do you have a blank check?",
+                        spokenPhrase("H-H%",
+                                     {word("do", 0.1, 0.25), word("you", 0.25, 0.4), word("have", 0.4, 0.6),
+                                      word("a", 0.6, 0.7), word("blank", 0.7, 1.0), word("check", 1.0, 1.5, "H*")},
+                                     5)),
+             spokenTurn(1, "George", "Gilbert", "Yes, I do.",
+                        spokenPhrase("L-L%", {word("yes", 1.9, 2.2, "H*"), word("i", 2.3, 2.5), word("do", 2.5, 2.8)},
+                                     -1))};
   return t;
 }
 
@@ -69,10 +73,11 @@ inline behavior::Score handMadeScore() {
   gilbert.face = {{"AU1", "conversational-signal", 1.0, 1.1, 1.4, 1.5, 1, "accent on 'check'"},
                   {"AU2", "conversational-signal", 1.0, 1.1, 1.4, 1.5, 1, "accent on 'check'"},
                   {"AU45", "punctuator", 1.5, 1.55, 1.6, 1.65, 1, "pause after turn 0"}};
-  gilbert.gaze = {{0.1, 0.3, "away-left", {0, 0, 0}, "beginning-of-turn"}, {1.2, 0.3, "other", {0, 0, 0}, "end-of-turn"}};
+  gilbert.gaze = {{0.1, 0.3, "away-left", {0, 0, 0}, "beginning-of-turn", ""},
+                  {1.2, 0.3, "other", {0, 0, 0}, "end-of-turn", ""}};
   behavior::AgentScore george;
   george.agent = "George";
-  george.gaze = {{0.0, 0.3, "other", {0, 0, 0}, "listener"}};
+  george.gaze = {{0.0, 0.3, "other", {0, 0, 0}, "listener", ""}};
   behavior::HeadMove nod;
   nod.start = 1.9;
   nod.end = 2.3;

@@ -20,6 +20,14 @@ video::MuxRequest syntheticClip(const fs::path& dir) { return test::syntheticCli
 
 double number(const nlohmann::json& j, const char* key) { return std::stod(j.at(key).get<std::string>()); }
 
+// The MP4's sound is `wav`'s, within a sample (searched over +-10 ms).
+void checkSameSound(const std::vector<float>& wav, const std::vector<float>& mp4) {
+  const auto c = test::bestCorrelation(wav, mp4, 160);
+  INFO("best lag " << c.lag << " samples, coefficient " << c.coefficient);
+  CHECK(c.coefficient > 0.95);
+  CHECK(std::abs(c.lag) <= 1);
+}
+
 
 }  // namespace
 
@@ -83,10 +91,7 @@ TEST_CASE("the decoded audio is the WAV's, at the same instants") {
   const std::vector<float> wav = test::decodeAudio(r.wav, 16000);
   const std::vector<float> mp4 = test::decodeAudio(r.output, 16000);
   REQUIRE(mp4.size() >= wav.size());
-  const auto c = test::bestCorrelation(wav, mp4, 160);  // +-10 ms
-  INFO("best lag " << c.lag << " samples, coefficient " << c.coefficient);
-  CHECK(c.coefficient > 0.95);
-  CHECK(std::abs(c.lag) <= 1);
+  checkSameSound(wav, mp4);
 }
 
 TEST_CASE("a clip from frame 12 on carries the sound from 0.4 s on") {
@@ -99,10 +104,7 @@ TEST_CASE("a clip from frame 12 on carries the sound from 0.4 s on") {
   std::vector<float> wav = test::decodeAudio(r.wav, 16000);
   wav.erase(wav.begin(), wav.begin() + 6400);  // 0.4 s
   wav.resize(9600);                            // 0.6 s
-  const auto c = test::bestCorrelation(wav, test::decodeAudio(r.output, 16000), 160);
-  INFO("best lag " << c.lag << " samples, coefficient " << c.coefficient);
-  CHECK(c.coefficient > 0.95);
-  CHECK(std::abs(c.lag) <= 1);
+  checkSameSound(wav, test::decodeAudio(r.output, 16000));
 }
 
 TEST_CASE("the same frames and sound give the same bytes") {
