@@ -107,7 +107,7 @@ LexicalEntry parseLexicalEntry(const std::string& name, const JsonNode& node) {
 void addDialogueConcepts(std::map<std::string, LexicalEntry>& lexicon) {
   auto add = [&](const std::string& name, SemanticClass c, std::map<std::string, std::string> forms) {
     if (lexicon.count(name)) return;
-    lexicon[name] = LexicalEntry{name, c, std::move(forms)};
+    lexicon[name] = LexicalEntry{name, c, std::move(forms), {}};
   };
   add("help", SemanticClass::Abstract, {{"verb", "help"}});
   add("get", SemanticClass::None, {{"verb", "get"}});
