@@ -30,13 +30,6 @@ nlohmann::json render(const fs::path& dir, const std::string& frames) {
   return nlohmann::json::parse(bytesOf(dir / "render-report.json"));
 }
 
-// A fresh run folder of the bank up to direct.
-fs::path runFolder(const std::string& name) {
-  const fs::path dir = test::copyOfBankRun(name);
-  fs::copy_file(test::bankRun().dir / "shots.json", dir / "shots.json");
-  return dir;
-}
-
 std::vector<fs::path> plateFiles(const fs::path& dir) {
   std::vector<fs::path> out;
   if (fs::is_directory(dir / "plates"))
@@ -48,8 +41,8 @@ std::vector<fs::path> plateFiles(const fs::path& dir) {
 
 TEST_CASE("a render reads the still plate an earlier render of its camera wrote, with the same frame bytes",
           "[direction][render]") {
-  const fs::path fresh = runFolder("plates-fresh");
-  const fs::path again = runFolder("plates-again");
+  const fs::path fresh = test::copyOfDirectedBankRun("plates-fresh");
+  const fs::path again = test::copyOfDirectedBankRun("plates-again");
   const auto first = render(fresh, "0:2");
   CHECK(first["stillPlatesRead"] == 0);
   const auto plates = plateFiles(fresh);
@@ -66,7 +59,7 @@ TEST_CASE("a render reads the still plate an earlier render of its camera wrote,
   }
 
   // A damaged plate (cut short) is traced again and written whole; the frames do not change.
-  const fs::path damaged = runFolder("plates-damaged");
+  const fs::path damaged = test::copyOfDirectedBankRun("plates-damaged");
   fs::create_directories(damaged / "plates");
   const std::string whole = bytesOf(plates.front());
   {
@@ -100,7 +93,7 @@ TEST_CASE("render --plates-only traces every shot's plate and no frame: a render
                          shots.shots[0].fovDegrees == shots.shots[1].fovDegrees;
   const int64_t cameras = oneCamera ? 1 : 2;
 
-  const fs::path dir = runFolder("plates-pass");
+  const fs::path dir = test::copyOfDirectedBankRun("plates-pass");
   const auto platesOnly = [&dir, &frames] {
     const auto r = test::animconvIn("render scenes/bank.json --resolution 96x54 --spp 2 --plates-only --frames " +
                                         frames + " --report " + (dir / "plates-report.json").string(),
@@ -121,7 +114,7 @@ TEST_CASE("render --plates-only traces every shot's plate and no frame: a render
   CHECK(drawn["rendered"] == 2);
   CHECK(drawn["stillPlatesTraced"] == 0);
   CHECK(drawn["stillPlatesRead"] == cameras);
-  const fs::path traced = runFolder("plates-pass-traced");
+  const fs::path traced = test::copyOfDirectedBankRun("plates-pass-traced");
   const auto itself = render(traced, frames);
   CHECK(itself["stillPlatesTraced"] == cameras);
   for (const int64_t f : {cut - 1, cut}) {
