@@ -35,6 +35,7 @@ function(animconv_test name)
   add_executable(test_${name} ${ARG_SOURCES})
   target_link_libraries(test_${name} PRIVATE animconv_test_main ${ARG_DEPS})
   animconv_warnings(test_${name})
+  animconv_test_code(test_${name})
   catch_discover_tests(test_${name}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     TEST_PREFIX "${name}."

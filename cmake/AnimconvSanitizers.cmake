@@ -25,3 +25,13 @@ if(ANIMCONV_FUZZ)
   # Coverage for the fuzzer in every library; the fuzz targets themselves link -fsanitize=fuzzer.
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
+
+# animconv_test_code(TARGET): a test program's own code compiles at -O0 in a sanitized build.
+# The tests spend their time in the stages' libraries and in animconv, which keep -O2; the
+# test files are mostly Catch2 assertions, which take minutes per file to optimise under the
+# sanitizers and gain nothing from it.
+function(animconv_test_code target)
+  if(ANIMCONV_SANITIZE)
+    target_compile_options(${target} PRIVATE -O0)
+  endif()
+endfunction()

@@ -6,6 +6,7 @@
 add_library(animconv_test_main STATIC support/catch_main.cpp support/test_support.cpp)
 target_link_libraries(animconv_test_main PUBLIC Catch2::Catch2 animconv::core)
 target_include_directories(animconv_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+animconv_test_code(animconv_test_main)
 set(ANIMCONV_TEST_SUPPORT ${CMAKE_CURRENT_SOURCE_DIR}/support)
 
 # One folder of tests per stage; a stage's tests live in tests/<stage>/.

@@ -56,7 +56,8 @@ TEST_CASE("a stroke soon after the turn begins is foreshortened") {
   CHECK(g.phases.start >= t.turns[1].start - 1e-9);  // not before George has finished
   CHECK(g.phases.ready - g.phases.start < 0.45);
   // Made smaller: some pose moved toward rest from the dictionary's.
-  const auto& proto = loadGestureDictionary("models/gestures.json").gestures.at("account");
+  const auto dictionary = loadGestureDictionary("models/gestures.json");
+  const auto& proto = dictionary.gestures.at("account");
   CHECK(nlohmann::json(g.trajectory).dump() != nlohmann::json(proto.trajectory).dump());
 }
 
