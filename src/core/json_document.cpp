@@ -207,6 +207,16 @@ std::shared_ptr<const JsonDocument> JsonDocument::parseText(std::string text, st
     auto colon = what.find("syntax error");
     if (colon != std::string::npos) what = what.substr(colon);
     throw Error(FileLoc{doc->fileName_, line, col}, "", "invalid JSON: " + what);
+  } catch (const Json::out_of_range& e) {
+    // A number beyond a double's range ("1e400"): the library names the number but not where
+    // it is; its first appearance in the text is where an editor would look.
+    const std::string what = e.what();
+    const size_t open = what.find('\''), close = what.rfind('\'');
+    const std::string number = open < close ? what.substr(open + 1, close - open - 1) : "";
+    const size_t at = number.empty() ? std::string::npos : text.find(number);
+    auto [line, col] = at == std::string::npos ? std::pair<int, int>{0, 0} : lineColumn(text, at);
+    throw Error(FileLoc{doc->fileName_, line, col}, "",
+                "invalid JSON: the number " + number + " is beyond the range of a double (about 1.8e308)");
   }
   Locator(text, doc->fileName_, doc->locations_).run();
   return doc;

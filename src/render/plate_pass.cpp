@@ -5,6 +5,7 @@
 #include <chrono>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/error.h"
@@ -34,13 +35,13 @@ PlatePassReport makeStillPlates(const RenderJob& job) {
   const size_t pixels = static_cast<size_t>(settings.width) * static_cast<size_t>(settings.height);
 
   // One plate per settings key: shots of one camera setup (a cut back to it) share theirs.
-  std::vector<size_t> toTrace;
+  std::vector<std::pair<size_t, std::string>> toTrace;  // a shot and its plate's key
   std::set<std::string> seen;
   for (size_t i = shots.indexAt(first); i <= shots.indexAt(last); ++i) {
     const std::string key = keys.at(std::max(first, shots.shots[i].first)).settings;
     if (!seen.insert(key).second) continue;
     if (files.load(key, pixels)) ++report.existed;
-    else toTrace.push_back(i);
+    else toTrace.emplace_back(i, key);
   }
 
   if (!toTrace.empty()) {
@@ -51,9 +52,8 @@ PlatePassReport makeStillPlates(const RenderJob& job) {
       const LightRig lights = lightsFor(scene);
       const float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
       ProgressReporter progress("plates", static_cast<int64_t>(toTrace.size()), job.quiet);
-      for (const size_t i : toTrace) {
+      for (const auto& [i, key] : toTrace) {
         const direction::Shot& shot = shots.shots[i];
-        const std::string key = keys.at(std::max(first, shot.first)).settings;
         const auto plate = traceStillPlate(world, cameraOf(shot, aspect), lights, settings);
         if (!files.save(key, *plate))
           throw Error(files.pathFor(key).string() + ": could not write the still plate");

@@ -40,6 +40,18 @@ TEST_CASE("a syntax error points at the offending token") {
   REQUIRE(msg.rfind("e.json:3:3: invalid JSON: syntax error", 0) == 0);
 }
 
+TEST_CASE("a number beyond a double's range is bad input at the number, not a library exception") {
+  const std::string msg = errorOf([] { JsonDocument::parseText("{\n  \"a\": [1,\n   1e400]\n}", "big.json"); });
+  CHECK(msg == "big.json:3:4: invalid JSON: the number 1e400 is beyond the range of a double (about 1.8e308)");
+  bool input = false;
+  try {
+    JsonDocument::parseText("-2e999", "big.json");
+  } catch (const Error& e) {
+    input = e.isInputError();
+  }
+  CHECK(input);
+}
+
 TEST_CASE("ranges and enums say what they accept") {
   auto doc = JsonDocument::parseText("{\"n\": 5, \"k\": \"blue\", \"i\": 2.5}", "r.json");
   REQUIRE(errorOf([&] { doc->root()["n"].asNumber(0, 1); }) ==
