@@ -87,15 +87,12 @@ std::unique_ptr<ChildStage> startSegmentEncoder(const StageContext& ctx, const r
 // or with --plates-only the still plates alone.
 void stageRender(const StageContext& ctx) {
   keepFreedMemory();
-  render::RenderJob job;
+  const render::RenderSize size = renderSizeOf(ctx);
+  render::RenderJob job(size);
   job.scene = &ctx.scene;
   job.animation = ctx.outDir / "animation.glb";
   job.shots = ctx.outDir / "shots.json";
   job.framesDir = ctx.outDir / "frames";
-  const render::RenderSize size = renderSizeOf(ctx);
-  job.width = size.width;
-  job.height = size.height;
-  job.spp = size.spp;
   job.frames = ctx.frames;
   job.layerFrames = ctx.layerFrames;
   job.threads = ctx.threads;

@@ -11,21 +11,13 @@ StageContext makeContext(const Options& o) {
   ctx.scenePath = o.scenePath;
   ctx.outDir = o.outDir.empty() ? std::filesystem::path("render") / ctx.scene.name
                                 : std::filesystem::path(o.outDir);
-  ctx.threads = o.threads;
-  ctx.quiet = o.quiet;
-  ctx.preview = o.preview;
+  static_cast<StageSwitches&>(ctx) = o;
   if (!o.resolution.empty()) ctx.resolution = parseResolution(o.resolution);
   if (o.spp > 0) ctx.spp = o.spp;
   if (!o.frames.empty()) ctx.frames = parseFrameRange(o.frames);
   if (!o.layerFrames.empty()) ctx.layerFrames = parseFrameRange(o.layerFrames, "--set-layer-frames");
   if (!o.encodeSegmentsOf.empty()) ctx.encodeSegmentsOf = parseFrameRange(o.encodeSegmentsOf, "--encode-segments");
   if (!o.segmentsWithin.empty()) ctx.segmentsWithin = parseFrameRange(o.segmentsWithin, "--segments-within");
-  ctx.discardFrames = o.discardFrames;
-  ctx.trace = o.trace;
-  ctx.framesFromStdin = o.framesFromStdin;
-  ctx.verifyFrames = o.verifyFrames;
-  ctx.renderReport = o.renderReport;
-  ctx.platesOnly = o.platesOnly;
   if (o.camera == "fixed") ctx.scene.stage.camera = scene::Camera{};  // the default two-shot
   if (o.camera == "auto") ctx.scene.stage.camera.direction = scene::CameraDirection::Auto;
   ProgressReporter::setQuietByDefault(o.quiet);

@@ -8,21 +8,13 @@
 
 namespace animconv::cli {
 
-struct Options {
+// The switches as the stages read them (StageSwitches), and the values still to be parsed.
+struct Options : StageSwitches {
   std::string scenePath;
   std::string outDir;
-  int threads = 0;
-  bool quiet = false;
-  bool preview = false;
   std::string resolution;
   int spp = 0;
   std::string frames;
-  bool discardFrames = false;
-  bool trace = false;
-  bool framesFromStdin = false;
-  bool verifyFrames = false;
-  std::string renderReport;
-  bool platesOnly = false;
   std::string layerFrames;
   std::string encodeSegmentsOf;
   std::string segmentsWithin;

@@ -14,23 +14,28 @@
 
 namespace animconv::cli {
 
-struct StageContext {
+// The command line's switches, which a stage reads as they were given (cli/options.h holds
+// them while parsing, the context passes them on).
+struct StageSwitches {
+  int threads = 0;                // 0: all cores
+  bool quiet = false;
+  bool preview = false;           // small and fast
+  bool discardFrames = false;     // --discard-frames
+  bool trace = false;             // --trace: write the nets' transitions
+  bool framesFromStdin = false;   // mux: run hands the frames over
+  bool verifyFrames = false;      // mux: refuse a missing or stale frame
+  bool platesOnly = false;        // render --plates-only: the still plates, no frame
+  std::string renderReport;       // render --report: its timings as JSON
+};
+
+struct StageContext : StageSwitches {
   scene::Scene scene;
   std::filesystem::path scenePath;                         // the file it was read from
   std::filesystem::path outDir;                            // render/<scene name>/ by default
-  int threads = 0;                                         // 0: all cores
-  bool quiet = false;
-  bool preview = false;                                    // small and fast
   std::optional<std::pair<int, int>> resolution;           // --resolution WxH
   std::optional<int> spp;                                  // --spp N
   std::optional<std::pair<int64_t, int64_t>> frames;       // --frames A:B (inclusive)
   std::optional<std::pair<int64_t, int64_t>> layerFrames;  // render --set-layer-frames A:B
-  bool discardFrames = false;                              // --discard-frames
-  bool trace = false;                                      // --trace: write the nets' transitions
-  bool framesFromStdin = false;                            // mux: run hands the frames over
-  bool verifyFrames = false;                               // mux: refuse a missing or stale frame
-  std::filesystem::path renderReport;                      // render --report: its timings as JSON
-  bool platesOnly = false;                                 // render --plates-only: the still plates, no frame
   // render --encode-segments A:B: the video segments of clip A:B within --frames are encoded
   // as they are drawn, by a mux child (mux --segments-within), for a farm's mux to join.
   std::optional<std::pair<int64_t, int64_t>> encodeSegmentsOf;

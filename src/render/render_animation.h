@@ -14,17 +14,19 @@
 
 #include "render/animation_clip.h"
 #include "render/frame_files.h"
+#include "render/render_size.h"
 #include "direction/shots.h"
 #include "scene/scene.h"
 
 namespace animconv::render {
 
-struct RenderJob {
+// What to render; its size and samples are a RenderSize (render_size.h).
+struct RenderJob : RenderSize {
+  explicit RenderJob(RenderSize size = {}) : RenderSize(size) {}
   const scene::Scene* scene = nullptr;
   std::filesystem::path animation;                    // animation.glb
   std::filesystem::path shots;                        // shots.json (animconv direct)
   std::filesystem::path framesDir;                    // <run>/frames
-  int width = 1280, height = 720, spp = 4;
   std::optional<std::pair<int64_t, int64_t>> frames;  // inclusive; clamped to the clip
   // The frames whose figures the first set layer makes room for (default: `frames`). A chunk
   // of a longer clip may pass the clip's frames; its frames are the whole render's bytes

@@ -10,7 +10,7 @@
 namespace animconv::render {
 
 struct RenderSize {
-  int width = 0, height = 0, spp = 0;
+  int width = 1280, height = 720, spp = 4;  // the scene's defaults (scene/scene.h)
 };
 
 inline RenderSize renderSizeFor(const scene::Scene& scene, bool preview,

@@ -49,6 +49,33 @@ const Word& word(const Utterance& u, const std::string& text, int nth = 0) {
   throw;
 }
 
+// What a word is marked with, as far as a test cares: an empty field is not checked, an
+// accent "none" is no accent.
+struct Marks {
+  std::string accent, info, status, semanticClass, conceptName, referent;
+};
+
+void checkMarks(const Word& w, const Marks& m) {
+  INFO("word '" << w.text << "'");
+  if (!m.accent.empty()) CHECK(w.accent.value_or("none") == m.accent);
+  if (!m.info.empty()) CHECK(w.info == m.info);
+  if (!m.status.empty()) CHECK(w.status == m.status);
+  if (!m.semanticClass.empty()) CHECK(w.semanticClass == m.semanticClass);
+  if (!m.conceptName.empty()) CHECK(w.conceptName == m.conceptName);
+  if (!m.referent.empty()) CHECK(w.referent == m.referent);
+}
+
+// A phrase's words, its boundary tone, the word of its nucleus and whether a pause follows.
+void checkPhrase(const IntonationalPhrase& ip, const std::string& words, const std::string& boundary,
+                 const std::string& nucleusWord, bool pauseAfter) {
+  std::string text;
+  for (const auto& w : ip.words) text += (text.empty() ? "" : " ") + w.text;
+  CHECK(text == words);
+  CHECK(ip.boundary == boundary);
+  CHECK(nucleus(ip).text == nucleusWord);
+  CHECK((ip.pauseAfter > 0) == pauseAfter);
+}
+
 }  // namespace
 
 TEST_CASE("Do you have a blank CHECK: nuclear accent on check, secondary on blank, a rise") {
@@ -59,11 +86,8 @@ TEST_CASE("Do you have a blank CHECK: nuclear accent on check, secondary on blan
   CHECK(nucleus(q.phrases[0]).text == "check");
   CHECK(accented(q) == std::vector<std::string>{"blank H*", "check H*"});
   const Word& check = word(q, "check");
-  CHECK(check.info == "rheme");
+  checkMarks(check, {.info = "rheme", .status = "hearer-new", .semanticClass = "concrete", .conceptName = "check"});
   CHECK(check.focus);
-  CHECK(check.status == "hearer-new");
-  CHECK(check.semanticClass == "concrete");
-  CHECK(check.conceptName == "check");
 }
 
 TEST_CASE("Do you have an account for the check: nuclear accent on account, the old check is unaccented") {
@@ -71,10 +95,8 @@ TEST_CASE("Do you have an account for the check: nuclear accent on account, the 
   CHECK(q.phrases[0].boundary == "H-H%");
   CHECK(nucleus(q.phrases[0]).text == "account");
   CHECK(accented(q) == std::vector<std::string>{"account H*"});
-  CHECK(word(q, "account").semanticClass == "abstract");
-  CHECK(word(q, "account").status == "hearer-new");
-  CHECK(word(q, "check").status == "old");
-  CHECK(word(q, "check").referent == "check1");
+  checkMarks(word(q, "account"), {.status = "hearer-new", .semanticClass = "abstract"});
+  checkMarks(word(q, "check"), {.status = "old", .referent = "check1"});
 }
 
 TEST_CASE("answers fall: Yes is its own phrase, the answer's new amount is the rheme") {
@@ -84,58 +106,36 @@ TEST_CASE("answers fall: Yes is its own phrase, the answer's new amount is the r
   CHECK(a.phrases[1].boundary == "L-L%");
   CHECK(nucleus(a.phrases[0]).text == "Yes");
   CHECK(nucleus(a.phrases[1]).text == "eighty");
-  CHECK(word(a, "eighty").accent == "H*");
-  CHECK(word(a, "eighty").info == "rheme");
-  CHECK(word(a, "account").info == "theme");
-  CHECK(word(a, "contains").accent == std::nullopt);
-  CHECK(word(a, "eighty").status == "discourse-new-hearer-old");
+  checkMarks(word(a, "eighty"), {.accent = "H*", .info = "rheme", .status = "discourse-new-hearer-old"});
+  checkMarks(word(a, "account"), {.info = "theme"});
+  checkMarks(word(a, "contains"), {.accent = "none"});
 }
 
 TEST_CASE("Get the chEck made OUT to you for fifty dollars <pause> And thEn <pause> I can withdrAw fifty dollars for you") {
   const auto& p = turn("Get the check made out to you for fifty dollars and then I can withdraw fifty dollars for you.");
   CHECK(p.act == "propose");
   REQUIRE(p.phrases.size() == 3);
-  auto text = [](const IntonationalPhrase& ip) {
-    std::string s;
-    for (const auto& w : ip.words) s += (s.empty() ? "" : " ") + w.text;
-    return s;
-  };
-  CHECK(text(p.phrases[0]) == "Get the check made out to you for fifty dollars");
-  CHECK(text(p.phrases[1]) == "and then");
-  CHECK(text(p.phrases[2]) == "I can withdraw fifty dollars for you");
   CHECK(accented(p) == std::vector<std::string>{"check L+H*", "out H*", "then H*", "withdraw H*"});
-  CHECK(p.phrases[0].boundary == "L-H%");
-  CHECK(p.phrases[1].boundary == "L-H%");
-  CHECK(p.phrases[2].boundary == "L-L%");
-  CHECK(p.phrases[0].pauseAfter > 0);
-  CHECK(p.phrases[1].pauseAfter > 0);
-  CHECK(p.phrases[2].pauseAfter == 0);
-  CHECK(nucleus(p.phrases[0]).text == "out");
-  CHECK(nucleus(p.phrases[1]).text == "then");
-  CHECK(nucleus(p.phrases[2]).text == "withdraw");
+  checkPhrase(p.phrases[0], "Get the check made out to you for fifty dollars", "L-H%", "out", true);
+  checkPhrase(p.phrases[1], "and then", "L-H%", "then", true);
+  checkPhrase(p.phrases[2], "I can withdraw fifty dollars for you", "L-L%", "withdraw", false);
   // The check is the contrasted theme (after the account), made-out the rheme.
-  CHECK(word(p, "check").info == "theme");
-  CHECK(word(p, "out").info == "rheme");
-  CHECK(word(p, "withdraw").semanticClass == "abstract");
-  CHECK(word(p, "withdraw").conceptName == "withdraw");
-  CHECK(word(p, "fifty").status == "old");
+  checkMarks(word(p, "check"), {.info = "theme"});
+  checkMarks(word(p, "out"), {.info = "rheme"});
+  checkMarks(word(p, "withdraw"), {.semanticClass = "abstract", .conceptName = "withdraw"});
+  checkMarks(word(p, "fifty"), {.status = "old"});
 }
 
 TEST_CASE("the paper's Figure 2 and 4 lines carry what the gestures need") {
   const auto& help = turn("Will you help me get fifty dollars?");
-  CHECK(word(help, "help").accent == "H*");
-  CHECK(word(help, "help").semanticClass == "abstract");
-  CHECK(word(help, "help").info == "rheme");
-  CHECK(word(help, "fifty").status == "discourse-new-hearer-old");
-  CHECK(word(help, "dollars").status == "discourse-new-hearer-old");
+  checkMarks(word(help, "help"), {.accent = "H*", .info = "rheme", .semanticClass = "abstract"});
+  checkMarks(word(help, "fifty"), {.status = "discourse-new-hearer-old"});
+  checkMarks(word(help, "dollars"), {.status = "discourse-new-hearer-old"});
   const auto& write = turn("You can write the check.");
-  CHECK(word(write, "write").accent == "H*");
-  CHECK(word(write, "write").semanticClass == "concrete");
-  CHECK(word(write, "write").status == "hearer-new");
+  checkMarks(word(write, "write"), {.accent = "H*", .status = "hearer-new", .semanticClass = "concrete"});
   const auto& wait = turn("I will wait for you to withdraw fifty dollars for me.");
   CHECK(accented(wait) == std::vector<std::string>{"wait H*"});
-  CHECK(word(wait, "wait").conceptName == "wait-for");
-  CHECK(word(wait, "wait").status == "hearer-new");
+  checkMarks(word(wait, "wait"), {.status = "hearer-new", .conceptName = "wait-for"});
   CHECK(turn("All right.").phrases.at(0).boundary == "L-L%");
 }
 
