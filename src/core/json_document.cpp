@@ -41,6 +41,27 @@ size_t tokenStart(const std::string& text, size_t end) {
   return i;
 }
 
+// Where the number token `number` first stands in JSON text: outside string literals and
+// whole (not the tail of a longer number). npos when it does not.
+size_t numberTokenAt(const std::string& text, const std::string& number) {
+  const auto partOfNumber = [](char c) {
+    return std::isdigit(static_cast<unsigned char>(c)) || std::string_view("+-.eE").find(c) != std::string_view::npos;
+  };
+  bool inString = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (inString) {
+      if (text[i] == '\\') ++i;
+      else if (text[i] == '"') inString = false;
+    } else if (text[i] == '"') {
+      inString = true;
+    } else if (text.compare(i, number.size(), number) == 0 && (i == 0 || !partOfNumber(text[i - 1])) &&
+               (i + number.size() == text.size() || !partOfNumber(text[i + number.size()]))) {
+      return i;
+    }
+  }
+  return std::string::npos;
+}
+
 std::string escapePointerToken(const std::string& key) {
   std::string out;
   for (char c : key) {
@@ -209,11 +230,11 @@ std::shared_ptr<const JsonDocument> JsonDocument::parseText(std::string text, st
     throw Error(FileLoc{doc->fileName_, line, col}, "", "invalid JSON: " + what);
   } catch (const Json::out_of_range& e) {
     // A number beyond a double's range ("1e400"): the library names the number but not where
-    // it is; its first appearance in the text is where an editor would look.
+    // it is. It stops at the first such number, so the first token that spells it is the one.
     const std::string what = e.what();
     const size_t open = what.find('\''), close = what.rfind('\'');
     const std::string number = open < close ? what.substr(open + 1, close - open - 1) : "";
-    const size_t at = number.empty() ? std::string::npos : text.find(number);
+    const size_t at = number.empty() ? std::string::npos : numberTokenAt(text, number);
     auto [line, col] = at == std::string::npos ? std::pair<int, int>{0, 0} : lineColumn(text, at);
     throw Error(FileLoc{doc->fileName_, line, col}, "",
                 "invalid JSON: the number " + number + " is beyond the range of a double (about 1.8e308)");

@@ -43,6 +43,9 @@ TEST_CASE("a syntax error points at the offending token") {
 TEST_CASE("a number beyond a double's range is bad input at the number, not a library exception") {
   const std::string msg = errorOf([] { JsonDocument::parseText("{\n  \"a\": [1,\n   1e400]\n}", "big.json"); });
   CHECK(msg == "big.json:3:4: invalid JSON: the number 1e400 is beyond the range of a double (about 1.8e308)");
+  // The same characters in a string before it are not the number.
+  CHECK(errorOf([] { JsonDocument::parseText("{\"note\": \"x 1e400\",\n \"n\": 1e400}", "big.json"); })
+            .rfind("big.json:2:7: invalid JSON: the number 1e400", 0) == 0);
   bool input = false;
   try {
     JsonDocument::parseText("-2e999", "big.json");
