@@ -159,6 +159,15 @@ void writeFileAtomic(const fs::path& target, std::string_view bytes) {
   file.commit();
 }
 
+void removeStaleTemporaries(const fs::path& target) {
+  const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return;
+  const std::string prefix = "." + target.filename().string() + ".tmp-";
+  for (const auto& entry : fs::directory_iterator(dir, ec))
+    if (entry.path().filename().string().rfind(prefix, 0) == 0) fs::remove(entry.path(), ec);
+}
+
 std::string readFile(const fs::path& path) {
   std::error_code ec;
   if (fs::exists(path, ec) && !fs::is_regular_file(path, ec)) throw InputError(path.string() + ": not a file");

@@ -46,6 +46,11 @@ class OutputBatch {
 // limit) is an Error naming the file and the system's reason, and leaves no temporary.
 void writeFileAtomic(const std::filesystem::path& target, std::string_view bytes);
 
+// Removes what a killed writer of `target` left beside it: its temporaries
+// (".x.json.tmp-<host>-<pid>") of any host and process. Only for a target that no running
+// process may be writing (a mux's output, a segment of this task, the plates job's plates).
+void removeStaleTemporaries(const std::filesystem::path& target);
+
 // Removes an output that a stage no longer makes (a stale turn's file), with the batch's
 // commit when one is open.
 void removeOutput(const std::filesystem::path& path);

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/progress.h"
 #include "render/camera.h"
@@ -53,6 +54,9 @@ PlatePassReport makeStillPlates(const RenderJob& job) {
       const float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
       ProgressReporter progress("plates", static_cast<int64_t>(toTrace.size()), job.quiet);
       for (const auto& [i, key] : toTrace) {
+        // A plates job killed while writing this plate left its temporary; its retry, the
+        // plate's only writer, clears it (core/atomic_file.h).
+        removeStaleTemporaries(files.pathFor(key));
         const direction::Shot& shot = shots.shots[i];
         const auto plate = traceStillPlate(world, cameraOf(shot, aspect), lights, settings);
         if (!files.save(key, *plate))

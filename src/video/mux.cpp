@@ -139,21 +139,6 @@ class StreamedFrames {
   RgbImage image_;
 };
 
-}  // namespace
-
-void removeStaleTemporaries(const fs::path& output) {
-  const fs::path dir = output.parent_path().empty() ? fs::path(".") : output.parent_path();
-  if (!fs::is_directory(dir)) return;
-  const std::string prefix = "." + output.filename().string() + ".tmp-";
-  for (const auto& entry : fs::directory_iterator(dir))
-    if (entry.path().filename().string().rfind(prefix, 0) == 0) {
-      std::error_code ec;
-      fs::remove(entry.path(), ec);
-    }
-}
-
-namespace {
-
 // What a segment is made from, and by what: the frames' key, its frames, the encoder and its
 // settings. A segment file with another key is encoded again.
 std::string segmentKey(const MuxRequest& r, const ClipRange& segment) {

@@ -46,7 +46,4 @@ struct MuxResult {
 // at the output path; a failure midway leaves the output path as it was.
 MuxResult muxClip(const MuxRequest& request);
 
-// Removes what an interrupted mux left: ".bank.mp4.tmp-<pid>" beside the output.
-void removeStaleTemporaries(const std::filesystem::path& output);
-
 }  // namespace animconv::video

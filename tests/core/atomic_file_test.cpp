@@ -1,7 +1,10 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -26,6 +29,19 @@ TEST_CASE("an uncommitted file never reaches its target") {
   }
   REQUIRE_FALSE(fs::exists(dir / "b.txt"));
   REQUIRE(fs::is_empty(dir));
+}
+
+TEST_CASE("a killed writer's temporaries of one target are removed, nobody else's") {
+  fs::path dir = test::scratchDir("core-atomic-stale");
+  for (const char* name : {".a.plate.tmp-node1-41", ".a.plate.tmp-node2-7", ".ab.plate.tmp-node1-41",
+                           ".b.plate.tmp-node1-41", "a.plate"})
+    std::ofstream(dir / name) << "x";
+  removeStaleTemporaries(dir / "a.plate");
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(dir)) left.push_back(e.path().filename().string());
+  std::sort(left.begin(), left.end());
+  CHECK(left == std::vector<std::string>{".ab.plate.tmp-node1-41", ".b.plate.tmp-node1-41", "a.plate"});
+  removeStaleTemporaries(dir / "missing" / "c.plate");  // no folder: nothing to do
 }
 
 TEST_CASE("a missing input names the stage that makes it") {

@@ -264,6 +264,57 @@ TEST_CASE("a task killed mid-render is retried and resumes from its frames on di
   CHECK(segments == std::vector<std::string>{"00000.seg", "00030.seg", "00060.seg"});
 }
 
+TEST_CASE("a plates job killed mid-trace is retried, keeps the plates it wrote, and its tasks trace none") {
+  useTestCluster();
+  const fs::path base = scratchDir("farm-plates-killed"), run = base / "farm";
+  // Frames of three camera setups (establishing, a closer shot, an over-the-shoulder one), at a
+  // size whose plates take long enough to be caught between two.
+  const std::string clip = " --frames 40:139 --resolution 640x360 --spp 1";
+  const auto one = animconvCommand(std::string("run ") + kBank + " -q" + clip + " --out " + shellPath(base / "one-machine"));
+  INFO(one.output);
+  REQUIRE(one.exitCode == 0);
+  const auto r = submit(std::string(kBank) + clip + " --chunks 2 --out " + shellPath(run));
+  INFO(r.output);
+  REQUIRE(r.exitCode == 0);
+
+  // SIGKILL to the plates job's render once its first plate is on disk.
+  const auto platesOnDisk = [&] {
+    size_t n = 0;
+    if (fs::is_directory(run / "plates"))
+      for (const auto& e : fs::directory_iterator(run / "plates")) n += e.path().filename().string()[0] != '.';
+    return n;
+  };
+  std::vector<int> pids;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(3);
+  for (;;) {
+    REQUIRE(std::chrono::steady_clock::now() < deadline);
+    pids = renderProcesses(run, true);
+    if (!pids.empty() && platesOnDisk() >= 1) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  for (int pid : pids) ::kill(pid, SIGKILL);
+
+  const auto waited = animconvCommand("farm wait -q " + shellPath(run));
+  INFO(waited.output);
+  REQUIRE(waited.exitCode == 0);
+  const std::string log = readFile(run / farmRecord(run).at("platesJob").at("log").get<std::string>());
+  INFO(log);
+  CHECK(log.find("plates job failed with exit 137 on attempt 1; retrying") != std::string::npos);
+  CHECK(log.find("plates job, attempt 2 of 3") != std::string::npos);
+  // The second attempt kept what the first one wrote and traced the rest; no task traced one.
+  const auto plates = nlohmann::json::parse(readFile(run / "farm" / "plates.render.json"));
+  CHECK(plates.at("stillPlatesExisted").get<int>() >= 1);
+  CHECK(plates.at("stillPlatesExisted").get<int>() + plates.at("stillPlatesTraced").get<int>() == 3);
+  for (int task = 0; task < 2; ++task) {
+    const auto report = nlohmann::json::parse(readFile(run / "farm" / "tasks" / (std::to_string(task) + ".render.json")));
+    CHECK(report.at("stillPlatesTraced") == 0);
+  }
+  CHECK(platesOnDisk() == 3);
+  for (const auto& e : fs::directory_iterator(run / "plates")) CHECK(e.path().filename().string()[0] != '.');
+  CHECK(frameBytes(run) == frameBytes(base / "one-machine"));
+  CHECK(readFile(run / "bank.mp4") == readFile(base / "one-machine" / "bank.mp4"));
+}
+
 TEST_CASE("a task that fails for good fails its scene: status and wait name the task and its log") {
   useTestCluster();
   const fs::path base = scratchDir("farm-failed"), run = base / "bank";

@@ -29,7 +29,7 @@ std::map<std::string, std::string> frameBytes(const fs::path& runDir) {
 
 nlohmann::json farmRecord(const fs::path& runDir) { return nlohmann::json::parse(readFile(runDir / "farm.json")); }
 
-std::vector<int> renderProcesses(const fs::path& runDir) {
+std::vector<int> renderProcesses(const fs::path& runDir, bool platesJob) {
   std::vector<int> pids;
   for (const auto& e : fs::directory_iterator("/proc")) {
     const std::string name = e.path().filename().string();
@@ -46,7 +46,7 @@ std::vector<int> renderProcesses(const fs::path& runDir) {
     std::istringstream words(cmdline);
     for (std::string w; std::getline(words, w, '\0');) argv.push_back(w);
     if (argv.size() < 2 || fs::path(argv[0]).filename() != "animconv" || argv[1] != "render") continue;
-    if (std::find(argv.begin(), argv.end(), "--plates-only") != argv.end()) continue;  // the plates job
+    if ((std::find(argv.begin(), argv.end(), "--plates-only") != argv.end()) != platesJob) continue;
     for (size_t i = 0; i + 1 < argv.size(); ++i)
       if (argv[i] == "--out" && fs::path(argv[i + 1]) == runDir) pids.push_back(std::stoi(name));
   }

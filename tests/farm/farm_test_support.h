@@ -26,8 +26,9 @@ std::map<std::string, std::string> frameBytes(const std::filesystem::path& runDi
 
 nlohmann::json farmRecord(const std::filesystem::path& runDir);
 
-// The PIDs of the `animconv render` processes drawing frames into runDir (not the plates job's).
-std::vector<int> renderProcesses(const std::filesystem::path& runDir);
+// The PIDs of the `animconv render` processes drawing frames into runDir, or with platesJob
+// those of the plates job (render --plates-only) writing its plates.
+std::vector<int> renderProcesses(const std::filesystem::path& runDir, bool platesJob = false);
 
 // The output of a Slurm client command run against the test cluster.
 std::string slurmOutput(const std::string& command);
