@@ -12,6 +12,7 @@ extern "C" {
 #include <algorithm>
 #include <cmath>
 #include <future>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -155,8 +156,8 @@ class FrameSource {
     if (r_.streamFd >= 0) {
       if (!streamed_) streamed_.emplace(r_);
     } else {
-      onDisk_.reset();
-      onDisk_.emplace(r_, segment);
+      onDisk_.reset();  // its decoder thread ends before the next one starts
+      onDisk_ = std::make_unique<FramesOnDisk>(r_, segment);
     }
   }
   const RgbImage& frame(int64_t f) { return streamed_ ? streamed_->frame(f) : onDisk_->frame(f); }
@@ -170,7 +171,9 @@ class FrameSource {
 
  private:
   const MuxRequest& r_;
-  std::optional<FramesOnDisk> onDisk_;
+  // Held by pointer, not in an optional: GCC 12 cannot see through an optional holding a
+  // std::future and warns of an uninitialised read that never happens.
+  std::unique_ptr<FramesOnDisk> onDisk_;
   std::optional<StreamedFrames> streamed_;
 };
 
