@@ -52,7 +52,7 @@ const Word& word(const Utterance& u, const std::string& text, int nth = 0) {
 // What a word is marked with, as far as a test cares: an empty field is not checked, an
 // accent "none" is no accent.
 struct Marks {
-  std::string accent, info, status, semanticClass, conceptName, referent;
+  std::string accent = "", info = "", status = "", semanticClass = "", conceptName = "", referent = "";
 };
 
 void checkMarks(const Word& w, const Marks& m) {
