@@ -6,7 +6,10 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <utility>
 
 #include "render/integrator.h"
 
@@ -99,6 +102,53 @@ void writeRow(const ShadowFilm& f, const RowSums& sums, int y, float* rgb) {
   }
 }
 
+// Whether a pixel's rays found any of their light blocked.
+bool blocked(const ShadowFilm& f, size_t p) { return f.shadowBlocked[p] != 0.0f || f.ambientBlocked[p] != 0.0f; }
+
+// Whether a pixel's light can change with its pooled fractions: only when its shadow or
+// ambient rays carry light.
+bool carriesLight(const ShadowFilm& f, size_t p) {
+  for (int c = 0; c < 3; ++c)
+    if (f.shadowLight[c][p] != 0.0f || f.ambientLight[c][p] != 0.0f) return true;
+  return false;
+}
+
+// Per pixel: whether a pixel of its row within `radius` found light blocked.
+std::vector<uint8_t> blockedNearInRow(const ShadowFilm& f, int radius) {
+  const int width = f.width(), height = f.height();
+  std::vector<uint8_t> near(f.pixels(), 0);
+  tbb::parallel_for(tbb::blocked_range<int>(0, height), [&](const tbb::blocked_range<int>& rows) {
+    for (int y = rows.begin(); y != rows.end(); ++y) {
+      const size_t row = static_cast<size_t>(y) * static_cast<size_t>(width);
+      int last = -1 - 2 * radius;  // the last blocked pixel seen, at x + radius
+      for (int x = 0; x < width + radius; ++x) {
+        if (x < width && blocked(f, row + static_cast<size_t>(x))) last = x;
+        const int at = x - radius;
+        if (at >= 0 && x - last <= 2 * radius) near[row + static_cast<size_t>(at)] = 1;
+      }
+    }
+  });
+  return near;
+}
+
+// Whether every weight and every sum of the filter is finite: depths positive and finite
+// (their tolerance too), normals of at most unit-ish length, fractions finite and small.
+// Then a pixel that carries no light writes its unblocked light whatever its sums, and one
+// with no blocked light within the radius pools a blocked fraction of exactly zero; else every
+// pixel is pooled in full.
+bool filmIsFinite(const ShadowFilm& f) {
+  constexpr float kLarge = 1e30f;
+  for (size_t p = 0; p < f.pixels(); ++p) {
+    const float d = f.depth[p];
+    if (!(d > 0.0f && d < kLarge) || !(1.0f / (kDepthTolerance * d) < kLarge)) return false;
+    for (int c = 0; c < 3; ++c)
+      if (!(std::abs(f.normal[c][p]) <= 2.0f)) return false;
+    for (const float v : {f.shadowBlocked[p], f.shadowCarried[p], f.ambientBlocked[p], f.ambientCarried[p]})
+      if (!(std::abs(v) < kLarge)) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 ShadowFilm::ShadowFilm(int width, int height) : width_(width), height_(height) {
@@ -135,11 +185,27 @@ int shadowFilterRadius(int spp) {
 void filterShadows(const ShadowFilm& f, int radius, Image& out) {
   const std::vector<float> k = binomialWeights(radius);
   const int width = f.width(), height = f.height();
+  // Only the pixels that carry light and have blocked light within the radius are pooled
+  // (most of a frame drawn through the set layer has neither: no figure comes near its rays,
+  // or none of them is blocked); the others' sums would not change a bit of their light. Each
+  // pooled pixel adds its neighbours in the same order as ever.
+  const bool skipUnshadowed = filmIsFinite(f);
+  const std::vector<uint8_t> nearBlocked = skipUnshadowed ? blockedNearInRow(f, radius) : std::vector<uint8_t>();
+  auto pooled = [&](int x, int y) {
+    const size_t p = static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x);
+    if (!skipUnshadowed) return true;
+    if (!carriesLight(f, p)) return false;
+    for (int v = std::max(0, y - radius); v <= std::min(height - 1, y + radius); ++v)
+      if (nearBlocked[static_cast<size_t>(v) * static_cast<size_t>(width) + static_cast<size_t>(x)]) return true;
+    return false;
+  };
   tbb::parallel_for(tbb::blocked_range<int>(0, height), [&](const tbb::blocked_range<int>& rows) {
     RowSums sums;
+    std::vector<std::pair<int, int>> runs;  // the row's pixels to pool, [begin, end)
     for (int y = rows.begin(); y != rows.end(); ++y) {
       sums.reset(width);
       const size_t row = static_cast<size_t>(y) * static_cast<size_t>(width);
+      runs.clear();
       for (int x = 0; x < width; ++x) {
         const size_t p = row + static_cast<size_t>(x);
         sums.tolerance[static_cast<size_t>(x)] = 1.0f / (kDepthTolerance * f.depth[p]);
@@ -149,13 +215,19 @@ void filterShadows(const ShadowFilm& f, int radius, Image& out) {
         sums.shadowCarried[static_cast<size_t>(x)] = own * f.shadowCarried[p];
         sums.ambientBlocked[static_cast<size_t>(x)] = own * f.ambientBlocked[p];
         sums.ambientCarried[static_cast<size_t>(x)] = own * f.ambientCarried[p];
+        if (!pooled(x, y)) continue;
+        if (!runs.empty() && runs.back().second == x) ++runs.back().second;
+        else runs.emplace_back(x, x + 1);
       }
       for (int dy = -radius; dy <= radius; ++dy) {
         if (y + dy < 0 || y + dy >= height) continue;
         for (int dx = -radius; dx <= radius; ++dx) {
           if (dx == 0 && dy == 0) continue;
           const float spatial = k[static_cast<size_t>(dx + radius)] * k[static_cast<size_t>(dy + radius)];
-          addNeighbours(f, sums, y, dx, dy, spatial, std::max(0, -dx), std::min(width, width - dx));
+          const int x0 = std::max(0, -dx), x1 = std::min(width, width - dx);
+          for (const auto& [begin, end] : runs)
+            if (std::max(x0, begin) < std::min(x1, end))
+              addNeighbours(f, sums, y, dx, dy, spatial, std::max(x0, begin), std::min(x1, end));
         }
       }
       writeRow(f, sums, y, out.rgb.data());

@@ -125,3 +125,49 @@ TEST_CASE("the shadow filter pools about 64 samples, and none from 64 samples pe
   for (int y = 0; y < 8; ++y)
     for (int x = 0; x < 8; ++x) CHECK(std::abs(lostAt(out, film, x, y) - ((x + y) % 3) / 2.0f) < 1e-5f);
 }
+
+TEST_CASE("the shadow filter skips only pixels whose light pooling cannot change", "[render]") {
+  // A film drawn through the set layer: most pixels' rays carry no light a figure could
+  // block, or none of it blocked; a patch is in a grainy shadow. The filter pools only where
+  // blocked light lies within its radius, and gives the bits that pooling every pixel gives:
+  // a pixel of zero depth in a corner makes it pool every pixel (its weights could be NaN).
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  const int width = 80, height = 48, radius = shadowFilterRadius(1);
+  ShadowFilm film = flatFilm(width, height, [&](int x, int y) {
+    return x > 30 && x < 45 && y > 15 && y < 30 ? std::floor(2.0f * u(rng)) : 0.0f;
+  }, [&](int, int) { return 0.2f + 0.8f * u(rng); });
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const size_t p = static_cast<size_t>(y * width + x);
+      film.depth[p] = 2.0f + u(rng), film.normal[1][p] = 0.3f * u(rng);
+      if (x < 20 || x > 60) {  // rays no figure comes near: they carry nothing the filter pools
+        for (int c = 0; c < 3; ++c) film.shadowLight[c][p] = 0.0f;
+        film.shadowCarried[p] = film.shadowBlocked[p] = 0.0f;
+      }
+    }
+  const Image skipping = filtered(film, radius);
+  ShadowFilm whole = flatFilm(width, height, [](int, int) { return 0.0f; }, [](int, int) { return 0.0f; });
+  for (size_t p = 0; p < film.pixels(); ++p) {
+    for (int c = 0; c < 3; ++c) {
+      whole.unblocked[c][p] = film.unblocked[c][p], whole.shadowLight[c][p] = film.shadowLight[c][p];
+      whole.ambientLight[c][p] = film.ambientLight[c][p], whole.normal[c][p] = film.normal[c][p];
+    }
+    whole.shadowBlocked[p] = film.shadowBlocked[p], whole.shadowCarried[p] = film.shadowCarried[p];
+    whole.ambientBlocked[p] = film.ambientBlocked[p], whole.ambientCarried[p] = film.ambientCarried[p];
+    whole.depth[p] = film.depth[p];
+  }
+  whole.depth[0] = 0.0f;
+  const Image pooledAll = filtered(whole, radius);
+  size_t same = 0, compared = 0, shadowed = 0;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      if (x <= 2 * radius && y <= 2 * radius) continue;  // beside the corner pixel
+      const size_t p = static_cast<size_t>(y * width + x);
+      ++compared;
+      same += std::equal(&skipping.rgb[3 * p], &skipping.rgb[3 * p + 3], &pooledAll.rgb[3 * p]);
+      shadowed += skipping.rgb[3 * p] < film.unblocked[0][p];
+    }
+  CHECK(same == compared);
+  CHECK(shadowed > 100);  // the patch's shadow was pooled
+}
