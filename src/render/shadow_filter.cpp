@@ -6,6 +6,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -102,43 +103,15 @@ void writeRow(const ShadowFilm& f, const RowSums& sums, int y, float* rgb) {
   }
 }
 
-// Whether a pixel's rays found any of their light blocked.
-bool blocked(const ShadowFilm& f, size_t p) { return f.shadowBlocked[p] != 0.0f || f.ambientBlocked[p] != 0.0f; }
-
-// Whether a pixel's light can change with its pooled fractions: only when its shadow or
-// ambient rays carry light.
-bool carriesLight(const ShadowFilm& f, size_t p) {
-  for (int c = 0; c < 3; ++c)
-    if (f.shadowLight[c][p] != 0.0f || f.ambientLight[c][p] != 0.0f) return true;
-  return false;
-}
-
-// Per pixel: whether a pixel of its row within `radius` found light blocked.
-std::vector<uint8_t> blockedNearInRow(const ShadowFilm& f, int radius) {
-  const int width = f.width(), height = f.height();
-  std::vector<uint8_t> near(f.pixels(), 0);
-  tbb::parallel_for(tbb::blocked_range<int>(0, height), [&](const tbb::blocked_range<int>& rows) {
-    for (int y = rows.begin(); y != rows.end(); ++y) {
-      const size_t row = static_cast<size_t>(y) * static_cast<size_t>(width);
-      int last = -1 - 2 * radius;  // the last blocked pixel seen, at x + radius
-      for (int x = 0; x < width + radius; ++x) {
-        if (x < width && blocked(f, row + static_cast<size_t>(x))) last = x;
-        const int at = x - radius;
-        if (at >= 0 && x - last <= 2 * radius) near[row + static_cast<size_t>(at)] = 1;
-      }
-    }
-  });
-  return near;
-}
-
-// Whether every weight and every sum of the filter is finite: depths positive and finite
-// (their tolerance too), normals of at most unit-ish length, fractions finite and small.
-// Then a pixel that carries no light writes its unblocked light whatever its sums, and one
-// with no blocked light within the radius pools a blocked fraction of exactly zero; else every
-// pixel is pooled in full.
-bool filmIsFinite(const ShadowFilm& f) {
+// Whether the filter's weights and sums are finite for row y's pixels: depths positive and
+// finite (their tolerance too), normals of at most unit-ish length, fractions finite and
+// small. Then a pixel that carries no light writes its unblocked light whatever its sums, and
+// one with no blocked light within the radius pools a blocked fraction of exactly zero; a
+// frame with any other row has every pixel pooled in full.
+bool rowIsFinite(const ShadowFilm& f, int y) {
   constexpr float kLarge = 1e30f;
-  for (size_t p = 0; p < f.pixels(); ++p) {
+  const size_t row = static_cast<size_t>(y) * static_cast<size_t>(f.width());
+  for (size_t p = row; p < row + static_cast<size_t>(f.width()); ++p) {
     const float d = f.depth[p];
     if (!(d > 0.0f && d < kLarge) || !(1.0f / (kDepthTolerance * d) < kLarge)) return false;
     for (int c = 0; c < 3; ++c)
@@ -149,12 +122,34 @@ bool filmIsFinite(const ShadowFilm& f) {
   return true;
 }
 
+// Per pixel: whether a pixel of its row within `radius` found light blocked; and whether
+// every row is finite (rowIsFinite).
+bool blockedNearInRow(const ShadowFilm& f, int radius, std::vector<uint8_t>& near) {
+  const int width = f.width(), height = f.height();
+  near.assign(f.pixels(), 0);
+  std::atomic<bool> finite{true};
+  tbb::parallel_for(tbb::blocked_range<int>(0, height), [&](const tbb::blocked_range<int>& rows) {
+    for (int y = rows.begin(); y != rows.end(); ++y) {
+      if (!rowIsFinite(f, y)) finite = false;
+      const size_t row = static_cast<size_t>(y) * static_cast<size_t>(width);
+      int last = -1 - 2 * radius;  // the last blocked pixel seen, at x + radius
+      for (int x = 0; x < width + radius; ++x) {
+        if (x < width && (f.marks(row + static_cast<size_t>(x)) & ShadowFilm::kBlocked)) last = x;
+        const int at = x - radius;
+        if (at >= 0 && x - last <= 2 * radius) near[row + static_cast<size_t>(at)] = 1;
+      }
+    }
+  });
+  return finite;
+}
+
 }  // namespace
 
 ShadowFilm::ShadowFilm(int width, int height) : width_(width), height_(height) {
   constexpr size_t kArrays = 17;
   const size_t n = pixels();
   storage_.reset(new float[kArrays * n]);
+  marks_.reset(new uint8_t[n]);
   float* next = storage_.get();
   auto array = [&] {
     float* a = next;
@@ -173,6 +168,10 @@ void ShadowFilm::set(size_t i, const Pixel& p) {
   shadowBlocked[i] = p.shadowBlocked, shadowCarried[i] = p.shadowCarried;
   ambientBlocked[i] = p.ambientBlocked, ambientCarried[i] = p.ambientCarried;
   depth[i] = p.depth;
+  bool carries = false;
+  for (int c = 0; c < 3; ++c) carries = carries || p.shadowLight[c] != 0.0f || p.ambientLight[c] != 0.0f;
+  const bool blocked = p.shadowBlocked != 0.0f || p.ambientBlocked != 0.0f;
+  marks_[i] = static_cast<uint8_t>((carries ? kCarries : 0) | (blocked ? kBlocked : 0));
 }
 
 int shadowFilterRadius(int spp) {
@@ -189,12 +188,12 @@ void filterShadows(const ShadowFilm& f, int radius, Image& out) {
   // (most of a frame drawn through the set layer has neither: no figure comes near its rays,
   // or none of them is blocked); the others' sums would not change a bit of their light. Each
   // pooled pixel adds its neighbours in the same order as ever.
-  const bool skipUnshadowed = filmIsFinite(f);
-  const std::vector<uint8_t> nearBlocked = skipUnshadowed ? blockedNearInRow(f, radius) : std::vector<uint8_t>();
+  std::vector<uint8_t> nearBlocked;
+  const bool skipUnshadowed = blockedNearInRow(f, radius, nearBlocked);
   auto pooled = [&](int x, int y) {
     const size_t p = static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x);
     if (!skipUnshadowed) return true;
-    if (!carriesLight(f, p)) return false;
+    if (!(f.marks(p) & ShadowFilm::kCarries)) return false;
     for (int v = std::max(0, y - radius); v <= std::min(height - 1, y + radius); ++v)
       if (nearBlocked[static_cast<size_t>(v) * static_cast<size_t>(width) + static_cast<size_t>(x)]) return true;
     return false;

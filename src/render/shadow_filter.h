@@ -16,6 +16,7 @@
 // transcendental functions; built like render/tile_lanes.cpp (no fused multiply-adds), it
 // gives the same bytes for any thread count and every SIMD clone.
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -44,7 +45,12 @@ class ShadowFilm {
     float depth = 0;           // along the film rays; the background counts as far away
     glm::vec3 normal{0.0f};    // the mean of the samples' shading normals, facing the camera
   };
+  // Also marks whether the pixel's rays carry light and whether any of it was blocked: the
+  // filter pools only the pixels those marks say it may need to, so a pixel's light and
+  // blocked fractions are written through set().
   void set(size_t pixel, const Pixel& p);
+  static constexpr uint8_t kCarries = 1, kBlocked = 2;
+  uint8_t marks(size_t pixel) const { return marks_[pixel]; }
 
   // One array per quantity, for loops that vectorize.
   float* unblocked[3];
@@ -58,6 +64,7 @@ class ShadowFilm {
   // Every pixel is written before it is read: the storage is not cleared (at 1280x720 that
   // would cost a tenth of the frame's time in stores).
   std::unique_ptr<float[]> storage_;
+  std::unique_ptr<uint8_t[]> marks_;
 };
 
 // The radius of the filter for `spp` samples per pixel: wide enough that it pools about 64

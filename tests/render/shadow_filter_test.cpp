@@ -134,30 +134,26 @@ TEST_CASE("the shadow filter skips only pixels whose light pooling cannot change
   std::mt19937 rng(11);
   std::uniform_real_distribution<float> u(0.0f, 1.0f);
   const int width = 80, height = 48, radius = shadowFilterRadius(1);
-  ShadowFilm film = flatFilm(width, height, [&](int x, int y) {
-    return x > 30 && x < 45 && y > 15 && y < 30 ? std::floor(2.0f * u(rng)) : 0.0f;
-  }, [&](int, int) { return 0.2f + 0.8f * u(rng); });
+  // Each film is written as a render writes it, through set(); `whole` has a pixel of zero
+  // depth in its corner.
+  ShadowFilm film(width, height), whole(width, height);
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
-      const size_t p = static_cast<size_t>(y * width + x);
-      film.depth[p] = 2.0f + u(rng), film.normal[1][p] = 0.3f * u(rng);
-      if (x < 20 || x > 60) {  // rays no figure comes near: they carry nothing the filter pools
-        for (int c = 0; c < 3; ++c) film.shadowLight[c][p] = 0.0f;
-        film.shadowCarried[p] = film.shadowBlocked[p] = 0.0f;
-      }
+      ShadowFilm::Pixel p;
+      const float a = 0.2f + 0.8f * u(rng);
+      p.unblocked = glm::vec3(1.2f * a);
+      // Rays no figure comes near carry nothing the filter pools; a patch is in a grainy shadow.
+      if (x >= 20 && x <= 60) p.shadowLight = glm::vec3(a), p.ambientLight = glm::vec3(0.1f * a);
+      p.shadowCarried = luminance(p.shadowLight), p.ambientCarried = luminance(p.ambientLight);
+      if (x > 30 && x < 45 && y > 15 && y < 30) p.shadowBlocked = std::floor(2.0f * u(rng)) * p.shadowCarried;
+      p.depth = 2.0f + u(rng);
+      p.normal = {0.0f, 0.3f * u(rng), 1.0f};
+      const size_t i = static_cast<size_t>(y * width + x);
+      film.set(i, p);
+      if (i == 0) p.depth = 0.0f;
+      whole.set(i, p);
     }
   const Image skipping = filtered(film, radius);
-  ShadowFilm whole = flatFilm(width, height, [](int, int) { return 0.0f; }, [](int, int) { return 0.0f; });
-  for (size_t p = 0; p < film.pixels(); ++p) {
-    for (int c = 0; c < 3; ++c) {
-      whole.unblocked[c][p] = film.unblocked[c][p], whole.shadowLight[c][p] = film.shadowLight[c][p];
-      whole.ambientLight[c][p] = film.ambientLight[c][p], whole.normal[c][p] = film.normal[c][p];
-    }
-    whole.shadowBlocked[p] = film.shadowBlocked[p], whole.shadowCarried[p] = film.shadowCarried[p];
-    whole.ambientBlocked[p] = film.ambientBlocked[p], whole.ambientCarried[p] = film.ambientCarried[p];
-    whole.depth[p] = film.depth[p];
-  }
-  whole.depth[0] = 0.0f;
   const Image pooledAll = filtered(whole, radius);
   size_t same = 0, compared = 0, shadowed = 0;
   for (int y = 0; y < height; ++y)
