@@ -54,6 +54,40 @@ void requireJobLayout(const fs::path& run, int chunks, int64_t first, int64_t la
 
 // The plates job ran, traced the clip's still plates, and ended before any task started;
 // every task read its plates and traced none.
+// Renders `clip` of the bank on this machine into base/one-machine, then submits it to the
+// farm in `chunks` chunks into run: the reference a killed farm run must end up equal to.
+void oneMachineThenSubmit(const std::string& clip, const fs::path& base, const fs::path& run, int chunks) {
+  const auto one = animconvCommand(std::string("run ") + kBank + " -q" + clip + " --out " + shellPath(base / "one-machine"));
+  INFO(one.output);
+  REQUIRE(one.exitCode == 0);
+  const auto r = submit(std::string(kBank) + clip + " --chunks " + std::to_string(chunks) + " --out " + shellPath(run));
+  INFO(r.output);
+  REQUIRE(r.exitCode == 0);
+}
+
+// The whole files in a folder (not the temporaries of files being written); 0 when it is missing.
+size_t wholeFiles(const fs::path& dir) {
+  size_t n = 0;
+  if (fs::is_directory(dir))
+    for (const auto& e : fs::directory_iterator(dir)) n += e.path().filename().string()[0] != '.';
+  return n;
+}
+
+// SIGKILL, which nothing can catch, to the run's render processes (or its plates job's) once
+// `ready` holds while they run; fails after three minutes.
+template <typename Ready>
+void killRenderWhen(const fs::path& run, bool platesJob, Ready ready) {
+  std::vector<int> pids;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(3);
+  for (;;) {
+    REQUIRE(std::chrono::steady_clock::now() < deadline);
+    pids = renderProcesses(run, platesJob);
+    if (!pids.empty() && ready()) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  for (int pid : pids) ::kill(pid, SIGKILL);
+}
+
 void requirePlatesBeforeTasks(const fs::path& run) {
   const auto record = farmRecord(run);
   REQUIRE(record.at("platesJob").is_object());
@@ -200,26 +234,9 @@ TEST_CASE("a task killed mid-render is retried and resumes from its frames on di
   useTestCluster();
   const fs::path base = scratchDir("farm-killed"), run = base / "farm";
   const std::string clip = " --frames 0:89 --resolution 128x72 --spp 1";
-  const auto one = animconvCommand(std::string("run ") + kBank + " -q" + clip + " --out " + shellPath(base / "one-machine"));
-  INFO(one.output);
-  REQUIRE(one.exitCode == 0);
-  const auto r = submit(std::string(kBank) + clip + " --chunks 1 --out " + shellPath(run));
-  INFO(r.output);
-  REQUIRE(r.exitCode == 0);
-
-  // SIGKILL, which nothing can catch, to the render once five frames are on disk.
-  std::vector<int> pids;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(3);
-  for (;;) {
-    REQUIRE(std::chrono::steady_clock::now() < deadline);
-    pids = renderProcesses(run);
-    size_t frames = 0;
-    if (fs::is_directory(run / "frames"))
-      for (const auto& e : fs::directory_iterator(run / "frames")) frames += e.path().filename().string()[0] != '.';
-    if (!pids.empty() && frames >= 5) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  for (int pid : pids) ::kill(pid, SIGKILL);
+  oneMachineThenSubmit(clip, base, run, 1);
+  // Once five frames are on disk.
+  killRenderWhen(run, false, [&] { return wholeFiles(run / "frames") >= 5; });
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
 
   // What it left: whole frames only, each carrying its key; the retry waits in the queue.
@@ -270,29 +287,9 @@ TEST_CASE("a plates job killed mid-trace is retried, keeps the plates it wrote, 
   // Frames of three camera setups (establishing, a closer shot, an over-the-shoulder one), at a
   // size whose plates take long enough to be caught between two.
   const std::string clip = " --frames 40:139 --resolution 640x360 --spp 1";
-  const auto one = animconvCommand(std::string("run ") + kBank + " -q" + clip + " --out " + shellPath(base / "one-machine"));
-  INFO(one.output);
-  REQUIRE(one.exitCode == 0);
-  const auto r = submit(std::string(kBank) + clip + " --chunks 2 --out " + shellPath(run));
-  INFO(r.output);
-  REQUIRE(r.exitCode == 0);
-
-  // SIGKILL to the plates job's render once its first plate is on disk.
-  const auto platesOnDisk = [&] {
-    size_t n = 0;
-    if (fs::is_directory(run / "plates"))
-      for (const auto& e : fs::directory_iterator(run / "plates")) n += e.path().filename().string()[0] != '.';
-    return n;
-  };
-  std::vector<int> pids;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(3);
-  for (;;) {
-    REQUIRE(std::chrono::steady_clock::now() < deadline);
-    pids = renderProcesses(run, true);
-    if (!pids.empty() && platesOnDisk() >= 1) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  for (int pid : pids) ::kill(pid, SIGKILL);
+  oneMachineThenSubmit(clip, base, run, 2);
+  // The plates job's render, once its first plate is on disk.
+  killRenderWhen(run, true, [&] { return wholeFiles(run / "plates") >= 1; });
 
   const auto waited = animconvCommand("farm wait -q " + shellPath(run));
   INFO(waited.output);
@@ -309,7 +306,7 @@ TEST_CASE("a plates job killed mid-trace is retried, keeps the plates it wrote, 
     const auto report = nlohmann::json::parse(readFile(run / "farm" / "tasks" / (std::to_string(task) + ".render.json")));
     CHECK(report.at("stillPlatesTraced") == 0);
   }
-  CHECK(platesOnDisk() == 3);
+  CHECK(wholeFiles(run / "plates") == 3);
   for (const auto& e : fs::directory_iterator(run / "plates")) CHECK(e.path().filename().string()[0] != '.');
   CHECK(frameBytes(run) == frameBytes(base / "one-machine"));
   CHECK(readFile(run / "bank.mp4") == readFile(base / "one-machine" / "bank.mp4"));
