@@ -60,7 +60,9 @@ void writePlatePassReport(const std::filesystem::path& path, const render::Plate
 void makePlates(const StageContext& ctx, const render::RenderJob& job) {
   if (ctx.encodeSegmentsOf)
     throw InputError("render --plates-only draws no frame: --encode-segments has nothing to encode");
-  const render::PlatePassReport r = render::makeStillPlates(job);
+  render::PlateShare share;
+  if (ctx.plateShare) share = {ctx.plateShare->first, ctx.plateShare->second};
+  const render::PlatePassReport r = render::makeStillPlates(job, share);
   if (!ctx.quiet)
     fmt::print(stderr, "render: {} still plates traced, {} already in plates/, {:.1f} s ({}x{}, {} spp)\n", r.traced,
                r.existed, r.seconds, job.width, job.height, job.spp);
@@ -99,6 +101,7 @@ void stageRender(const StageContext& ctx) {
   job.quiet = ctx.quiet;
   job.onFrame = ctx.frameSink;
   if (ctx.platesOnly) return makePlates(ctx, job);
+  if (ctx.plateShare) throw InputError("render --plate-share: a share of the still plates is traced with --plates-only");
   std::unique_ptr<ChildStage> encoder;
   if (ctx.encodeSegmentsOf) {
     const auto within = ctx.frames.value_or(*ctx.encodeSegmentsOf);

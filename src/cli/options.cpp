@@ -16,6 +16,7 @@ StageContext makeContext(const Options& o) {
   if (o.spp > 0) ctx.spp = o.spp;
   if (!o.frames.empty()) ctx.frames = parseFrameRange(o.frames);
   if (!o.layerFrames.empty()) ctx.layerFrames = parseFrameRange(o.layerFrames, "--set-layer-frames");
+  if (!o.plateShare.empty()) ctx.plateShare = parseShare(o.plateShare, "--plate-share");
   if (!o.encodeSegmentsOf.empty()) ctx.encodeSegmentsOf = parseFrameRange(o.encodeSegmentsOf, "--encode-segments");
   if (!o.segmentsWithin.empty()) ctx.segmentsWithin = parseFrameRange(o.segmentsWithin, "--segments-within");
   if (o.camera == "fixed") ctx.scene.stage.camera = scene::Camera{};  // the default two-shot

@@ -16,6 +16,7 @@ struct Options : StageSwitches {
   int spp = 0;
   std::string frames;
   std::string layerFrames;
+  std::string plateShare;
   std::string encodeSegmentsOf;
   std::string segmentsWithin;
   std::string stopBefore;

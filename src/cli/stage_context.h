@@ -36,6 +36,7 @@ struct StageContext : StageSwitches {
   std::optional<int> spp;                                  // --spp N
   std::optional<std::pair<int64_t, int64_t>> frames;       // --frames A:B (inclusive)
   std::optional<std::pair<int64_t, int64_t>> layerFrames;  // render --set-layer-frames A:B
+  std::optional<std::pair<int, int>> plateShare;           // render --plate-share I/N (with --plates-only)
   // render --encode-segments A:B: the video segments of clip A:B within --frames are encoded
   // as they are drawn, by a mux child (mux --segments-within), for a farm's mux to join.
   std::optional<std::pair<int64_t, int64_t>> encodeSegmentsOf;

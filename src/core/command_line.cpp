@@ -28,4 +28,15 @@ std::pair<int64_t, int64_t> parseFrameRange(const std::string& s, const std::str
   return {a, b};
 }
 
+std::pair<int, int> parseShare(const std::string& s, const std::string& option) {
+  int index = 0, count = 0;
+  const auto slash = s.find('/');
+  const bool ok = slash != std::string::npos &&
+                  std::from_chars(s.data(), s.data() + slash, index).ec == std::errc() &&
+                  std::from_chars(s.data() + slash + 1, s.data() + s.size(), count).ec == std::errc();
+  if (!ok || count < 1 || index < 0 || index >= count)
+    throw InputError(option + ": expected INDEX/COUNT with 0 <= INDEX < COUNT, such as 0/5, found '" + s + "'");
+  return {index, count};
+}
+
 }  // namespace animconv

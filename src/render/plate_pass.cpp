@@ -22,27 +22,48 @@
 
 namespace animconv::render {
 
-PlatePassReport makeStillPlates(const RenderJob& job) {
+namespace {
+
+// A shot of each distinct plate among the frames', with the plate's key, in first appearance.
+std::vector<std::pair<size_t, std::string>> distinctPlates(const RenderJob& job, const AnimationClip& clip,
+                                                           const direction::ShotList& shots,
+                                                           const FrameSettings& settings) {
+  std::vector<std::pair<size_t, std::string>> plates;
+  if (!drawsWithSetLayers(settings, job.setLayer)) return plates;
+  const auto [first, last] = framesToRender(job, clip);
+  const FrameKeys keys(clip.hash, *job.scene, settings, shots);
+  std::set<std::string> seen;
+  for (size_t i = shots.indexAt(first); i <= shots.indexAt(last); ++i) {
+    const std::string key = keys.at(std::max(first, shots.shots[i].first)).settings;
+    if (seen.insert(key).second) plates.emplace_back(i, key);
+  }
+  return plates;
+}
+
+}  // namespace
+
+int64_t stillPlateCount(const RenderJob& job) {
+  const AnimationClip clip = AnimationClip::load(job.animation);
+  const FrameSettings settings = frameSettingsFor(*job.scene, job.width, job.height, job.spp);
+  return static_cast<int64_t>(distinctPlates(job, clip, shotsOf(job, clip), settings).size());
+}
+
+PlatePassReport makeStillPlates(const RenderJob& job, PlateShare share) {
   const auto start = std::chrono::steady_clock::now();
   const scene::Scene& scene = *job.scene;
   const AnimationClip clip = AnimationClip::load(job.animation);
   const direction::ShotList shots = shotsOf(job, clip);
-  const auto [first, last] = framesToRender(job, clip);
   const FrameSettings settings = frameSettingsFor(scene, job.width, job.height, job.spp);
   PlatePassReport report;
-  if (!drawsWithSetLayers(settings, job.setLayer)) return report;
-  const FrameKeys keys(clip.hash, scene, settings, shots);
   const PlateFiles files(job.framesDir);
   const size_t pixels = static_cast<size_t>(settings.width) * static_cast<size_t>(settings.height);
 
-  // One plate per settings key: shots of one camera setup (a cut back to it) share theirs.
+  const std::vector<std::pair<size_t, std::string>> plates = distinctPlates(job, clip, shots, settings);
   std::vector<std::pair<size_t, std::string>> toTrace;  // a shot and its plate's key
-  std::set<std::string> seen;
-  for (size_t i = shots.indexAt(first); i <= shots.indexAt(last); ++i) {
-    const std::string key = keys.at(std::max(first, shots.shots[i].first)).settings;
-    if (!seen.insert(key).second) continue;
-    if (files.load(key, pixels)) ++report.existed;
-    else toTrace.emplace_back(i, key);
+  for (size_t k = 0; k < plates.size(); ++k) {
+    if (static_cast<int>(k % static_cast<size_t>(share.count)) != share.index) continue;
+    if (files.load(plates[k].second, pixels)) ++report.existed;
+    else toTrace.push_back(plates[k]);
   }
 
   if (!toTrace.empty()) {

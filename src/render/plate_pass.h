@@ -16,8 +16,20 @@ struct PlatePassReport {
   double seconds = 0;
 };
 
-// The plates of job.frames' shots; none when the settings draw no set layer (its budget, or
-// job.setLayer false). Throws Error when a traced plate cannot be written.
-PlatePassReport makeStillPlates(const RenderJob& job);
+// Which of the plates a pass traces: share `index` of `count`, the plates dealt in the order
+// their shots first appear (plate k to share k mod count), so that a farm's plates array
+// traces them on several nodes at once, each plate by one task (docs/farm.md).
+struct PlateShare {
+  int index = 0;
+  int count = 1;
+};
+
+// The distinct still plates job.frames' shots draw through (one per camera setup: a cut
+// back to a setup shares its plate), in the order they first appear; none when the settings
+// draw no set layer (its budget, or job.setLayer false).
+int64_t stillPlateCount(const RenderJob& job);
+
+// The plates of job.frames' shots in `share`. Throws Error when a traced plate cannot be written.
+PlatePassReport makeStillPlates(const RenderJob& job, PlateShare share = {});
 
 }  // namespace animconv::render

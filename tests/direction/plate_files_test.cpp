@@ -3,6 +3,7 @@
 // bytes of a render that traced the plate; a damaged or foreign plate file is not used.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -127,4 +128,49 @@ TEST_CASE("render --plates-only traces every shot's plate and no frame: a render
   const auto again = platesOnly();
   CHECK(again["stillPlatesTraced"] == 0);
   CHECK(again["stillPlatesExisted"] == cameras);
+}
+
+TEST_CASE("render --plates-only --plate-share deals the plates out: the shares trace each plate once between them",
+          "[direction][render]") {
+  // The first five shots: a cut back to a camera setup needs no plate of its own.
+  const auto& shots = test::bankRun().shots;
+  REQUIRE(shots.shots.size() >= 5);
+  std::vector<const direction::Shot*> setups;
+  for (size_t i = 0; i < 5; ++i) {
+    const direction::Shot& s = shots.shots[i];
+    const bool seen = std::any_of(setups.begin(), setups.end(), [&s](const direction::Shot* o) {
+      return o->position == s.position && o->target == s.target && o->fovDegrees == s.fovDegrees;
+    });
+    if (!seen) setups.push_back(&s);
+  }
+  REQUIRE(setups.size() >= 2);
+  const std::string frames = "0:" + std::to_string(shots.shots[4].last);
+
+  const fs::path dir = test::copyOfDirectedBankRun("plates-share");
+  const auto share = [&dir, &frames](const std::string& s) {
+    const auto r = test::animconvIn("render scenes/bank.json --quiet --resolution 96x54 --spp 2 --plates-only --frames " +
+                                        frames + " --plate-share " + s + " --report " +
+                                        (dir / "plates-report.json").string(),
+                                    dir);
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    return nlohmann::json::parse(bytesOf(dir / "plates-report.json"));
+  };
+  // Plate k in share k mod 2.
+  const auto first = share("0/2"), second = share("1/2");
+  CHECK(first["stillPlatesTraced"] == (setups.size() + 1) / 2);
+  CHECK(second["stillPlatesTraced"] == setups.size() / 2);
+  CHECK(plateFiles(dir).size() == setups.size());
+  const auto whole = share("0/1");
+  CHECK(whole["stillPlatesTraced"] == 0);
+  CHECK(whole["stillPlatesExisted"] == setups.size());
+
+  // A share that is not one, or one without --plates-only, is refused.
+  for (const std::string bad : {"--plates-only --plate-share 2/2", "--plates-only --plate-share 0/0",
+                                "--plates-only --plate-share 1", "--plate-share 0/2"}) {
+    INFO(bad);
+    const auto r = test::animconvIn("render scenes/bank.json --quiet --resolution 96x54 --frames 0:0 " + bad, dir);
+    CHECK(r.exitCode == 2);
+    CHECK(r.output.find("--plate-share") != std::string::npos);
+  }
 }
