@@ -55,8 +55,12 @@ int submit(const SubmitOptions& o) {
   const std::vector<FarmRun> runs = submitBatch(r);
   std::vector<fs::path> dirs;
   for (const FarmRun& run : runs) {
-    fmt::print("{}: {}render job {} ({} tasks, frames {}:{} at {}x{}, {} spp), mux job {}; {}\n", run.sceneName,
-               run.hasPlatesJob() ? "plates job " + run.platesJob + ", " : std::string(), run.renderJob, run.chunks.size(), run.first, run.last, run.width, run.height, run.spp, run.muxJob,
+    const std::string plates =
+        run.hasPlatesJob()
+            ? fmt::format("plates job {} ({} task{}), ", run.platesJob, run.platesTasks(), run.platesTasks() == 1 ? "" : "s")
+            : std::string();
+    fmt::print("{}: {}render job {} ({} tasks, frames {}:{} at {}x{}, {} spp), mux job {}; {}\n", run.sceneName, plates,
+               run.renderJob, run.chunks.size(), run.first, run.last, run.width, run.height, run.spp, run.muxJob,
                farmRecordPath(run.runDir).string());
     dirs.push_back(run.runDir);
   }

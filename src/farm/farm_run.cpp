@@ -11,7 +11,7 @@ fs::path farmRecordPath(const fs::path& runDir) { return runDir / "farm.json"; }
 
 fs::path FarmRun::taskLog(int task) const { return logsDir() / ("render-" + taskJobId(task) + ".log"); }
 fs::path FarmRun::muxLog() const { return logsDir() / ("mux-" + muxJob + ".log"); }
-fs::path FarmRun::platesLog() const { return logsDir() / ("plates-" + platesJob + ".log"); }
+fs::path FarmRun::platesLog(int task) const { return logsDir() / ("plates-" + platesTaskJobId(task) + ".log"); }
 
 void writeFarmRun(const FarmRun& r) {
   Json chunks = Json::array();
@@ -21,6 +21,11 @@ void writeFarmRun(const FarmRun& r) {
                       {"last", c.chunk.last},
                       {"command", c.command},
                       {"log", fs::relative(r.taskLog(c.chunk.task), r.runDir).string()}});
+  Json plates = Json::array();
+  for (int t = 0; t < r.platesTasks(); ++t)
+    plates.push_back({{"task", t},
+                      {"command", r.platesCommands[static_cast<size_t>(t)]},
+                      {"log", fs::relative(r.platesLog(t), r.runDir).string()}});
   const Json j = {
       {"scene", r.scene.string()},
       {"sceneName", r.sceneName},
@@ -35,8 +40,7 @@ void writeFarmRun(const FarmRun& r) {
       {"platesJob", r.hasPlatesJob() ? Json{{"id", r.platesJob},
                                             {"script", fs::relative(r.platesScript(), r.runDir).string()},
                                             {"sbatch", r.platesSbatch},
-                                            {"command", r.platesCommand},
-                                            {"log", fs::relative(r.platesLog(), r.runDir).string()}}
+                                            {"tasks", plates}}
                                       : Json()},
       {"renderJob",
        {{"id", r.renderJob}, {"script", fs::relative(r.renderScript(), r.runDir).string()}, {"sbatch", r.renderSbatch}}},
@@ -77,7 +81,8 @@ FarmRun readFarmRun(const fs::path& runDir) {
     if (const auto plates = j.find("platesJob"); plates != j.end() && !plates->is_null()) {
       r.platesJob = plates->at("id").get<std::string>();
       r.platesSbatch = plates->at("sbatch").get<std::vector<std::string>>();
-      r.platesCommand = plates->at("command").get<std::vector<std::string>>();
+      for (const Json& t : plates->at("tasks")) r.platesCommands.push_back(t.at("command").get<std::vector<std::string>>());
+      if (r.platesCommands.empty()) throw InputError(path.string() + ": not a farm record: a plates job with no task");
     }
     r.renderJob = j.at("renderJob").at("id").get<std::string>();
     r.renderSbatch = j.at("renderJob").at("sbatch").get<std::vector<std::string>>();

@@ -7,12 +7,12 @@
 // A run folder's farm files:
 //   farm.json                          this record
 //   farm/plates.sbatch, farm/render.sbatch, farm/mux.sbatch the batch scripts the jobs run
-//   farm/logs/plates-<job>.log         the plates job's log (every attempt, appended)
+//   farm/logs/plates-<job>_<task>.log  each plates task's log (every attempt, appended)
 //   farm/logs/render-<job>_<task>.log  each render task's log (every attempt, appended)
 //   farm/logs/mux-<job>.log            the mux job's log
 //   farm/tasks/<task>.json             what each task last did (farm/task_state.h)
 //   farm/tasks/<task>.render.json      the last attempt's `render --report`
-//   farm/plates.json, farm/plates.render.json  the same of the plates job
+//   farm/plates/<task>.json, farm/plates/<task>.render.json  the same of each plates task
 //   farm/mux.json                      what the mux job did
 #include <cstdint>
 #include <filesystem>
@@ -40,11 +40,12 @@ struct FarmRun {
   int retries = 0;                    // attempts a task may take after its first
   std::string retryBy;                // "requeue" (RequeueExit=75) or "in-place"
   std::vector<std::string> prepare;   // the command that ran the stages before the render
-  // The plates job (`render --plates-only`), which the array's tasks wait for so that they
-  // read the still plates instead of each tracing them; no command when the clip draws no
-  // set layer, so needs no plate, and then no job.
-  std::vector<std::string> platesCommand;
-  std::string platesJob;
+  // The plates array (`render --plates-only --plate-share i/N`), which the render tasks wait
+  // for so that they read the still plates instead of each tracing them: task i traces share
+  // i of the clip's plates, as many tasks as there are chunks or plates, whichever is fewer;
+  // no task when the clip draws no set layer, so needs no plate, and then no job.
+  std::vector<std::vector<std::string>> platesCommands;
+  std::string platesJob;              // the plates array's job id
   std::vector<std::string> platesSbatch;
   std::string renderJob;              // the array's job id
   std::vector<std::string> renderSbatch;
@@ -54,22 +55,26 @@ struct FarmRun {
   std::vector<std::string> muxCommand;
 
   int64_t frames() const { return last - first + 1; }
-  bool hasPlatesJob() const { return !platesCommand.empty(); }
-  std::filesystem::path platesScript() const { return runDir / "farm" / "plates.sbatch"; }  std::filesystem::path renderScript() const { return runDir / "farm" / "render.sbatch"; }
+  bool hasPlatesJob() const { return !platesCommands.empty(); }
+  int platesTasks() const { return static_cast<int>(platesCommands.size()); }
+  std::filesystem::path platesScript() const { return runDir / "farm" / "plates.sbatch"; }
+  std::filesystem::path renderScript() const { return runDir / "farm" / "render.sbatch"; }
   std::filesystem::path muxScript() const { return runDir / "farm" / "mux.sbatch"; }
   std::filesystem::path logsDir() const { return runDir / "farm" / "logs"; }
   std::filesystem::path tasksDir() const { return runDir / "farm" / "tasks"; }
   std::filesystem::path taskLog(int task) const;
   std::filesystem::path muxLog() const;
-  std::filesystem::path platesLog() const;
-  std::filesystem::path platesState() const { return runDir / "farm" / "plates.json"; }
-  std::filesystem::path platesReport() const { return runDir / "farm" / "plates.render.json"; }
+  std::filesystem::path platesLog(int task) const;
+  std::filesystem::path platesDir() const { return runDir / "farm" / "plates"; }
+  std::filesystem::path platesState(int task) const { return platesDir() / (std::to_string(task) + ".json"); }
+  std::filesystem::path platesReport(int task) const { return platesDir() / (std::to_string(task) + ".render.json"); }
   std::filesystem::path taskState(int task) const { return tasksDir() / (std::to_string(task) + ".json"); }
   std::filesystem::path taskReport(int task) const { return tasksDir() / (std::to_string(task) + ".render.json"); }
   std::filesystem::path muxState() const { return runDir / "farm" / "mux.json"; }
   std::filesystem::path mp4() const { return runDir / (sceneName + ".mp4"); }
   // "12_3": Slurm's name for task 3 of array job 12.
   std::string taskJobId(int task) const { return renderJob + "_" + std::to_string(task); }
+  std::string platesTaskJobId(int task) const { return platesJob + "_" + std::to_string(task); }
 };
 
 std::filesystem::path farmRecordPath(const std::filesystem::path& runDir);  // <run>/farm.json

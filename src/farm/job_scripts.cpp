@@ -15,7 +15,7 @@ constexpr const char* kThreadsFromAllocation =
     "threads=\"${SLURM_CPUS_PER_TASK:-${SLURM_JOB_CPUS_PER_NODE:-0}}\"\n"
     "threads=\"${threads%%[!0-9]*}\"\n";
 
-// What a retried job (a render task, the plates job) runs once its script has set cmd,
+// What a retried job (a render task, a plates task) runs once its script has set cmd,
 // $what (how its log names it), $state_file and $report_file: the command with the job's
 // threads and --report, retried as FarmRun::retries and retryBy say, and its state noted
 // at each step (farm/task_state.h).
@@ -61,45 +61,48 @@ std::string retryPolicy(const FarmRun& run) {
                                   : std::string("again in the same allocation");
 }
 
+// The case statement that sets cmd to array task $task's command.
+std::string commandOfTask(const std::vector<std::vector<std::string>>& commands, const std::string& what) {
+  std::string cases;
+  for (size_t i = 0; i < commands.size(); ++i) cases += fmt::format("  {}) cmd=({}) ;;\n", i, shellWords(commands[i]));
+  return fmt::format("case \"$task\" in\n{}  *) echo \"animconv farm: no {} $task\" >&2; exit 2 ;;\nesac\n", cases, what);
+}
+
 }  // namespace
 
 std::string renderScript(const FarmRun& run) {
-  std::string chunks;
-  for (const ChunkJob& c : run.chunks)
-    chunks += fmt::format("  {}) cmd=({}) ;;\n", c.chunk.task, shellWords(c.command));
+  std::vector<std::vector<std::string>> commands;
+  for (const ChunkJob& c : run.chunks) commands.push_back(c.command);
   return fmt::format(R"sh(#!/bin/bash
 # The render tasks of scene '{scene}' (docs/farm.md), written by `animconv farm submit`.
 # Array task i draws chunk i. A failed attempt is retried at most {retries} times ({how});
 # every attempt resumes from the frames already on disk. Bad input (exit 2) is not retried.
 set -u
 task="${{SLURM_ARRAY_TASK_ID:?not a Slurm array task}}"
-case "$task" in
-{chunks}  *) echo "animconv farm: no chunk $task" >&2; exit 2 ;;
-esac
-what="task $task"
+{cases}what="task $task"
 state_file={stateDir}/"$task".json
 report_file={stateDir}/"$task".render.json
 {loop})sh",
                      fmt::arg("scene", run.sceneName), fmt::arg("retries", run.retries), fmt::arg("how", retryPolicy(run)),
-                     fmt::arg("chunks", chunks), fmt::arg("stateDir", shellQuote(run.tasksDir().string())),
-                     fmt::arg("loop", retryLoop(run)));
+                     fmt::arg("cases", commandOfTask(commands, "chunk")),
+                     fmt::arg("stateDir", shellQuote(run.tasksDir().string())), fmt::arg("loop", retryLoop(run)));
 }
 
 std::string platesScript(const FarmRun& run) {
   return fmt::format(R"sh(#!/bin/bash
-# The plates job of scene '{scene}' (docs/farm.md), written by `animconv farm submit`: it
-# traces the still plate of every shot into plates/ before the render tasks start, which
-# then read them. A failed attempt is retried at most {retries} times ({how}); an attempt
-# keeps the plates already written. Bad input (exit 2) is not retried.
+# The plates tasks of scene '{scene}' (docs/farm.md), written by `animconv farm submit`:
+# array task i traces share i of the still plates into plates/ before the render tasks
+# start, which then read them. A failed attempt is retried at most {retries} times ({how});
+# an attempt keeps the plates already written. Bad input (exit 2) is not retried.
 set -u
-cmd=({command})
-what="plates job"
-state_file={state}
-report_file={report}
+task="${{SLURM_ARRAY_TASK_ID:?not a Slurm array task}}"
+{cases}what="plates task $task"
+state_file={stateDir}/"$task".json
+report_file={stateDir}/"$task".render.json
 {loop})sh",
                      fmt::arg("scene", run.sceneName), fmt::arg("retries", run.retries), fmt::arg("how", retryPolicy(run)),
-                     fmt::arg("command", shellWords(run.platesCommand)), fmt::arg("state", shellQuote(run.platesState().string())),
-                     fmt::arg("report", shellQuote(run.platesReport().string())), fmt::arg("loop", retryLoop(run)));
+                     fmt::arg("cases", commandOfTask(run.platesCommands, "plates share")),
+                     fmt::arg("stateDir", shellQuote(run.platesDir().string())), fmt::arg("loop", retryLoop(run)));
 }
 
 std::string muxScript(const FarmRun& run) {

@@ -8,8 +8,9 @@
 // requeue that code, again inside the same allocation; each attempt resumes from the frames
 // on disk (render skips a frame whose key matches). Bad input (exit 2) is never retried.
 //
-// farm/plates.sbatch: `animconv render ... --plates-only`, retried as a render task is; the
-// array's tasks start once it has succeeded.
+// farm/plates.sbatch: plates array task i runs `animconv render ... --plates-only
+// --plate-share i/N`, retried as a render task is; the render tasks start once every plates
+// task has succeeded.
 //
 // farm/mux.sbatch: `animconv mux --verify-frames` with the render's size and samples, which
 // refuses a frame set with a missing or stale frame before writing anything.

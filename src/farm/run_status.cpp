@@ -32,7 +32,7 @@ std::string relativeToCwd(const fs::path& p) {
   return ec || rel.empty() || rel.string().rfind("..", 0) == 0 ? p.string() : rel.string();
 }
 
-// A job that its script retries (a render task, the plates job), from its state file and the queue.
+// A job that its script retries (a render task, a plates task), from its state file and the queue.
 JobStatus retriedJobStatus(const FarmRun& run, const fs::path& stateFile, const std::string& jobId,
                            const std::optional<QueueView>& queue) {
   JobStatus t{Phase::Pending, {}, readTaskState(stateFile)};
@@ -136,6 +136,15 @@ int64_t RunStatus::count(Phase p) const {
   return n;
 }
 
+Phase RunStatus::platesPhase() const {
+  int done = 0, running = 0;
+  for (const JobStatus& p : plates) {
+    if (p.phase == Phase::Failed) return Phase::Failed;
+    done += p.phase == Phase::Done, running += p.phase == Phase::Running;
+  }
+  return done == static_cast<int>(plates.size()) ? Phase::Done : running ? Phase::Running : Phase::Pending;
+}
+
 FrameCounter::FrameCounter(const FarmRun& run) : run_(run) {}
 
 int64_t FrameCounter::count() {
@@ -186,16 +195,17 @@ RunStatus runStatus(const FarmRun& run, const std::optional<QueueView>& queue, F
   s.run = &run;
   s.slurmAnswered = queue.has_value();
   s.framesOnDisk = frames.count();
-  if (run.hasPlatesJob()) s.plates = retriedJobStatus(run, run.platesState(), run.platesJob, queue);
-  const bool platesFailed = s.plates && s.plates->phase == Phase::Failed;
+  for (int t = 0; t < run.platesTasks(); ++t)
+    s.plates.push_back(retriedJobStatus(run, run.platesState(t), run.platesTaskJobId(t), queue));
+  const bool platesFailed = s.platesPhase() == Phase::Failed;
   for (const ChunkJob& c : run.chunks) {
     s.tasks.push_back(taskStatus(run, c, queue));
-    // Slurm cancels the tasks once the plates job they wait for has failed (or will, at a
+    // Slurm cancels the tasks once a plates task they wait for has failed (or will, at a
     // later scheduling pass): say why, rather than "cancelled".
     TaskStatus& t = s.tasks.back();
     if (platesFailed && !t.state && t.phase != Phase::Done) {
       t.phase = Phase::Failed;
-      t.detail = "not run: the plates job failed";
+      t.detail = "not run: a plates task failed";
     }
   }
   s.mux = muxStatus(run, queue);
@@ -207,9 +217,10 @@ RunStatus runStatus(const FarmRun& run, const std::optional<QueueView>& queue, F
   }
   std::error_code ec;
   s.mp4 = s.mux.phase == Phase::Done && fs::is_regular_file(run.mp4(), ec);
-  if (platesFailed)
-    s.failure = fmt::format("{}: the plates job failed: {}; log: {}", run.sceneName, s.plates->detail,
-                            relativeToCwd(run.platesLog()));
+  for (size_t t = 0; t < s.plates.size() && s.failure.empty(); ++t)
+    if (s.plates[t].phase == Phase::Failed)
+      s.failure = fmt::format("{}: plates task {} failed: {}; log: {}", run.sceneName, t, s.plates[t].detail,
+                              relativeToCwd(run.platesLog(static_cast<int>(t))));
   for (const TaskStatus& t : s.tasks)
     if (t.phase == Phase::Failed && s.failure.empty())
       s.failure = fmt::format("{}: task {} (frames {}:{}) failed: {}; log: {}", run.sceneName, t.chunk.chunk.task,
@@ -228,15 +239,22 @@ RunStatus runStatus(const FarmRun& run, const std::optional<QueueView>& queue, F
 
 std::string describe(const RunStatus& s, bool everyTask) {
   const FarmRun& run = *s.run;
-  const std::string plates =
-      s.plates ? fmt::format("plates: {}{}; ", phaseName(s.plates->phase),
-                             s.plates->detail.empty() ? "" : " (" + s.plates->detail + ")")
-               : std::string();
+  std::string plates;
+  if (!s.plates.empty()) {
+    int done = 0;
+    for (const JobStatus& p : s.plates) done += p.phase == Phase::Done;
+    plates = fmt::format("plates: {} ({} of {} task{} done); ", phaseName(s.platesPhase()), done, s.plates.size(),
+                         s.plates.size() == 1 ? "" : "s");
+  }
   std::string text = fmt::format(
       "{} ({}): {}; frames {}/{} on disk; {}tasks: {} pending, {} running, {} done, {} failed; mux: {}{}\n",
       relativeToCwd(run.runDir), run.sceneName, phaseName(s.outcome), s.framesOnDisk, run.frames(), plates,
       s.count(Phase::Pending), s.count(Phase::Running), s.count(Phase::Done), s.count(Phase::Failed),
       phaseName(s.mux.phase), s.mux.detail.empty() ? "" : " (" + s.mux.detail + ")");
+  for (size_t t = 0; t < s.plates.size(); ++t)
+    if (everyTask || s.plates[t].phase != Phase::Done)
+      text += fmt::format("  plates task {}: {}{}\n", t, phaseName(s.plates[t].phase),
+                          s.plates[t].detail.empty() ? "" : ", " + s.plates[t].detail);
   for (const TaskStatus& t : s.tasks)
     if (everyTask || t.phase != Phase::Done)
       text += fmt::format("  task {} (frames {}:{}): {}{}\n", t.chunk.chunk.task, t.chunk.chunk.first,

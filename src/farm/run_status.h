@@ -19,7 +19,7 @@ namespace animconv::farm {
 enum class Phase { Pending, Running, Done, Failed };
 const char* phaseName(Phase p);
 
-// One job's standing: the plates job, the mux.
+// One job's standing: a plates task, the mux.
 struct JobStatus {
   Phase phase = Phase::Pending;
   std::string detail;   // "attempt 2 of 3 on node07", "exit 1 on attempt 3", ...
@@ -36,7 +36,8 @@ struct TaskStatus {
 struct RunStatus {
   const FarmRun* run = nullptr;
   int64_t framesOnDisk = 0;   // frames of the clip on disk that are this run's (their frame key)
-  std::optional<JobStatus> plates;  // when the run has a plates job
+  std::vector<JobStatus> plates;  // each plates task's, when the run has a plates array
+  Phase platesPhase() const;     // Failed if one failed, else Done when all are, ...
   std::vector<TaskStatus> tasks;
   JobStatus mux;
   bool slurmAnswered = true;

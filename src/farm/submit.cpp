@@ -19,6 +19,7 @@
 #include "render/animation_clip.h"
 #include "render/clip_frames.h"
 #include "render/frame_key.h"
+#include "render/plate_pass.h"
 #include "render/render_size.h"
 #include "scene/scene.h"
 #include "video/clip.h"
@@ -149,11 +150,21 @@ void planJobs(Planned& p, const SubmitRequest& r) {
     if (run.preview) command.push_back("--preview");  // the encoder's preset
     run.chunks.push_back({c, command});
   }
-  // One job traces the still plates before the tasks, which all start at once and would each
-  // trace their shots' plates; none when the clip draws no set layer (render/clip_frames.h).
-  if (render::drawsWithSetLayers(render::frameSettingsFor(p.scene, run.width, run.height, run.spp)))
-    run.platesCommand = {r.animconv.string(), "render", run.scene.string(), "--out", run.runDir.string(),
-                         "--plates-only", "--frames", clipFrames, "--resolution", size, "--spp", spp};
+  // A plates array traces the still plates before the render tasks, which all start at once
+  // and would each trace their shots' plates: a task per plate, up to one per chunk, since the
+  // chunks are as many as the nodes the user meant to give; none when the clip draws no set
+  // layer (render/clip_frames.h).
+  render::RenderJob job(render::RenderSize{run.width, run.height, run.spp});
+  job.scene = &p.scene;
+  job.animation = run.runDir / "animation.glb";
+  job.shots = run.runDir / "shots.json";
+  job.frames = {run.first, run.last};
+  const int64_t plates = render::stillPlateCount(job);
+  const int64_t shares = std::min<int64_t>(plates, static_cast<int64_t>(run.chunks.size()));
+  for (int64_t i = 0; i < shares; ++i)
+    run.platesCommands.push_back({r.animconv.string(), "render", run.scene.string(), "--out", run.runDir.string(),
+                                  "--plates-only", "--plate-share", fmt::format("{}/{}", i, shares), "--frames",
+                                  clipFrames, "--resolution", size, "--spp", spp});
   run.muxCommand = {r.animconv.string(), "mux", run.scene.string(), "--out", run.runDir.string(),
                     "--verify-frames", "--resolution", size, "--spp", spp};
   if (run.preview) run.muxCommand.push_back("--preview");
@@ -171,8 +182,7 @@ void clearEarlierRecord(const FarmRun& run) {
   fs::remove(farmRecordPath(run.runDir), ec);
   fs::remove_all(run.tasksDir(), ec);
   fs::remove(run.muxState(), ec);
-  fs::remove(run.platesState(), ec);
-  fs::remove(run.platesReport(), ec);
+  fs::remove_all(run.platesDir(), ec);
 }
 
 std::vector<std::string> siteOptions(const SubmitRequest& r) {
@@ -190,11 +200,14 @@ void submitScene(FarmRun& run, const SubmitRequest& r, const Slurm& slurm, std::
   const std::string chdir = "--chdir=" + fs::current_path().string();
   stampNow(run);
 
-  // The plates job, retried as the tasks are (so requeued too), before the array that waits for it.
+  // The plates array, retried as the render tasks are (so requeued too), before the render
+  // array that waits for every one of its tasks.
   if (run.hasPlatesJob()) {
+    fs::create_directories(run.platesDir());
     writeScript(run.platesScript(), platesScript(run));
     run.platesSbatch = {"--job-name=animconv-plates-" + run.sceneName,
-                        "--output=" + (run.logsDir() / "plates-%j.log").string(), "--open-mode=append", "--requeue",
+                        fmt::format("--array=0-{}", run.platesTasks() - 1),
+                        "--output=" + (run.logsDir() / "plates-%A_%a.log").string(), "--open-mode=append", "--requeue",
                         chdir};
     run.platesSbatch.insert(run.platesSbatch.end(), site.begin(), site.end());
     run.platesSbatch.push_back(run.platesScript().string());
@@ -209,9 +222,14 @@ void submitScene(FarmRun& run, const SubmitRequest& r, const Slurm& slurm, std::
                       "--open-mode=append",
                       "--requeue",
                       chdir};
-  // A failed plates job cancels the tasks, instead of leaving them pending for ever.
-  if (run.hasPlatesJob())
-    run.renderSbatch.insert(run.renderSbatch.end(), {"--dependency=afterok:" + run.platesJob, "--kill-on-invalid-dep=yes"});
+  // On each plates task, not on the array: Slurm keeps an array's worst exit of any attempt,
+  // so a plates task retried to success would leave afterok:ARRAY failed. A failed plates
+  // task cancels the render tasks, instead of leaving them pending for ever.
+  if (run.hasPlatesJob()) {
+    std::string platesDone = "--dependency=afterok";
+    for (int t = 0; t < run.platesTasks(); ++t) platesDone += ":" + run.platesTaskJobId(t);
+    run.renderSbatch.insert(run.renderSbatch.end(), {platesDone, "--kill-on-invalid-dep=yes"});
+  }
   run.renderSbatch.insert(run.renderSbatch.end(), site.begin(), site.end());
   run.renderSbatch.push_back(run.renderScript().string());
   run.renderJob = slurm.submit(run.renderSbatch);

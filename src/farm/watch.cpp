@@ -1,5 +1,6 @@
 #include "farm/watch.h"
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <thread>
@@ -61,10 +62,19 @@ std::string summary(const RunStatus& s) {
   double taskSeconds = 0;
   for (const auto& t : s.tasks)
     if (t.state) retried += t.state->attempt > 1, taskSeconds += t.state->ended - t.state->started;
+  for (const JobStatus& p : s.plates) retried += p.state && p.state->attempt > 1;
   const double wall = s.mux.state ? s.mux.state->ended - run.submittedEpoch : 0;
-  const std::string plates = s.plates && s.plates->state
-                                 ? fmt::format(" after a plates job of {:.1f} s", s.plates->state->ended - s.plates->state->started)
-                                 : std::string();
+  // The plates array's span: its first task's start to its last task's end.
+  double platesStart = 0, platesEnd = 0;
+  for (const JobStatus& p : s.plates)
+    if (p.state) {
+      platesStart = platesStart == 0 ? p.state->started : std::min(platesStart, p.state->started);
+      platesEnd = std::max(platesEnd, p.state->ended);
+    }
+  const std::string plates =
+      platesEnd > 0 ? fmt::format(" after {} plates task{} of {:.1f} s", s.plates.size(), s.plates.size() == 1 ? "" : "s",
+                                  platesEnd - platesStart)
+                    : std::string();
   return fmt::format("{}: {} frames in {} tasks{} ({} retried, {:.1f} task-seconds), {:.1f} s from submit to MP4: {}",
                      run.sceneName, run.frames(), s.tasks.size(), plates, retried, taskSeconds, wall,
                      run.mp4().string());

@@ -52,8 +52,6 @@ void requireJobLayout(const fs::path& run, int chunks, int64_t first, int64_t la
   CHECK(std::find(sbatch.begin(), sbatch.end(), dependency) != sbatch.end());
 }
 
-// The plates job ran, traced the clip's still plates, and ended before any task started;
-// every task read its plates and traced none.
 // Renders `clip` of the bank on this machine into base/one-machine, then submits it to the
 // farm in `chunks` chunks into run: the reference a killed farm run must end up equal to.
 void oneMachineThenSubmit(const std::string& clip, const fs::path& base, const fs::path& run, int chunks) {
@@ -73,7 +71,7 @@ size_t wholeFiles(const fs::path& dir) {
   return n;
 }
 
-// SIGKILL, which nothing can catch, to the run's render processes (or its plates job's) once
+// SIGKILL, which nothing can catch, to the run's render processes (or its plates tasks') once
 // `ready` holds while they run; fails after three minutes.
 template <typename Ready>
 void killRenderWhen(const fs::path& run, bool platesJob, Ready ready) {
@@ -88,24 +86,40 @@ void killRenderWhen(const fs::path& run, bool platesJob, Ready ready) {
   for (int pid : pids) ::kill(pid, SIGKILL);
 }
 
-void requirePlatesBeforeTasks(const fs::path& run) {
+// The plates array ran, a task per plate up to one per chunk; its tasks traced the clip's
+// still plates between them and all ended before any render task started; every render task
+// read its plates and traced none.
+void requirePlatesBeforeTasks(const fs::path& run, size_t plates) {
   const auto record = farmRecord(run);
   REQUIRE(record.at("platesJob").is_object());
-  const std::string plates = record.at("platesJob").at("id");
+  const std::string array = record.at("platesJob").at("id");
+  const auto& tasks = record.at("platesJob").at("tasks");
+  REQUIRE(tasks.size() == std::min(plates, record.at("chunks").size()));
+  std::string dependency = "--dependency=afterok";
+  for (size_t t = 0; t < tasks.size(); ++t) dependency += ":" + array + "_" + std::to_string(t);
   const auto sbatch = record.at("renderJob").at("sbatch").get<std::vector<std::string>>();
-  CHECK(std::find(sbatch.begin(), sbatch.end(), "--dependency=afterok:" + plates) != sbatch.end());
+  CHECK(std::find(sbatch.begin(), sbatch.end(), dependency) != sbatch.end());
   CHECK(std::find(sbatch.begin(), sbatch.end(), "--kill-on-invalid-dep=yes") != sbatch.end());
-  const std::string log = readFile(run / record.at("platesJob").at("log").get<std::string>());
-  INFO(log);
-  CHECK(log.find("animconv farm: plates job done") != std::string::npos);
-  const auto state = nlohmann::json::parse(readFile(run / "farm" / "plates.json"));
-  CHECK(state.at("state") == "done");
-  const auto made = nlohmann::json::parse(readFile(run / "farm" / "plates.render.json"));
-  CHECK(made.at("stillPlatesTraced").get<int>() >= 1);
+  double platesEnded = 0;
+  int traced = 0;
+  for (size_t t = 0; t < tasks.size(); ++t) {
+    INFO("plates task " << t);
+    const std::string log = readFile(run / tasks[t].at("log").get<std::string>());
+    INFO(log);
+    CHECK(log.find("animconv farm: plates task " + std::to_string(t) + " done") != std::string::npos);
+    const fs::path state = run / "farm" / "plates" / (std::to_string(t) + ".json");
+    const auto done = nlohmann::json::parse(readFile(state));
+    CHECK(done.at("state") == "done");
+    platesEnded = std::max(platesEnded, done.at("ended").get<double>());
+    const auto made = nlohmann::json::parse(readFile(run / "farm" / "plates" / (std::to_string(t) + ".render.json")));
+    CHECK(made.at("stillPlatesTraced").get<int>() >= 1);  // every share holds a plate
+    traced += made.at("stillPlatesTraced").get<int>();
+  }
+  CHECK(traced == static_cast<int>(plates));
   for (size_t i = 0; i < record.at("chunks").size(); ++i) {
     INFO("task " << i);
     const auto task = nlohmann::json::parse(readFile(run / "farm" / "tasks" / (std::to_string(i) + ".json")));
-    CHECK(task.at("started").get<double>() >= state.at("ended").get<double>());
+    CHECK(task.at("started").get<double>() >= platesEnded);
     const auto report = nlohmann::json::parse(readFile(run / "farm" / "tasks" / (std::to_string(i) + ".render.json")));
     CHECK(report.at("stillPlatesTraced") == 0);
     CHECK(report.at("stillPlatesRead").get<int>() >= 1);
@@ -134,7 +148,9 @@ TEST_CASE("a clip rendered in 1, 3 and 7 chunks has the frames and MP4 bytes of 
     const auto r = submit(std::string(kBank) + clip + " --chunks " + std::to_string(chunks) + " --out " + shellPath(run));
     INFO(r.output);
     REQUIRE(r.exitCode == 0);
-    CHECK(std::regex_search(r.output, std::regex("bank: plates job [0-9]+, render job [0-9]+ \\(" + std::to_string(chunks) +
+    // Frames 10:100 are of two camera setups: two plates, a task each up to one per chunk.
+    const std::string platesTasks = chunks == 1 ? "1 task" : "2 tasks";
+    CHECK(std::regex_search(r.output, std::regex("bank: plates job [0-9]+ \\(" + platesTasks + "\\), render job [0-9]+ \\(" + std::to_string(chunks) +
                                                  " tasks, frames 10:100 at 64x36, 1 spp\\), mux job [0-9]+")));
     runs += " " + shellPath(run);
   }
@@ -146,7 +162,7 @@ TEST_CASE("a clip rendered in 1, 3 and 7 chunks has the frames and MP4 bytes of 
     const fs::path run = base / ("chunks-" + std::to_string(chunks));
     INFO(chunks << " chunks");
     requireJobLayout(run, chunks, 10, 100);
-    requirePlatesBeforeTasks(run);
+    requirePlatesBeforeTasks(run, 2);
     CHECK(frameBytes(run) == expectedFrames);
     CHECK(readFile(run / "bank.mp4") == expectedMp4);
     // Who encoded which segment: the tasks when the chunks hold whole segments, else the mux.
@@ -169,7 +185,8 @@ TEST_CASE("a clip rendered in 1, 3 and 7 chunks has the frames and MP4 bytes of 
     const auto status = animconvCommand("farm status " + shellPath(run));
     INFO(status.output);
     CHECK(status.exitCode == 0);
-    CHECK(status.output.find("done; frames 91/91 on disk; plates: done") != std::string::npos);
+    CHECK(status.output.find(fmt::format("done; frames 91/91 on disk; plates: done ({0} of {0} task{1} done)",
+                                         chunks == 1 ? 1 : 2, chunks == 1 ? "" : "s")) != std::string::npos);
     CHECK(status.output.find("tasks: 0 pending, 0 running, " + std::to_string(chunks) +
                              " done, 0 failed; mux: done") != std::string::npos);
     // Without Slurm (its jobs forgotten, or the controller gone), the run folder still tells.
@@ -200,11 +217,11 @@ TEST_CASE("a batch of two scenes: each mux waits only for its own scene's chunks
     CHECK(shown.find("Dependency=afterok:" + own + "_0(unfulfilled),afterok:" + own + "_1(unfulfilled)") !=
           std::string::npos);
     CHECK(shown.find(foreign + "_") == std::string::npos);
-    // The array waits for its own scene's plates job.
+    // The array waits for its own scene's plates task (frames 0:9 are of one camera setup).
     const std::string plates = record->at("platesJob").at("id");
     const std::string array = slurmOutput("scontrol show job " + own);
     INFO(array);
-    CHECK(array.find("Dependency=afterok:" + plates + "(unfulfilled)") != std::string::npos);
+    CHECK(array.find("Dependency=afterok:" + plates + "_0(unfulfilled)") != std::string::npos);
     jobs.insert(jobs.end(), {plates, own, mux});
   }
   const auto pending = animconvCommand("farm status " + shellPath(base / "bank") + " " + shellPath(base / "train"));
@@ -281,31 +298,32 @@ TEST_CASE("a task killed mid-render is retried and resumes from its frames on di
   CHECK(segments == std::vector<std::string>{"00000.seg", "00030.seg", "00060.seg"});
 }
 
-TEST_CASE("a plates job killed mid-trace is retried, keeps the plates it wrote, and its tasks trace none") {
+TEST_CASE("a plates task killed mid-trace is retried, keeps the plates it wrote, and the render tasks trace none") {
   useTestCluster();
   const fs::path base = scratchDir("farm-plates-killed"), run = base / "farm";
   // Frames of three camera setups (establishing, a closer shot, an over-the-shoulder one), at a
-  // size whose plates take long enough to be caught between two.
+  // size whose plates take long enough to be caught between two; one chunk, so one plates task
+  // traces all three.
   const std::string clip = " --frames 40:139 --resolution 640x360 --spp 1";
-  oneMachineThenSubmit(clip, base, run, 2);
-  // The plates job's render, once its first plate is on disk.
+  oneMachineThenSubmit(clip, base, run, 1);
+  // The plates task's render, once its first plate is on disk.
   killRenderWhen(run, true, [&] { return wholeFiles(run / "plates") >= 1; });
 
   const auto waited = animconvCommand("farm wait -q " + shellPath(run));
   INFO(waited.output);
   REQUIRE(waited.exitCode == 0);
-  const std::string log = readFile(run / farmRecord(run).at("platesJob").at("log").get<std::string>());
+  const auto record = farmRecord(run);
+  const auto& tasks = record.at("platesJob").at("tasks");
+  REQUIRE(tasks.size() == 1);
+  const std::string log = readFile(run / tasks[0].at("log").get<std::string>());
   INFO(log);
-  CHECK(log.find("plates job failed with exit 137 on attempt 1; retrying") != std::string::npos);
-  CHECK(log.find("plates job, attempt 2 of 3") != std::string::npos);
+  CHECK(log.find("plates task 0 failed with exit 137 on attempt 1; retrying") != std::string::npos);
+  CHECK(log.find("plates task 0, attempt 2 of 3") != std::string::npos);
   // The second attempt kept what the first one wrote and traced the rest; no task traced one.
-  const auto plates = nlohmann::json::parse(readFile(run / "farm" / "plates.render.json"));
+  const auto plates = nlohmann::json::parse(readFile(run / "farm" / "plates" / "0.render.json"));
   CHECK(plates.at("stillPlatesExisted").get<int>() >= 1);
   CHECK(plates.at("stillPlatesExisted").get<int>() + plates.at("stillPlatesTraced").get<int>() == 3);
-  for (int task = 0; task < 2; ++task) {
-    const auto report = nlohmann::json::parse(readFile(run / "farm" / "tasks" / (std::to_string(task) + ".render.json")));
-    CHECK(report.at("stillPlatesTraced") == 0);
-  }
+  CHECK(nlohmann::json::parse(readFile(run / "farm" / "tasks" / "0.render.json")).at("stillPlatesTraced") == 0);
   CHECK(wholeFiles(run / "plates") == 3);
   for (const auto& e : fs::directory_iterator(run / "plates")) CHECK(e.path().filename().string()[0] != '.');
   CHECK(frameBytes(run) == frameBytes(base / "one-machine"));
@@ -319,12 +337,12 @@ TEST_CASE("a task that fails for good fails its scene: status and wait name the 
   INFO(r.output);
   REQUIRE(r.exitCode == 0);
   const auto record = farmRecord(run);
-  // The plates job runs first; then the animation is damaged before the tasks start: bad
-  // input, which no retry mends.
+  // The plates task (one camera setup) runs first; then the animation is damaged before the
+  // render tasks start: bad input, which no retry mends.
   slurmOutput("scontrol release " + record.at("platesJob").at("id").get<std::string>());
+  const fs::path plates = run / "farm" / "plates" / "0.json";
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(2);
-  while (!fs::exists(run / "farm" / "plates.json") ||
-         nlohmann::json::parse(readFile(run / "farm" / "plates.json")).at("state") != "done") {
+  while (!fs::exists(plates) || nlohmann::json::parse(readFile(plates)).at("state") != "done") {
     REQUIRE(std::chrono::steady_clock::now() < deadline);
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
@@ -347,33 +365,34 @@ TEST_CASE("a task that fails for good fails its scene: status and wait name the 
   CHECK_FALSE(fs::exists(run / "bank.mp4"));
 }
 
-TEST_CASE("a plates job that fails fails its scene: its tasks never run, and status and wait name its log") {
+TEST_CASE("a plates task that fails fails its scene: the render tasks never run, and status and wait name its log") {
   useTestCluster();
   const fs::path run = scratchDir("farm-plates-failed") / "bank";
   const auto r = submit(std::string(kBank) + " --frames 0:9 --chunks 2 --sbatch-arg=--hold" + kTiny + " --out " + shellPath(run));
   INFO(r.output);
   REQUIRE(r.exitCode == 0);
-  CHECK(std::regex_search(r.output, std::regex("bank: plates job [0-9]+, render job [0-9]+")));
+  CHECK(std::regex_search(r.output, std::regex("bank: plates job [0-9]+ \\(1 task\\), render job [0-9]+")));
   const auto record = farmRecord(run);
-  // Damaged before anything runs: the plates job, which reads the animation first, fails.
+  // Damaged before anything runs: the plates task, which reads the animation first, fails.
   std::ofstream(run / "animation.glb") << "not a glTF";
   slurmOutput("scontrol release " + record.at("platesJob").at("id").get<std::string>() + " " +
               record.at("renderJob").at("id").get<std::string>() + " " + record.at("muxJob").at("id").get<std::string>());
   const auto waited = animconvCommand("farm wait -q " + shellPath(run));
   INFO(waited.output);
   CHECK(waited.exitCode == 1);
-  const std::regex named("bank: the plates job failed: exit 2 on attempt 1 of 3 on [^;]+; log: (\\S+)");
+  const std::regex named("bank: plates task 0 failed: exit 2 on attempt 1 of 3 on [^;]+; log: (\\S+)");
   std::smatch m;
   REQUIRE(std::regex_search(waited.output, m, named));
   const std::string log = readFile(m[1].str());
   CHECK(log.find("not a readable glTF binary") != std::string::npos);
-  CHECK(log.find("plates job failed with exit 2 on attempt 1; not retried") != std::string::npos);
+  CHECK(log.find("plates task 0 failed with exit 2 on attempt 1; not retried") != std::string::npos);
   const auto status = animconvCommand("farm status " + shellPath(run));
   INFO(status.output);
   CHECK(status.exitCode == 1);
   CHECK(status.output.find("plates: failed") != std::string::npos);
   CHECK(status.output.find("0 done, 2 failed; mux: failed") != std::string::npos);
-  CHECK(status.output.find("task 0 (frames 0:4): failed, not run: the plates job failed") != std::string::npos);
+  CHECK(status.output.find("plates task 0: failed, exit 2 on attempt 1 of 3") != std::string::npos);
+  CHECK(status.output.find("task 0 (frames 0:4): failed, not run: a plates task failed") != std::string::npos);
   CHECK_FALSE(fs::exists(run / "farm" / "tasks" / "0.json"));  // no task started
   CHECK_FALSE(fs::exists(run / "bank.mp4"));
 }
