@@ -143,9 +143,9 @@ class StreamedFrames {
 // What a segment is made from, and by what: the frames' key, its frames, the encoder and its
 // settings. A segment file with another key is encoded again.
 std::string segmentKey(const MuxRequest& r, const ClipRange& segment) {
-  return fmt::format("{} | frames {}:{} at {} fps | libx264 crf {}, preset {}, {} threads | {}", r.framesKey,
+  return fmt::format("{} | frames {}:{} at {} fps | libx264 crf {}, preset {}, {} threads | {} | {}", r.framesKey,
                      segment.first, segment.last, segment.fps, r.crf, r.preset, VideoSettings{}.threads,
-                     LIBAVCODEC_IDENT);
+                     LIBAVCODEC_IDENT, libx264Build());
 }
 
 // The mux's frames: handed over by run, or read from frames/ a segment at a time.

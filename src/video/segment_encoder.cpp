@@ -7,6 +7,9 @@ extern "C" {
 
 #include <fmt/core.h>
 
+#include <string_view>
+#include <vector>
+
 #include "core/error.h"
 #include "video/libav_error.h"
 
@@ -88,6 +91,30 @@ EncodedSegment SegmentEncoder::finish() {
     throw Error(fmt::format("libx264 gave {} packets for a segment of {} frames", m.segment.packets.size(),
                             m.segment.frames));
   return std::move(m.segment);
+}
+
+const std::string& libx264Build() {
+  static const std::string build = [] {
+    VideoSettings probe;
+    probe.width = probe.height = 16;
+    probe.threads = 1;
+    probe.preset = "ultrafast";
+    SegmentEncoder encoder(probe, {});
+    const std::vector<uint8_t> black(16 * 16 * 3, 0);
+    encoder.addFrame(black.data(), 16 * 3);
+    const EncodedSegment segment = encoder.finish();
+    // libx264's user-data SEI: "x264 - core N rREV HASH - H.264/MPEG-4 AVC codec - ...".
+    const std::string_view name = "x264 - core ";
+    for (const SegmentPacket& p : segment.packets) {
+      const std::string_view data(reinterpret_cast<const char*>(p.data.data()), p.data.size());
+      const size_t at = data.find(name);
+      if (at == std::string_view::npos) continue;
+      const size_t end = data.find(" - H.264", at);
+      if (end != std::string_view::npos) return std::string(data.substr(at, end - at));
+    }
+    return std::string("x264 (build not named in its stream)");
+  }();
+  return build;
 }
 
 }  // namespace animconv::video

@@ -30,4 +30,10 @@ class SegmentEncoder {
   std::unique_ptr<Impl> impl_;
 };
 
+// The libx264 build this process encodes with, as libx264 names itself in the first packet
+// it writes ("x264 - core 164 r3095 baee400"), found once from a one-frame probe. Another
+// build writes other bytes for the same pictures, so a segment's key names it (video/mux.cpp):
+// a segment file from a node with another libx264 is encoded again, not joined.
+const std::string& libx264Build();
+
 }  // namespace animconv::video

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <fstream>
+#include <regex>
 #include <set>
 
 #include "core/atomic_file.h"
@@ -123,6 +124,21 @@ TEST_CASE("segments encoded apart, as farm tasks encode them, join to the bytes 
   const auto damaged = video::muxClip(join);
   CHECK(damaged.segmentsJoined == 1);
   CHECK(damaged.segmentsEncoded == 2);
+  CHECK(readFile(join.output) == expected);
+
+  // Nor one that another libx264 build encoded: its key names the build, as libx264 names
+  // itself in its stream, and another build may write other bytes.
+  const std::string build = video::libx264Build();
+  CHECK(std::regex_match(build, std::regex("x264 - core [0-9]+ r[0-9]+ [0-9a-f]+")));
+  std::string segment = readFile(dir / "segments" / "00000.seg");
+  const size_t named = segment.find(build);
+  REQUIRE(named != std::string::npos);
+  char& last = segment[named + build.size() - 1];
+  last = last == '0' ? '1' : '0';
+  { std::ofstream(dir / "segments" / "00000.seg", std::ios::binary) << segment; }
+  const auto otherBuild = video::muxClip(join);
+  CHECK(otherBuild.segmentsJoined == 0);
+  CHECK(otherBuild.segmentsEncoded == 3);
   CHECK(readFile(join.output) == expected);
 }
 
