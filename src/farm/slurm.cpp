@@ -1,6 +1,8 @@
 #include "farm/slurm.h"
 
+#include <algorithm>
 #include <charconv>
+#include <set>
 #include <sstream>
 
 #include <fmt/core.h>
@@ -73,6 +75,24 @@ bool Slurm::requeuesExit(int code) const {
     return exitCodeListed(value, code);
   }
   return false;
+}
+
+int Slurm::respondingNodes(const std::string& partition) const {
+  std::vector<std::string> argv{"sinfo", "--noheader", "--Node", "--responding", "--format=%N"};
+  if (!partition.empty()) argv.push_back("--partition=" + partition);
+  ProcessResult r;
+  try {
+    r = slurmCommand(argv);
+  } catch (const Error&) {
+    return 1;
+  }
+  if (r.exitCode != 0) return 1;
+  // A node in several partitions is listed once for each.
+  std::set<std::string> nodes;
+  std::istringstream lines(r.out);
+  for (std::string line; std::getline(lines, line);)
+    if (!line.empty()) nodes.insert(line);
+  return std::max<int>(1, static_cast<int>(nodes.size()));
 }
 
 std::optional<QueueView> Slurm::queue(const std::vector<std::string>& jobIds) const {

@@ -40,6 +40,10 @@ class Slurm {
   // Whether the cluster requeues a batch job that exits with `code` (slurm.conf RequeueExit).
   bool requeuesExit(int code) const;
 
+  // The nodes of the partition (the default one when empty) that respond now (sinfo), at
+  // least 1; 1 when sinfo does not answer.
+  int respondingNodes(const std::string& partition) const;
+
   // Every task of the given jobs that the controller still knows (squeue --array
   // --states=all); nullopt when squeue does not answer. Jobs finished longer ago than
   // MinJobAge are no longer listed.

@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <future>
@@ -123,8 +124,8 @@ void prepareScenes(std::vector<Planned>& planned, const SubmitRequest& r) {
 }
 
 // The clip's frames (the animation's, cut to --frames as the render cuts them) in chunks,
-// with each chunk's render command and the mux's.
-void planJobs(Planned& p, const SubmitRequest& r) {
+// with each chunk's render command, the plates tasks' (at most plateTasks) and the mux's.
+void planJobs(Planned& p, const SubmitRequest& r, int plateTasks) {
   FarmRun& run = p.run;
   const render::AnimationClip clip = render::AnimationClip::load(run.runDir / "animation.glb");
   run.first = 0, run.last = clip.frameCount - 1;
@@ -151,16 +152,17 @@ void planJobs(Planned& p, const SubmitRequest& r) {
     run.chunks.push_back({c, command});
   }
   // A plates array traces the still plates before the render tasks, which all start at once
-  // and would each trace their shots' plates: a task per plate, up to one per chunk, since the
-  // chunks are as many as the nodes the user meant to give; none when the clip draws no set
-  // layer (render/clip_frames.h).
+  // and would each trace their shots' plates: a task per plate, but no more than there are
+  // chunks (the nodes the user means to give) or nodes to run them at once (on one node a
+  // second task is only another program start); none when the clip draws no set layer
+  // (render/clip_frames.h).
   render::RenderJob job(render::RenderSize{run.width, run.height, run.spp});
   job.scene = &p.scene;
   job.animation = run.runDir / "animation.glb";
   job.shots = run.runDir / "shots.json";
   job.frames = {run.first, run.last};
   const int64_t plates = render::stillPlateCount(job);
-  const int64_t shares = std::min<int64_t>(plates, static_cast<int64_t>(run.chunks.size()));
+  const int64_t shares = std::min<int64_t>({plates, static_cast<int64_t>(run.chunks.size()), plateTasks});
   for (int64_t i = 0; i < shares; ++i)
     run.platesCommands.push_back({r.animconv.string(), "render", run.scene.string(), "--out", run.runDir.string(),
                                   "--plates-only", "--plate-share", fmt::format("{}/{}", i, shares), "--frames",
@@ -256,9 +258,10 @@ std::vector<FarmRun> submitBatch(const SubmitRequest& r) {
   for (const Planned& p : planned) refuseActiveRun(p.run.runDir, slurm);
   const std::string retryBy = slurm.requeuesExit(kRequeueExit) ? "requeue" : "in-place";
   prepareScenes(planned, r);
+  const int plateTasks = r.plateTasks > 0 ? r.plateTasks : slurm.respondingNodes(r.partition);
   for (Planned& p : planned) {
     p.run.retryBy = retryBy;
-    planJobs(p, r);
+    planJobs(p, r, plateTasks);
   }
 
   std::vector<std::string> submitted;

@@ -145,7 +145,9 @@ TEST_CASE("a clip rendered in 1, 3 and 7 chunks has the frames and MP4 bytes of 
   std::string runs;
   for (int chunks : {1, 3, 7}) {
     const fs::path run = base / ("chunks-" + std::to_string(chunks));
-    const auto r = submit(std::string(kBank) + clip + " --chunks " + std::to_string(chunks) + " --out " + shellPath(run));
+    // Two plates tasks at most, though the test cluster has one node (which alone would make it one).
+    const auto r = submit(std::string(kBank) + clip + " --chunks " + std::to_string(chunks) + " --plate-tasks 2 --out " +
+                          shellPath(run));
     INFO(r.output);
     REQUIRE(r.exitCode == 0);
     // Frames 10:100 are of two camera setups: two plates, a task each up to one per chunk.
@@ -302,10 +304,10 @@ TEST_CASE("a plates task killed mid-trace is retried, keeps the plates it wrote,
   useTestCluster();
   const fs::path base = scratchDir("farm-plates-killed"), run = base / "farm";
   // Frames of three camera setups (establishing, a closer shot, an over-the-shoulder one), at a
-  // size whose plates take long enough to be caught between two; one chunk, so one plates task
-  // traces all three.
+  // size whose plates take long enough to be caught between two; two chunks, but one plates
+  // task traces all three, since the test cluster has one node.
   const std::string clip = " --frames 40:139 --resolution 640x360 --spp 1";
-  oneMachineThenSubmit(clip, base, run, 1);
+  oneMachineThenSubmit(clip, base, run, 2);
   // The plates task's render, once its first plate is on disk.
   killRenderWhen(run, true, [&] { return wholeFiles(run / "plates") >= 1; });
 
@@ -323,7 +325,10 @@ TEST_CASE("a plates task killed mid-trace is retried, keeps the plates it wrote,
   const auto plates = nlohmann::json::parse(readFile(run / "farm" / "plates" / "0.render.json"));
   CHECK(plates.at("stillPlatesExisted").get<int>() >= 1);
   CHECK(plates.at("stillPlatesExisted").get<int>() + plates.at("stillPlatesTraced").get<int>() == 3);
-  CHECK(nlohmann::json::parse(readFile(run / "farm" / "tasks" / "0.render.json")).at("stillPlatesTraced") == 0);
+  for (int task = 0; task < 2; ++task) {
+    const auto report = nlohmann::json::parse(readFile(run / "farm" / "tasks" / (std::to_string(task) + ".render.json")));
+    CHECK(report.at("stillPlatesTraced") == 0);
+  }
   CHECK(wholeFiles(run / "plates") == 3);
   for (const auto& e : fs::directory_iterator(run / "plates")) CHECK(e.path().filename().string()[0] != '.');
   CHECK(frameBytes(run) == frameBytes(base / "one-machine"));
