@@ -1,6 +1,10 @@
 #include "render/frame_key.h"
 
 #include <fmt/core.h>
+#include <tbb/parallel_for.h>
+
+#include <string>
+#include <vector>
 
 #include "core/error.h"
 #include "core/rng.h"
@@ -102,12 +106,16 @@ std::string frameMismatch(const std::filesystem::path& path, const FrameKey& exp
 }
 
 void requireFrames(const std::filesystem::path& framesDir, int64_t first, int64_t last, const FrameKeys& expected) {
-  for (int64_t f = first; f <= last; ++f) {
-    const std::filesystem::path path = framePath(framesDir, f);
-    if (const std::string why = frameMismatch(path, expected.at(f)); !why.empty())
-      throw InputError(fmt::format("{}: {} (frames {}:{} must all be this animation's, rendered at {})", path.string(),
-                                   why, first, last, expected.at(f).settings));
-  }
+  // Each frame's key is read on its own (a file open and its metadata): in parallel, and the
+  // first frame in order that fails is the one named, whatever the threads did.
+  std::vector<std::string> why(static_cast<size_t>(last - first + 1));
+  tbb::parallel_for(first, last + 1, [&](int64_t f) {
+    why[static_cast<size_t>(f - first)] = frameMismatch(framePath(framesDir, f), expected.at(f));
+  });
+  for (int64_t f = first; f <= last; ++f)
+    if (const std::string& w = why[static_cast<size_t>(f - first)]; !w.empty())
+      throw InputError(fmt::format("{}: {} (frames {}:{} must all be this animation's, rendered at {})",
+                                   framePath(framesDir, f).string(), w, first, last, expected.at(f).settings));
 }
 
 }  // namespace animconv::render
