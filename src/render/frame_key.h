@@ -56,6 +56,8 @@ class FrameKeys {
   // The animation and a digest of every shot's frames and settings: what a stretch of frames
   // shows, for keys made of many frames (the video's segments).
   std::string clipKey() const;
+  // Each shot's settings key, in shot order: the still plates the clip draws through.
+  const std::vector<std::string>& shotSettings() const { return settings_; }
 
  private:
   std::string animation_;

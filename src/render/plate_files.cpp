@@ -5,6 +5,8 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <set>
+#include <system_error>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -37,6 +39,21 @@ PlateFiles::PlateFiles(const std::filesystem::path& framesDir) : dir_(framesDir.
 
 std::filesystem::path PlateFiles::pathFor(const std::string& settingsKey) const {
   return dir_ / fmt::format("{:016x}.plate", hashName(settingsKey));
+}
+
+int64_t PlateFiles::removeAllBut(const std::vector<std::string>& settingsKeys) const {
+  std::set<std::filesystem::path> keep;
+  for (const std::string& key : settingsKeys) keep.insert(pathFor(key).filename());
+  int64_t removed = 0;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir_, ec)) {
+    const std::filesystem::path name = entry.path().filename();
+    // A temporary starts with '.' (core/atomic_file.h): its writer clears it.
+    if (name.extension() != ".plate" || name.string()[0] == '.' || keep.count(name)) continue;
+    std::error_code gone;
+    removed += std::filesystem::remove(entry.path(), gone) ? 1 : 0;
+  }
+  return removed;
 }
 
 // The file: the magic line, the key's length and the key, the pixel count, then the light,

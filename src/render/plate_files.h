@@ -5,9 +5,13 @@
 // is a pure function of its shot's settings key (render/frame_key.h: the stage, the render
 // settings, the renderer's version and the shot's camera), which names its file and is kept
 // inside it; a file with another key, size or damage is not used and is written again.
+// A render keeps only the plates of its own clip at its own settings: the frames folder holds
+// one render's frames, so the plates of other settings (an earlier size, spp or camera) are
+// as stale as frames of them would be, and would otherwise pile up, megabytes each.
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "render/still_plate.h"
 
@@ -22,6 +26,9 @@ class PlateFiles {
   // that only costs the next render the tracing, so it is not an error there.
   bool save(const std::string& settingsKey, const StillPlate& plate) const;
   std::filesystem::path pathFor(const std::string& settingsKey) const;
+  // Removes every plate in plates/ but those of `settingsKeys` (whole files, not the
+  // temporaries of plates being written); returns how many it removed.
+  int64_t removeAllBut(const std::vector<std::string>& settingsKeys) const;
 
  private:
   std::filesystem::path dir_;

@@ -88,6 +88,7 @@ PlatePassReport makeStillPlates(const RenderJob& job, PlateShare share) {
       progress.done();
     });
   }
+  if (!plates.empty()) files.removeAllBut(FrameKeys(clip.hash, scene, settings, shots).shotSettings());
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }

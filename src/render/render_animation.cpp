@@ -159,6 +159,7 @@ RenderReport renderAnimation(const RenderJob& job) {
     report.platesReused = drawing.platesReused();
     report.platesRead = drawing.platesRead();
     report.platesTraced = drawing.platesTraced();
+    if (drawsWithSetLayers(settings, job.setLayer)) plates.removeAllBut(keys.shotSettings());
     writer.finish();
     progress.done();
   });

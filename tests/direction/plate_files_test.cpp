@@ -34,7 +34,8 @@ nlohmann::json render(const fs::path& dir, const std::string& frames) {
 std::vector<fs::path> plateFiles(const fs::path& dir) {
   std::vector<fs::path> out;
   if (fs::is_directory(dir / "plates"))
-    for (const auto& e : fs::directory_iterator(dir / "plates")) out.push_back(e.path());
+    for (const auto& e : fs::directory_iterator(dir / "plates"))
+      if (e.path().filename().string()[0] != '.') out.push_back(e.path());  // not a temporary
   return out;
 }
 
@@ -72,13 +73,28 @@ TEST_CASE("a render reads the still plate an earlier render of its camera wrote,
   CHECK(bytesOf(damaged / "plates" / plates.front().filename()) == whole);
   CHECK(bytesOf(damaged / "frames" / "00001.png") == bytesOf(fresh / "frames" / "00001.png"));
 
-  // Other settings (more samples) are another plate, not this one.
+  // Other settings (more samples) are another plate, not this one; and the plate of the old
+  // settings, as stale as frames of them would be, is removed, a stale temporary left to its writer.
   fs::remove_all(again / "frames");  // its plate stays
+  { std::ofstream(again / "plates" / ".0123456789abcdef.plate.tmp-host-1") << "half a plate"; }
   const auto r = test::animconvIn("render scenes/bank.json --quiet --resolution 96x54 --spp 4 --frames 0:0 --report " +
                                       (again / "render-report.json").string(),
                                   again);
   REQUIRE(r.exitCode == 0);
   CHECK(nlohmann::json::parse(bytesOf(again / "render-report.json"))["stillPlatesRead"] == 0);
+  const auto now = plateFiles(again);
+  REQUIRE(now.size() == 1);
+  CHECK(now.front().filename() != plates.front().filename());
+  CHECK(fs::exists(again / "plates" / ".0123456789abcdef.plate.tmp-host-1"));
+  // A render of a few frames keeps the plates of the clip's other shots, which a farm's
+  // other tasks read.
+  const auto& shots = test::bankRun().shots;
+  REQUIRE(shots.shots.size() >= 2);
+  const std::string cut = std::to_string(shots.shots[1].first);
+  REQUIRE(test::animconvIn("render scenes/bank.json --quiet --resolution 96x54 --spp 4 --frames " + cut + ":" + cut,
+                           again).exitCode == 0);
+  CHECK(plateFiles(again).size() == 2);
+  REQUIRE(test::animconvIn("render scenes/bank.json --quiet --resolution 96x54 --spp 4 --frames 0:0", again).exitCode == 0);
   CHECK(plateFiles(again).size() == 2);
 }
 
