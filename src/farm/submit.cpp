@@ -161,7 +161,7 @@ void planJobs(Planned& p, const SubmitRequest& r, int plateTasks) {
   job.animation = run.runDir / "animation.glb";
   job.shots = run.runDir / "shots.json";
   job.frames = {run.first, run.last};
-  const int64_t plates = render::stillPlateCount(job);
+  const int64_t plates = render::stillPlateCount(job, clip);
   const int64_t shares = std::min<int64_t>({plates, static_cast<int64_t>(run.chunks.size()), plateTasks});
   for (int64_t i = 0; i < shares; ++i)
     run.platesCommands.push_back({r.animconv.string(), "render", run.scene.string(), "--out", run.runDir.string(),
@@ -194,6 +194,15 @@ std::vector<std::string> siteOptions(const SubmitRequest& r) {
   return options;
 }
 
+// --dependency on each of these tasks ("12_0"), not on their array: Slurm keeps an array's
+// worst exit code of any attempt, so afterok:ARRAY would stay failed after a retried task
+// succeeded.
+std::string afterEach(const std::vector<std::string>& tasks) {
+  std::string dependency = "--dependency=afterok";
+  for (const std::string& t : tasks) dependency += ":" + t;
+  return dependency;
+}
+
 void submitScene(FarmRun& run, const SubmitRequest& r, const Slurm& slurm, std::vector<std::string>& submitted) {
   clearEarlierRecord(run);
   fs::create_directories(run.logsDir());
@@ -224,21 +233,20 @@ void submitScene(FarmRun& run, const SubmitRequest& r, const Slurm& slurm, std::
                       "--open-mode=append",
                       "--requeue",
                       chdir};
-  // On each plates task, not on the array: Slurm keeps an array's worst exit of any attempt,
-  // so a plates task retried to success would leave afterok:ARRAY failed. A failed plates
-  // task cancels the render tasks, instead of leaving them pending for ever.
+  // A failed plates task cancels the render tasks, instead of leaving them pending for ever.
   if (run.hasPlatesJob()) {
-    std::string platesDone = "--dependency=afterok";
-    for (int t = 0; t < run.platesTasks(); ++t) platesDone += ":" + run.platesTaskJobId(t);
-    run.renderSbatch.insert(run.renderSbatch.end(), {platesDone, "--kill-on-invalid-dep=yes"});
+    std::vector<std::string> plates;
+    for (int t = 0; t < run.platesTasks(); ++t) plates.push_back(run.platesTaskJobId(t));
+    run.renderSbatch.insert(run.renderSbatch.end(), {afterEach(plates), "--kill-on-invalid-dep=yes"});
   }
   run.renderSbatch.insert(run.renderSbatch.end(), site.begin(), site.end());
   run.renderSbatch.push_back(run.renderScript().string());
   run.renderJob = slurm.submit(run.renderSbatch);
   submitted.push_back(run.renderJob);
 
-  std::string dependency = "--dependency=afterok";
-  for (const ChunkJob& c : run.chunks) dependency += ":" + run.taskJobId(c.chunk.task);
+  std::vector<std::string> tasks;
+  for (const ChunkJob& c : run.chunks) tasks.push_back(run.taskJobId(c.chunk.task));
+  const std::string dependency = afterEach(tasks);
   writeScript(run.muxScript(), muxScript(run));
   run.muxSbatch = {"--job-name=animconv-mux-" + run.sceneName, dependency, "--kill-on-invalid-dep=yes",
                    "--output=" + (run.logsDir() / "mux-%j.log").string(), chdir};

@@ -42,8 +42,7 @@ std::vector<std::pair<size_t, std::string>> distinctPlates(const RenderJob& job,
 
 }  // namespace
 
-int64_t stillPlateCount(const RenderJob& job) {
-  const AnimationClip clip = AnimationClip::load(job.animation);
+int64_t stillPlateCount(const RenderJob& job, const AnimationClip& clip) {
   const FrameSettings settings = frameSettingsFor(*job.scene, job.width, job.height, job.spp);
   return static_cast<int64_t>(distinctPlates(job, clip, shotsOf(job, clip), settings).size());
 }

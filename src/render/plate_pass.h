@@ -27,7 +27,7 @@ struct PlateShare {
 // The distinct still plates job.frames' shots draw through (one per camera setup: a cut
 // back to a setup shares its plate), in the order they first appear; none when the settings
 // draw no set layer (its budget, or job.setLayer false).
-int64_t stillPlateCount(const RenderJob& job);
+int64_t stillPlateCount(const RenderJob& job, const AnimationClip& clip);
 
 // The plates of job.frames' shots in `share`. Throws Error when a traced plate cannot be written.
 PlatePassReport makeStillPlates(const RenderJob& job, PlateShare share = {});
