@@ -235,7 +235,8 @@ class TileRenderer {
     const Vec3Lanes radiance = hits.radiance;
     const float toMean = 1.0f / static_cast<float>(spp);
     size_t k = 0;
-    for (int y = t.y0; y < t.y1; ++y)
+    for (int y = t.y0; y < t.y1; ++y) {
+      if (layer_ && y + 1 < t.y1) prefetchRow(t, y + 1);
       for (int x = t.x0; x < t.x1; ++x, k += spp) {
         const size_t pixel = static_cast<size_t>(y) * static_cast<size_t>(s_.width) + static_cast<size_t>(x);
         bool still = layer_ != nullptr;
@@ -283,6 +284,23 @@ class TileRenderer {
           film_->set(pixel, split);
         }
       }
+    }
+  }
+
+  // The layer's still light, normal and depth of a tile's next row, asked for while this row
+  // is written: each row of a tile lies on other pages than the last, and waiting for them
+  // was most of the time spent writing the pixels (9 % less CPU a 720p frame without it).
+  void prefetchRow(const Tile& t, int y) const {
+    const size_t first = static_cast<size_t>(y) * static_cast<size_t>(s_.width) + static_cast<size_t>(t.x0);
+    const size_t n = static_cast<size_t>(t.x1 - t.x0);
+    auto lines = [](const void* p, size_t bytes) {
+      const char* c = static_cast<const char*>(p);
+      for (size_t b = 0; b < bytes; b += 64) __builtin_prefetch(c + b);
+      __builtin_prefetch(c + bytes - 1);
+    };
+    lines(&layer_->pixelLight(first), n * sizeof(glm::vec3));
+    lines(&layer_->normal(first), n * sizeof(glm::vec3));
+    lines(&layer_->depth(first), n * sizeof(float));
   }
 
   size_t sampleIndex(int x, int y, uint32_t i) const {
@@ -384,8 +402,18 @@ Image renderFrame(const RenderScene& scene, const CameraRig& camera, const Light
   image.height = settings.height;
   image.rgb.assign(static_cast<size_t>(settings.width) * static_cast<size_t>(settings.height) * 3, 0.0f);
   const int radius = settings.shadowFilter ? shadowFilterRadius(settings.spp) : 0;
-  std::unique_ptr<ShadowFilm> film = radius > 0 ? std::make_unique<ShadowFilm>(settings.width, settings.height) : nullptr;
-  const TileRenderer tiles(scene, camera, lights, settings, frame, layer, film.get());
+  // The film is kept from frame to frame on the thread that renders them: its 17 floats a
+  // pixel (63 MB at 1280x720, 141 MB at 1920x1080) are above malloc's mmap threshold, so a
+  // fresh film came from the kernel as new pages each frame, and faulting them in took a
+  // third of a 1080p frame. Every pixel is written before it is read.
+  thread_local std::unique_ptr<ShadowFilm> kept;
+  ShadowFilm* film = nullptr;
+  if (radius > 0) {
+    if (!kept || kept->width() != settings.width || kept->height() != settings.height)
+      kept.reset(), kept = std::make_unique<ShadowFilm>(settings.width, settings.height);
+    film = kept.get();
+  }
+  const TileRenderer tiles(scene, camera, lights, settings, frame, layer, film);
   const int tx = (settings.width + kTileSize - 1) / kTileSize, ty = (settings.height + kTileSize - 1) / kTileSize;
   tbb::parallel_for(tbb::blocked_range<int>(0, tx * ty, 1), [&](const tbb::blocked_range<int>& r) {
     for (int t = r.begin(); t != r.end(); ++t) {

@@ -96,7 +96,7 @@ class SetLayer {
   // background) guide the shadow filter (render/shadow_filter.h).
   const glm::vec3& pixelLight(size_t p) const { return plate_->light[p]; }
   const glm::vec3& normal(size_t p) const { return plate_->normal[p]; }
-  float depth(size_t p) const { return plate_->depth[p]; }
+  const float& depth(size_t p) const { return plate_->depth[p]; }
   // The camera's still plate the pixels above come from, for a later layer of the same camera.
   const std::shared_ptr<const StillPlate>& plate() const { return plate_; }
   // The light sample k gets while no figure is in the way: from the lights that cast no
