@@ -16,20 +16,11 @@ namespace animconv::render {
 
 namespace {
 
-constexpr std::string_view kMagic = "animconv still plate 1\n";
+constexpr std::string_view kMagic = "animconv still plate 2\n";
 
 template <typename T>
 void put(std::string& out, const T* data, size_t count) {
   out.append(reinterpret_cast<const char*>(data), count * sizeof(T));
-}
-
-template <typename T>
-bool take(const std::string& in, size_t& at, T* data, size_t count) {
-  const size_t bytes = count * sizeof(T);
-  if (in.size() - at < bytes) return false;
-  std::memcpy(data, in.data() + at, bytes);
-  at += bytes;
-  return true;
 }
 
 }  // namespace
@@ -56,18 +47,23 @@ int64_t PlateFiles::removeAllBut(const std::vector<std::string>& settingsKeys) c
   return removed;
 }
 
-// The file: the magic line, the key's length and the key, the pixel count, then the light,
-// normal and depth arrays as the machine lays them out (a plate is a cache of this machine's
+// The file: the magic line, the key's length and the key, the pixel count and the samples
+// per pixel, then the light, normal and depth arrays and the samples' distance and light
+// arrays as the machine lays them out (a plate is a cache of this machine's
 // renders, like the frames it serves).
 bool PlateFiles::save(const std::string& settingsKey, const StillPlate& plate) const {
   std::string out(kMagic);
-  const uint64_t keyBytes = settingsKey.size(), pixels = plate.depth.size();
+  const uint64_t keyBytes = settingsKey.size(), pixels = plate.pixels(), spp = plate.samplesPerPixel();
+  out.reserve(out.size() + sizeof(uint64_t) * 3 + keyBytes + plate.bytes());
   put(out, &keyBytes, 1);
   out += settingsKey;
   put(out, &pixels, 1);
+  put(out, &spp, 1);
   put(out, plate.light.data(), plate.light.size());
   put(out, plate.normal.data(), plate.normal.size());
   put(out, plate.depth.data(), plate.depth.size());
+  put(out, plate.sampleDistance.data(), plate.sampleDistance.size());
+  put(out, plate.sampleLight.data(), plate.sampleLight.size());
   try {
     writeFileAtomic(pathFor(settingsKey), out);
   } catch (const Error&) {
@@ -76,21 +72,29 @@ bool PlateFiles::save(const std::string& settingsKey, const StillPlate& plate) c
   return true;
 }
 
-std::shared_ptr<const StillPlate> PlateFiles::load(const std::string& settingsKey, size_t pixels) const {
-  std::ifstream file(pathFor(settingsKey), std::ios::binary);
+// Read straight into the plate's arrays (tens of megabytes): through a string first, the
+// copy and its pages cost more than the read.
+std::shared_ptr<const StillPlate> PlateFiles::load(const std::string& settingsKey, size_t pixels, size_t spp) const {
+  std::ifstream file(pathFor(settingsKey), std::ios::binary | std::ios::ate);
   if (!file) return nullptr;
-  const std::string in((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  if (in.compare(0, kMagic.size(), kMagic) != 0) return nullptr;
-  size_t at = kMagic.size();
-  uint64_t keyBytes = 0, count = 0;
-  if (!take(in, at, &keyBytes, 1) || in.size() - at < keyBytes || in.compare(at, keyBytes, settingsKey) != 0 ||
-      keyBytes != settingsKey.size())
+  const auto size = static_cast<uint64_t>(file.tellg());
+  file.seekg(0);
+  auto read = [&](auto* data, size_t count) {
+    return static_cast<bool>(file.read(reinterpret_cast<char*>(data), static_cast<std::streamsize>(count * sizeof(*data))));
+  };
+  std::string magic(kMagic.size(), '\0'), key;
+  uint64_t keyBytes = 0, count = 0, samples = 0;
+  if (!read(magic.data(), magic.size()) || magic != kMagic || !read(&keyBytes, 1) || keyBytes != settingsKey.size())
     return nullptr;
-  at += keyBytes;
-  if (!take(in, at, &count, 1) || count != pixels) return nullptr;
-  auto plate = std::make_shared<StillPlate>(pixels);
-  if (!take(in, at, plate->light.data(), pixels) || !take(in, at, plate->normal.data(), pixels) ||
-      !take(in, at, plate->depth.data(), pixels) || at != in.size())
+  key.resize(keyBytes);
+  if (!read(key.data(), key.size()) || key != settingsKey || !read(&count, 1) || count != pixels || !read(&samples, 1) ||
+      samples != spp)
+    return nullptr;
+  const uint64_t header = kMagic.size() + 3 * sizeof(uint64_t) + keyBytes;
+  if (size != header + StillPlate::bytesFor(pixels, spp)) return nullptr;  // cut short or grown
+  auto plate = std::make_shared<StillPlate>(pixels, spp);
+  if (!read(plate->light.data(), pixels) || !read(plate->normal.data(), pixels) || !read(plate->depth.data(), pixels) ||
+      !read(plate->sampleDistance.data(), pixels * spp) || !read(plate->sampleLight.data(), pixels * spp))
     return nullptr;
   return plate;
 }

@@ -20,8 +20,9 @@ namespace animconv::render {
 class PlateFiles {
  public:
   explicit PlateFiles(const std::filesystem::path& framesDir);
-  // The plate stored for `settingsKey`, of `pixels` pixels; null when there is none to use.
-  std::shared_ptr<const StillPlate> load(const std::string& settingsKey, size_t pixels) const;
+  // The plate stored for `settingsKey`, of `pixels` pixels and `spp` samples per pixel; null
+  // when there is none to use.
+  std::shared_ptr<const StillPlate> load(const std::string& settingsKey, size_t pixels, size_t spp) const;
   // Writes the plate atomically; returns false when it could not (a full disk). To a render
   // that only costs the next render the tracing, so it is not an error there.
   bool save(const std::string& settingsKey, const StillPlate& plate) const;

@@ -20,8 +20,7 @@ size_t SetLayer::fixedBytesFor(const FrameSettings& s) {
 }
 
 size_t SetLayer::bytes() const {
-  return distance_.size() * (sizeof(float) + sizeof(glm::vec3) + sizeof(uint32_t)) +
-         (plate_ ? plate_->bytes() : 0) +
+  return record_.size() * sizeof(uint32_t) + (plate_ ? plate_->bytes() : 0) +
          origins_.size() * sizeof(glm::vec3) + rays_.size() * sizeof(Ray);
 }
 
@@ -40,12 +39,11 @@ SetLayer::SetLayer(const RenderScene& scene, const CameraRig& camera, const Ligh
   raysPerSample_ = lights_.size() + static_cast<size_t>(s.aoSamples);
   const auto spp = static_cast<uint32_t>(s.spp);
   const size_t pixels = static_cast<size_t>(s.width) * static_cast<size_t>(s.height);
-  distance_.assign(pixels * spp, std::numeric_limits<float>::infinity());
-  light_.assign(pixels * spp, glm::vec3(0.0f));
   record_.assign(pixels * spp, kNoRecord);
   // The camera's still plate, traced here unless an earlier layer of this camera left it.
+  if (plate && (plate->pixels() != pixels || plate->samplesPerPixel() != spp)) plate = nullptr;
   std::shared_ptr<StillPlate> traced;
-  if (!plate) traced = std::make_shared<StillPlate>(pixels);
+  if (!plate) traced = std::make_shared<StillPlate>(pixels, spp);
   std::vector<RowRecords> rows(static_cast<size_t>(s.height));
   const size_t recordBytes = sizeof(glm::vec3) + raysPerSample_ * sizeof(Ray);
   std::atomic<size_t> recorded{0};
@@ -63,7 +61,7 @@ SetLayer::SetLayer(const RenderScene& scene, const CameraRig& camera, const Ligh
         if (traced) traced->light[p] = still.light, traced->normal[p] = still.normal, traced->depth[p] = still.depth;
         for (uint32_t i = 0; i < spp; ++i) {
           const size_t k = p * spp + i;
-          distance_[k] = samples[i].distance, light_[k] = samples[i].light;
+          if (traced) traced->sampleDistance[k] = samples[i].distance, traced->sampleLight[k] = samples[i].light;
           if (!samples[i].reachable) continue;
           row.sample.push_back(static_cast<uint32_t>(static_cast<size_t>(x) * spp + i));
           row.origins.push_back(samples[i].origin);

@@ -78,7 +78,8 @@ class SetLayer {
   // every box a figure occupies in the frames to be rendered (RenderScene::figureSpace): only
   // a sample with a ray that meets one keeps a record. If the records would pass
   // `recordBudget` bytes, the layer stops and is not complete(). `plate`, when given, is this
-  // camera's still plate from an earlier layer (plate()): its pixels are not traced again.
+  // camera's still plate from an earlier layer (plate()): its pixels and its samples' light
+  // are not traced again, only the samples' rays that the figures may block.
   SetLayer(const RenderScene& scene, const CameraRig& camera, const LightRig& lights, const FrameSettings& s,
            const std::vector<Box>& figureSpace, size_t recordBudget = SIZE_MAX,
            std::shared_ptr<const StillPlate> plate = nullptr);
@@ -88,7 +89,7 @@ class SetLayer {
   size_t recordCount() const { return origins_.size(); }
 
   // Along film sample k's ray to the set; infinite: the background.
-  float distance(size_t k) const { return distance_[k]; }
+  float distance(size_t k) const { return plate_->sampleDistance[k]; }
   // Pixel p (y * width + x) as its still samples see the set: many film samples, each with
   // its share of the set's own rays, traced once (FrameSettings::stillSamples). A pixel no
   // figure covers in a frame shows this light, less what the figures block of its samples'
@@ -102,7 +103,7 @@ class SetLayer {
   // The light sample k gets while no figure is in the way: from the lights that cast no
   // shadow, plus what each ray the set leaves open carries (the background, for a miss). A
   // frame takes off what the figures block.
-  const glm::vec3& light(size_t k) const { return light_[k]; }
+  const glm::vec3& light(size_t k) const { return plate_->sampleLight[k]; }
   // Whether some figure may block one of sample k's rays in the frames to be rendered; then
   // its rays start at origin(k). Rays 0 .. shadowRays() - 1 go to the shadowing lights, the
   // others are ambient.
@@ -133,11 +134,8 @@ class SetLayer {
   std::vector<LightReach> lights_;
   static constexpr uint32_t kNoRecord = 0xFFFFFFFFu;
   std::vector<Box> tileOrigins_;  // per tile: the points its reachable samples' rays start from
-  // Per sample, (y * width + x) * spp + i:
-  std::vector<float> distance_;
-  std::vector<glm::vec3> light_;
+  // Per sample, (y * width + x) * spp + i (its distance and light are the plate's):
   std::vector<uint32_t> record_;
-  // Per pixel, y * width + x:
   std::shared_ptr<const StillPlate> plate_;
   // Per record: where its rays start, and raysPerSample_ rays.
   std::vector<glm::vec3> origins_;

@@ -86,7 +86,7 @@ void SetTracer::trace(int x, int y, StillPixel* pixel, SetSample* samples, SetRa
   const LightPatterns own = setLightPatterns(key, lightCount);
   for (uint32_t i = 0; i < still_ && pixel; ++i)
     if (sawSet_[i]) queueOwnRays(i, i, stillSamplers_, own);
-  for (uint32_t i = 0; i < spp_; ++i)
+  for (uint32_t i = 0; i < spp_ && pixel; ++i)
     if (sawSet_[still_ + i]) queueOwnRays(still_ + i, i, samplers_, own);
 
   // Each sample's rays that the frames ask again, with the light each carries if open; only
@@ -141,7 +141,7 @@ void SetTracer::trace(int x, int y, StillPixel* pixel, SetSample* samples, SetRa
     const size_t h = still_ + i;
     SetSample& s = samples[i];
     s.distance = sawSet_[h] ? film_rays_[h].ray.tfar : std::numeric_limits<float>::infinity();
-    s.light = light_[h];
+    if (pixel) s.light = light_[h];
     s.origin = hits_[h].origin;
     s.reachable = false;
     const SetRay* r = rays + i * perSample;

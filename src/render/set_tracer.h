@@ -61,9 +61,11 @@ class SetTracer {
   size_t raysPerSample() const { return shadowLights_.size() + aoSamples_; }
   size_t shadowRays() const { return shadowLights_.size(); }
 
-  // Pixel (x, y): its still part (unless `pixel` is null: the camera's still plate has it),
-  // its spp samples, and each sample's raysPerSample() rays (samples[i], rays[i *
-  // raysPerSample() ...]). The samples do not depend on whether the still part is traced.
+  // Pixel (x, y): its still part and its spp samples (samples[i]), with each sample's
+  // raysPerSample() rays (rays[i * raysPerSample() ...]). With `pixel` null the camera's
+  // still plate has the pixel and its samples' light: only the samples' distance, origin and
+  // rays are traced, and samples[i].light is left out. What is traced does not depend on
+  // whether the rest is.
   void trace(int x, int y, StillPixel* pixel, SetSample* samples, SetRay* rays);
 
  private:

@@ -15,6 +15,7 @@
 #include "render/render_scene.h"
 #include "render/sampler.h"
 #include "render/set_layer.h"
+#include "render/still_plate.h"
 #include "scene/scene.h"
 #include "synthetic_clip.h"
 
@@ -109,4 +110,60 @@ TEST_CASE("a set layer whose records outgrow their budget is not complete", "[re
   CHECK_FALSE(SetLayer(world, camera, lights, s, space, recordBytes - 1).complete());
   // With the figures nowhere, no sample keeps rays.
   CHECK(SetLayer(world, camera, lights, s, {}).recordCount() == 0);
+}
+
+TEST_CASE("a layer built on its camera's still plate takes the samples' light from it and traces only their rays",
+          "[render]") {
+  test::SyntheticWorld synthetic("render-layer-plate");
+  RenderScene& world = synthetic.world;
+  FrameSettings s;
+  s.width = 64, s.height = 36, s.spp = 4, s.seed = synthetic.scene.seed;
+  const CameraRig camera = synthetic.camera(static_cast<float>(s.width) / static_cast<float>(s.height));
+  const LightRig lights = lightsFor(synthetic.scene);
+  const std::vector<Box> space = world.figureSpace(synthetic.clip, 0, synthetic.clip.frameCount - 1);
+  const SetLayer traced(world, camera, lights, s, space);
+  REQUIRE(traced.complete());
+  const std::shared_ptr<const StillPlate> plate = traceStillPlate(world, camera, lights, s);
+  REQUIRE(plate->samplesPerPixel() == 4);
+  REQUIRE(plate->bytes() == StillPlate::bytesFor(64 * 36, 4));
+
+  // The plate alone (no figures) holds the samples' light and distance a layer for the
+  // figures traces: neither depends on the figures.
+  const size_t samples = plate->sampleLight.size();
+  size_t lit = 0;
+  for (size_t k = 0; k < samples; ++k) {
+    REQUIRE(plate->sampleLight[k] == traced.light(k));
+    REQUIRE(plate->sampleDistance[k] == traced.distance(k));
+    lit += plate->sampleLight[k] != glm::vec3(0.0f) ? 1 : 0;
+  }
+  REQUIRE(lit > samples / 2);
+
+  // A layer on the plate keeps the same records, and its samples' light is the plate's, not
+  // traced again: a marked plate shows its marks.
+  auto marked = std::make_shared<StillPlate>(*plate);
+  for (size_t k = 0; k < samples; ++k) marked->sampleLight[k] = glm::vec3(static_cast<float>(k));
+  const SetLayer onPlate(world, camera, lights, s, space, SIZE_MAX, marked);
+  REQUIRE(onPlate.complete());
+  CHECK(onPlate.recordCount() == traced.recordCount());
+  CHECK(onPlate.bytes() == traced.bytes());
+  size_t sameRecords = 0;
+  for (size_t k = 0; k < samples; ++k) {
+    CHECK(onPlate.light(k) == glm::vec3(static_cast<float>(k)));
+    CHECK(onPlate.distance(k) == traced.distance(k));
+    if (onPlate.reachable(k) != traced.reachable(k)) continue;
+    if (!traced.reachable(k)) {
+      ++sameRecords;
+      continue;
+    }
+    bool same = onPlate.origin(k) == traced.origin(k);
+    for (size_t j = 0; j < traced.raysPerSample(); ++j)
+      same = same && onPlate.rays(k)[j].dir == traced.rays(k)[j].dir && onPlate.rays(k)[j].radiance == traced.rays(k)[j].radiance;
+    sameRecords += same ? 1 : 0;
+  }
+  CHECK(sameRecords == samples);
+  // A plate of other settings is not used: the layer traces its own.
+  auto other = std::make_shared<StillPlate>(64 * 36, 1);
+  const SetLayer retraced(world, camera, lights, s, space, SIZE_MAX, other);
+  CHECK(retraced.plate() != other);
+  CHECK(retraced.light(samples - 1) == traced.light(samples - 1));
 }
