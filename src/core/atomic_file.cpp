@@ -139,21 +139,25 @@ void removeOutput(const fs::path& path) {
   fs::remove(path, ec);
 }
 
-void writeFileAtomic(const fs::path& target, std::string_view bytes) {
+void writeFileAtomic(const fs::path& target, std::string_view bytes) { writeFileAtomic(target, std::vector{bytes}); }
+
+void writeFileAtomic(const fs::path& target, const std::vector<std::string_view>& parts) {
   AtomicFile file(target);
   const auto fail = [&](int e) { throw Error("cannot write " + target.string() + ": " + std::strerror(e)); };
   const int fd = ::open(file.tempPath().c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) fail(errno);
-  size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int e = n < 0 ? errno : ENOSPC;
-      ::close(fd);
-      fail(e);
+  for (const std::string_view bytes : parts) {
+    size_t done = 0;
+    while (done < bytes.size()) {
+      const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        const int e = n < 0 ? errno : ENOSPC;
+        ::close(fd);
+        fail(e);
+      }
+      done += static_cast<size_t>(n);
     }
-    done += static_cast<size_t>(n);
   }
   if (::close(fd) != 0) fail(errno);  // NFS reports some write errors only here
   file.commit();

@@ -3,6 +3,7 @@
 // so a killed or failed stage never leaves a half-written file at the output path.
 #include <filesystem>
 #include <string_view>
+#include <vector>
 
 namespace animconv {
 
@@ -45,6 +46,9 @@ class OutputBatch {
 // Writes bytes atomically, creating parent folders; a failed write (a full disk, a file size
 // limit) is an Error naming the file and the system's reason, and leaves no temporary.
 void writeFileAtomic(const std::filesystem::path& target, std::string_view bytes);
+// The same for bytes in several parts, written one after another (arrays of tens of
+// megabytes, not copied into one string first).
+void writeFileAtomic(const std::filesystem::path& target, const std::vector<std::string_view>& parts);
 
 // Removes what a killed writer of `target` left beside it: its temporaries
 // (".x.json.tmp-<host>-<pid>") of any host and process. Only for a target that no running

@@ -52,20 +52,18 @@ int64_t PlateFiles::removeAllBut(const std::vector<std::string>& settingsKeys) c
 // arrays as the machine lays them out (a plate is a cache of this machine's
 // renders, like the frames it serves).
 bool PlateFiles::save(const std::string& settingsKey, const StillPlate& plate) const {
-  std::string out(kMagic);
+  std::string header(kMagic);
   const uint64_t keyBytes = settingsKey.size(), pixels = plate.pixels(), spp = plate.samplesPerPixel();
-  out.reserve(out.size() + sizeof(uint64_t) * 3 + keyBytes + plate.bytes());
-  put(out, &keyBytes, 1);
-  out += settingsKey;
-  put(out, &pixels, 1);
-  put(out, &spp, 1);
-  put(out, plate.light.data(), plate.light.size());
-  put(out, plate.normal.data(), plate.normal.size());
-  put(out, plate.depth.data(), plate.depth.size());
-  put(out, plate.sampleDistance.data(), plate.sampleDistance.size());
-  put(out, plate.sampleLight.data(), plate.sampleLight.size());
+  put(header, &keyBytes, 1);
+  header += settingsKey;
+  put(header, &pixels, 1);
+  put(header, &spp, 1);
+  auto bytesOf = [](const auto& v) {
+    return std::string_view(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(v[0]));
+  };
   try {
-    writeFileAtomic(pathFor(settingsKey), out);
+    writeFileAtomic(pathFor(settingsKey), {header, bytesOf(plate.light), bytesOf(plate.normal), bytesOf(plate.depth),
+                                           bytesOf(plate.sampleDistance), bytesOf(plate.sampleLight)});
   } catch (const Error&) {
     return false;
   }

@@ -190,7 +190,7 @@ MixTimings measureMixes(RenderScene& world, const AnimationClip& clip, const Cam
 // What `animconv render` does per frame: the set traced once for the clip (built for the
 // whole clip, as the render builds it), then only the figures each frame.
 struct LayerTimings {
-  Timing build, frame;
+  Timing build, onPlate, frame;
   size_t bytes = 0, records = 0;
   uint64_t rays = 0, film = 0, occlusion = 0;
 };
@@ -200,6 +200,8 @@ LayerTimings measureSetLayer(RenderScene& world, const AnimationClip& clip, cons
   std::unique_ptr<SetLayer> layer;
   const std::vector<Box> figureSpace = world.figureSpace(clip, 0, clip.frameCount - 1);
   m.build = timed([&] { layer = std::make_unique<SetLayer>(world, camera, lights, s, figureSpace); });
+  // Again on the plate the first left, as a cut back to the camera or a farm task builds it.
+  m.onPlate = timed([&] { SetLayer(world, camera, lights, s, figureSpace, SIZE_MAX, layer->plate()); });
   RayCounts counts;
   m.frame = timed([&] {
     world.update(clip.pose(frame));
@@ -274,12 +276,12 @@ void measureFrame(RenderScene& world, const AnimationClip& clip, const CameraRig
   std::printf("render seconds per frame: %.3f s wall, %.3f CPU-s\n", best.wall, best.cpu);
   std::printf("render scene update: %.4f CPU-s per frame, %.2f %% of a frame (goal < 5 %%)\n", update.cpu,
               100.0 * update.cpu / best.cpu);
-  std::printf("render set layer: built once in %.3f CPU-s (%.0f MiB, %.1f %% of samples keep rays); then %.3f "
-              "CPU-s per frame, %.0f rays (%.0f film, %.0f occlusion), %.2fx faster than the whole scene; scene "
-              "update %.2f %% of it\n",
+  std::printf("render set layer: built once in %.3f CPU-s (%.0f MiB, %.1f %% of samples keep rays; on its camera's "
+              "plate %.3f CPU-s); then %.3f CPU-s per frame, %.0f rays (%.0f film, %.0f occlusion), %.2fx faster than "
+              "the whole scene; scene update %.2f %% of it\n",
               layer.build.cpu, static_cast<double>(layer.bytes) / (1 << 20),
               100.0 * static_cast<double>(layer.records) / (static_cast<double>(s.width) * s.height * s.spp),
-              layer.frame.cpu, static_cast<double>(layer.rays), static_cast<double>(layer.film),
+              layer.onPlate.cpu, layer.frame.cpu, static_cast<double>(layer.rays), static_cast<double>(layer.film),
               static_cast<double>(layer.occlusion), best.cpu / layer.frame.cpu, 100.0 * update.cpu / layer.frame.cpu);
   // The path `animconv render` takes: its rays (against the figures alone) per CPU-second of
   // the whole frame, shading and the shadow filter included, against bare Embree's rate.
