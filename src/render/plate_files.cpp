@@ -2,9 +2,8 @@
 
 #include <fmt/format.h>
 
-#include <cstring>
 #include <fstream>
-#include <iterator>
+#include <optional>
 #include <set>
 #include <system_error>
 
@@ -70,29 +69,50 @@ bool PlateFiles::save(const std::string& settingsKey, const StillPlate& plate) c
   return true;
 }
 
+namespace {
+
+template <typename T>
+bool read(std::ifstream& file, T* data, size_t count) {
+  return static_cast<bool>(file.read(reinterpret_cast<char*>(data), static_cast<std::streamsize>(count * sizeof(T))));
+}
+
+// The file at `path`, past its header, if the header is the one a plate of `settingsKey`,
+// `pixels` and `spp` has and the file is as long as such a plate.
+std::optional<std::ifstream> openPlate(const std::filesystem::path& path, const std::string& settingsKey, size_t pixels,
+                                       size_t spp) {
+  std::ifstream file(path, std::ios::binary | std::ios::ate);
+  if (!file) return std::nullopt;
+  const auto size = static_cast<uint64_t>(file.tellg());
+  file.seekg(0);
+  std::string magic(kMagic.size(), '\0'), key;
+  uint64_t keyBytes = 0, count = 0, samples = 0;
+  if (!read(file, magic.data(), magic.size()) || magic != kMagic || !read(file, &keyBytes, 1) ||
+      keyBytes != settingsKey.size())
+    return std::nullopt;
+  key.resize(keyBytes);
+  if (!read(file, key.data(), key.size()) || key != settingsKey || !read(file, &count, 1) || count != pixels ||
+      !read(file, &samples, 1) || samples != spp)
+    return std::nullopt;
+  const uint64_t header = kMagic.size() + 3 * sizeof(uint64_t) + keyBytes;
+  if (size != header + StillPlate::bytesFor(pixels, spp)) return std::nullopt;  // cut short or grown
+  return file;
+}
+
+}  // namespace
+
+bool PlateFiles::has(const std::string& settingsKey, size_t pixels, size_t spp) const {
+  return openPlate(pathFor(settingsKey), settingsKey, pixels, spp).has_value();
+}
+
 // Read straight into the plate's arrays (tens of megabytes): through a string first, the
 // copy and its pages cost more than the read.
 std::shared_ptr<const StillPlate> PlateFiles::load(const std::string& settingsKey, size_t pixels, size_t spp) const {
-  std::ifstream file(pathFor(settingsKey), std::ios::binary | std::ios::ate);
+  std::optional<std::ifstream> file = openPlate(pathFor(settingsKey), settingsKey, pixels, spp);
   if (!file) return nullptr;
-  const auto size = static_cast<uint64_t>(file.tellg());
-  file.seekg(0);
-  auto read = [&](auto* data, size_t count) {
-    return static_cast<bool>(file.read(reinterpret_cast<char*>(data), static_cast<std::streamsize>(count * sizeof(*data))));
-  };
-  std::string magic(kMagic.size(), '\0'), key;
-  uint64_t keyBytes = 0, count = 0, samples = 0;
-  if (!read(magic.data(), magic.size()) || magic != kMagic || !read(&keyBytes, 1) || keyBytes != settingsKey.size())
-    return nullptr;
-  key.resize(keyBytes);
-  if (!read(key.data(), key.size()) || key != settingsKey || !read(&count, 1) || count != pixels || !read(&samples, 1) ||
-      samples != spp)
-    return nullptr;
-  const uint64_t header = kMagic.size() + 3 * sizeof(uint64_t) + keyBytes;
-  if (size != header + StillPlate::bytesFor(pixels, spp)) return nullptr;  // cut short or grown
   auto plate = std::make_shared<StillPlate>(pixels, spp);
-  if (!read(plate->light.data(), pixels) || !read(plate->normal.data(), pixels) || !read(plate->depth.data(), pixels) ||
-      !read(plate->sampleDistance.data(), pixels * spp) || !read(plate->sampleLight.data(), pixels * spp))
+  if (!read(*file, plate->light.data(), pixels) || !read(*file, plate->normal.data(), pixels) ||
+      !read(*file, plate->depth.data(), pixels) || !read(*file, plate->sampleDistance.data(), pixels * spp) ||
+      !read(*file, plate->sampleLight.data(), pixels * spp))
     return nullptr;
   return plate;
 }

@@ -23,6 +23,8 @@ class PlateFiles {
   // The plate stored for `settingsKey`, of `pixels` pixels and `spp` samples per pixel; null
   // when there is none to use.
   std::shared_ptr<const StillPlate> load(const std::string& settingsKey, size_t pixels, size_t spp) const;
+  // Whether load() would find that plate, from its header and length alone.
+  bool has(const std::string& settingsKey, size_t pixels, size_t spp) const;
   // Writes the plate atomically; returns false when it could not (a full disk). To a render
   // that only costs the next render the tracing, so it is not an error there.
   bool save(const std::string& settingsKey, const StillPlate& plate) const;

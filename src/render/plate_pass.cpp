@@ -61,7 +61,7 @@ PlatePassReport makeStillPlates(const RenderJob& job, PlateShare share) {
   std::vector<std::pair<size_t, std::string>> toTrace;  // a shot and its plate's key
   for (size_t k = 0; k < plates.size(); ++k) {
     if (static_cast<int>(k % static_cast<size_t>(share.count)) != share.index) continue;
-    if (files.load(plates[k].second, pixels, static_cast<size_t>(settings.spp))) ++report.existed;
+    if (files.has(plates[k].second, pixels, static_cast<size_t>(settings.spp))) ++report.existed;
     else toTrace.push_back(plates[k]);
   }
 
