@@ -289,7 +289,8 @@ class TileRenderer {
 
   // The layer's still light, normal and depth of a tile's next row, asked for while this row
   // is written: each row of a tile lies on other pages than the last, and waiting for them
-  // was most of the time spent writing the pixels (9 % less CPU a 720p frame without it).
+  // was most of the time spent writing the pixels (with the prefetch a 720p frame takes 9 %
+  // less CPU).
   void prefetchRow(const Tile& t, int y) const {
     const size_t first = static_cast<size_t>(y) * static_cast<size_t>(s_.width) + static_cast<size_t>(t.x0);
     const size_t n = static_cast<size_t>(t.x1 - t.x0);

@@ -22,6 +22,11 @@ void put(std::string& out, const T* data, size_t count) {
   out.append(reinterpret_cast<const char*>(data), count * sizeof(T));
 }
 
+template <typename T>
+bool read(std::ifstream& file, T* data, size_t count) {
+  return static_cast<bool>(file.read(reinterpret_cast<char*>(data), static_cast<std::streamsize>(count * sizeof(T))));
+}
+
 }  // namespace
 
 // Beside the frames folder, not in it: what lists the frames (a user's tools, the mux) sees frames alone.
@@ -70,11 +75,6 @@ bool PlateFiles::save(const std::string& settingsKey, const StillPlate& plate) c
 }
 
 namespace {
-
-template <typename T>
-bool read(std::ifstream& file, T* data, size_t count) {
-  return static_cast<bool>(file.read(reinterpret_cast<char*>(data), static_cast<std::streamsize>(count * sizeof(T))));
-}
 
 // The file at `path`, past its header, if the header is the one a plate of `settingsKey`,
 // `pixels` and `spp` has and the file is as long as such a plate.
