@@ -227,8 +227,8 @@ class TileRenderer {
 
   // Each pixel: the mean of its samples, a hit's shading, the set layer's light or the
   // background; a pixel whose samples meet no figure shows the layer's still light for the
-  // pixel instead. With the shadow filter, the same light split as the filter reads it
-  // (render/shadow_filter.h).
+  // pixel instead. With the shadow filter, the pixel's unblocked light instead, and the light
+  // split the filter takes the blocked shares off it with (render/shadow_filter.h).
   void writePixels(const Tile& t, const TileScratch& scratch, float* out) const {
     const auto spp = static_cast<uint32_t>(s_.spp);
     const HitBatch& hits = scratch.hits;
@@ -241,14 +241,14 @@ class TileRenderer {
         const size_t pixel = static_cast<size_t>(y) * static_cast<size_t>(s_.width) + static_cast<size_t>(x);
         bool still = layer_ != nullptr;
         for (uint32_t i = 0; i < spp && still; ++i) still = scratch.hitOf[k + i] == kNoHit;
-        glm::vec3 sum(0.0f);
+        glm::vec3 sum(0.0f), unblocked(0.0f);  // with the film, the filter takes the blocked shares off the latter
         ShadowFilm::Pixel split;
         for (uint32_t i = 0; i < spp; ++i) {
           const uint32_t hit = scratch.hitOf[k + i];
           if (hit != kNoHit) {
             sum += radiance[hit];
             if (film_) {
-              split.unblocked += hits.unblocked[hit];
+              unblocked += hits.unblocked[hit];
               split.shadowLight += hits.shadowLight[hit], split.ambientLight += hits.ambientLight[hit];
               split.shadowBlocked += hits.shadowBlocked[hit], split.ambientBlocked += hits.ambientBlocked[hit];
               split.depth += scratch.primary[scratch.filmRay[k + i]].ray.tfar;
@@ -259,7 +259,7 @@ class TileRenderer {
             sum += light - scratch.setBlocked[k + i];
             if (film_) {
               const SetSplit& set = scratch.setSplit[k + i];
-              split.unblocked += light;
+              unblocked += light;
               split.shadowLight += set.shadowLight, split.ambientLight += set.ambientLight;
               split.shadowBlocked += set.shadowBlocked, split.ambientBlocked += set.ambientBlocked;
               split.depth += still ? layer_->depth(pixel) : std::min(layer_->distance(sampleIndex(x, y, i)), kBackgroundDepth);
@@ -269,15 +269,15 @@ class TileRenderer {
             const RTCRay& ray = scratch.primary[scratch.filmRay[k + i]].ray;
             const glm::vec3 sky = background(glm::vec3(ray.dir_x, ray.dir_y, ray.dir_z));
             sum += sky;
-            split.unblocked += sky;
+            unblocked += sky;
             split.depth += kBackgroundDepth;
           }
         }
-        const glm::vec3 c = sum * toMean;
+        const glm::vec3 c = (film_ ? unblocked : sum) * toMean;
         float* px = out + 3 * pixel;
         px[0] = c.x, px[1] = c.y, px[2] = c.z;
         if (film_) {
-          split.unblocked *= toMean, split.shadowLight *= toMean, split.ambientLight *= toMean;
+          split.shadowLight *= toMean, split.ambientLight *= toMean;
           split.shadowBlocked *= toMean, split.ambientBlocked *= toMean;
           split.shadowCarried = luminance(split.shadowLight), split.ambientCarried = luminance(split.ambientLight);
           split.depth *= toMean, split.normal *= toMean;

@@ -47,9 +47,9 @@ std::vector<float> binomialWeights(int radius) {
 
 struct RowSums {
   std::vector<float> shadowBlocked, shadowCarried, ambientBlocked, ambientCarried, tolerance;
-  void reset(int width) {
-    for (auto* v : {&shadowBlocked, &shadowCarried, &ambientBlocked, &ambientCarried}) v->assign(static_cast<size_t>(width), 0.0f);
-    tolerance.resize(static_cast<size_t>(width));
+  // Room for a row; a pooled pixel's sums start from its own values (filterShadows).
+  void resize(int width) {
+    for (auto* v : {&shadowBlocked, &shadowCarried, &ambientBlocked, &ambientCarried, &tolerance}) v->resize(static_cast<size_t>(width));
   }
 };
 
@@ -87,27 +87,29 @@ void addNeighbours(const ShadowFilm& f, RowSums& sums, int y, int dx, int dy, fl
   }
 }
 
-// Row y's pixels, their blocked fractions pooled.
+// Pixels x0..x1 of row y: their shadow and ambient light times their pooled blocked
+// fractions, taken off the unblocked light in `rgb`.
 ANIMCONV_SIMD_CLONES
-void writeRow(const ShadowFilm& f, const RowSums& sums, int y, float* rgb) {
+void writeRun(const ShadowFilm& f, const RowSums& sums, int y, int x0, int x1, float* rgb) {
   const size_t row = static_cast<size_t>(y) * static_cast<size_t>(f.width());
-  const int width = f.width();
 #pragma GCC ivdep
-  for (int x = 0; x < width; ++x) {
+  for (int x = x0; x < x1; ++x) {
     const size_t p = row + static_cast<size_t>(x);
     const float sc = sums.shadowCarried[static_cast<size_t>(x)], ac = sums.ambientCarried[static_cast<size_t>(x)];
     const float s = sc > 0.0f ? std::min(sums.shadowBlocked[static_cast<size_t>(x)] / sc, 1.0f) : 0.0f;
     const float a = ac > 0.0f ? std::min(sums.ambientBlocked[static_cast<size_t>(x)] / ac, 1.0f) : 0.0f;
-    for (int c = 0; c < 3; ++c)
-      rgb[3 * p + static_cast<size_t>(c)] = f.unblocked[c][p] - s * f.shadowLight[c][p] - a * f.ambientLight[c][p];
+    for (int c = 0; c < 3; ++c) {
+      float& v = rgb[3 * p + static_cast<size_t>(c)];
+      v = v - s * f.shadowLight[c][p] - a * f.ambientLight[c][p];
+    }
   }
 }
 
 // Whether the filter's weights and sums are finite for row y's pixels: depths positive and
 // finite (their tolerance too), normals of at most unit-ish length, fractions finite and
-// small. Then a pixel that carries no light writes its unblocked light whatever its sums, and
-// one with no blocked light within the radius pools a blocked fraction of exactly zero; a
-// frame with any other row has every pixel pooled in full.
+// small. Then a pixel that carries no light keeps its unblocked light whatever its sums, and
+// one with no blocked light within the radius pools a blocked fraction of exactly zero (and
+// keeps it too); a frame with any other row has every pixel pooled in full.
 bool rowIsFinite(const ShadowFilm& f, int y) {
   constexpr float kLarge = 1e30f;
   const size_t row = static_cast<size_t>(y) * static_cast<size_t>(f.width());
@@ -146,7 +148,7 @@ bool blockedNearInRow(const ShadowFilm& f, int radius, std::vector<uint8_t>& nea
 }  // namespace
 
 ShadowFilm::ShadowFilm(int width, int height) : width_(width), height_(height) {
-  constexpr size_t kArrays = 17;
+  constexpr size_t kArrays = 14;
   const size_t n = pixels();
   storage_.reset(new float[kArrays * n]);
   marks_.reset(new uint8_t[n]);
@@ -156,13 +158,13 @@ ShadowFilm::ShadowFilm(int width, int height) : width_(width), height_(height) {
     next += n;
     return a;
   };
-  for (int c = 0; c < 3; ++c) unblocked[c] = array(), shadowLight[c] = array(), ambientLight[c] = array(), normal[c] = array();
+  for (int c = 0; c < 3; ++c) shadowLight[c] = array(), ambientLight[c] = array(), normal[c] = array();
   shadowBlocked = array(), shadowCarried = array(), ambientBlocked = array(), ambientCarried = array(), depth = array();
 }
 
 void ShadowFilm::set(size_t i, const Pixel& p) {
   for (int c = 0; c < 3; ++c) {
-    unblocked[c][i] = p.unblocked[c], shadowLight[c][i] = p.shadowLight[c], ambientLight[c][i] = p.ambientLight[c];
+    shadowLight[c][i] = p.shadowLight[c], ambientLight[c][i] = p.ambientLight[c];
     normal[c][i] = p.normal[c];
   }
   shadowBlocked[i] = p.shadowBlocked, shadowCarried[i] = p.shadowCarried;
@@ -181,13 +183,13 @@ int shadowFilterRadius(int spp) {
   return radius;
 }
 
-void filterShadows(const ShadowFilm& f, int radius, Image& out) {
+void filterShadows(const ShadowFilm& f, int radius, Image& image) {
   const std::vector<float> k = binomialWeights(radius);
   const int width = f.width(), height = f.height();
   // Only the pixels that carry light and have blocked light within the radius are pooled
   // (most of a frame drawn through the set layer has neither: no figure comes near its rays,
-  // or none of them is blocked); the others' sums would not change a bit of their light. Each
-  // pooled pixel adds its neighbours in the same order as ever.
+  // or none of them is blocked); the others' sums would not change a bit of their light, which
+  // stays in the image as it is. Each pooled pixel adds its neighbours in the same order as ever.
   std::vector<uint8_t> nearBlocked;
   const bool skipUnshadowed = blockedNearInRow(f, radius, nearBlocked);
   auto pooled = [&](int x, int y) {
@@ -201,23 +203,27 @@ void filterShadows(const ShadowFilm& f, int radius, Image& out) {
   tbb::parallel_for(tbb::blocked_range<int>(0, height), [&](const tbb::blocked_range<int>& rows) {
     RowSums sums;
     std::vector<std::pair<int, int>> runs;  // the row's pixels to pool, [begin, end)
+    sums.resize(width);
     for (int y = rows.begin(); y != rows.end(); ++y) {
-      sums.reset(width);
       const size_t row = static_cast<size_t>(y) * static_cast<size_t>(width);
       runs.clear();
       for (int x = 0; x < width; ++x) {
-        const size_t p = row + static_cast<size_t>(x);
-        sums.tolerance[static_cast<size_t>(x)] = 1.0f / (kDepthTolerance * f.depth[p]);
-        // The pixel itself, whatever its guides say.
-        const float own = k[static_cast<size_t>(radius)] * k[static_cast<size_t>(radius)];
-        sums.shadowBlocked[static_cast<size_t>(x)] = own * f.shadowBlocked[p];
-        sums.shadowCarried[static_cast<size_t>(x)] = own * f.shadowCarried[p];
-        sums.ambientBlocked[static_cast<size_t>(x)] = own * f.ambientBlocked[p];
-        sums.ambientCarried[static_cast<size_t>(x)] = own * f.ambientCarried[p];
         if (!pooled(x, y)) continue;
         if (!runs.empty() && runs.back().second == x) ++runs.back().second;
         else runs.emplace_back(x, x + 1);
       }
+      if (runs.empty()) continue;
+      // Each pooled pixel's sums start from the pixel itself, whatever its guides say.
+      const float own = k[static_cast<size_t>(radius)] * k[static_cast<size_t>(radius)];
+      for (const auto& [begin, end] : runs)
+        for (int x = begin; x < end; ++x) {
+          const size_t p = row + static_cast<size_t>(x), i = static_cast<size_t>(x);
+          sums.tolerance[i] = 1.0f / (kDepthTolerance * f.depth[p]);
+          sums.shadowBlocked[i] = own * f.shadowBlocked[p];
+          sums.shadowCarried[i] = own * f.shadowCarried[p];
+          sums.ambientBlocked[i] = own * f.ambientBlocked[p];
+          sums.ambientCarried[i] = own * f.ambientCarried[p];
+        }
       for (int dy = -radius; dy <= radius; ++dy) {
         if (y + dy < 0 || y + dy >= height) continue;
         for (int dx = -radius; dx <= radius; ++dx) {
@@ -229,7 +235,7 @@ void filterShadows(const ShadowFilm& f, int radius, Image& out) {
               addNeighbours(f, sums, y, dx, dy, spatial, std::max(x0, begin), std::min(x1, end));
         }
       }
-      writeRow(f, sums, y, out.rgb.data());
+      for (const auto& [begin, end] : runs) writeRun(f, sums, y, begin, end, image.rgb.data());
     }
   });
 }

@@ -27,11 +27,12 @@ namespace animconv::render {
 struct Image;
 
 // What the filter reads of a frame, per pixel (row after row), as the mean over its samples.
-// A sample's light splits in three: `unblocked`, what would reach the camera if no occlusion
-// ray were blocked; of it, `shadowLight` is what its shadow rays carry and `ambientLight`
-// what its ambient rays carry; `shadowBlocked` and `ambientBlocked` are the luminance of
-// the part of those its rays found blocked, `shadowCarried` and `ambientCarried` the
-// luminance of the whole.
+// A sample's light splits in three: what would reach the camera if no occlusion ray were
+// blocked (the unblocked light, which the frame's image holds until the filter takes the
+// blocked shares off it); of it, `shadowLight` is what its shadow rays carry and
+// `ambientLight` what its ambient rays carry; `shadowBlocked` and `ambientBlocked` are the
+// luminance of the part of those its rays found blocked, `shadowCarried` and
+// `ambientCarried` the luminance of the whole.
 class ShadowFilm {
  public:
   ShadowFilm(int width, int height);
@@ -40,7 +41,7 @@ class ShadowFilm {
   size_t pixels() const { return static_cast<size_t>(width_) * static_cast<size_t>(height_); }
 
   struct Pixel {
-    glm::vec3 unblocked{0.0f}, shadowLight{0.0f}, ambientLight{0.0f};
+    glm::vec3 shadowLight{0.0f}, ambientLight{0.0f};
     float shadowBlocked = 0, shadowCarried = 0, ambientBlocked = 0, ambientCarried = 0;
     float depth = 0;           // along the film rays; the background counts as far away
     glm::vec3 normal{0.0f};    // the mean of the samples' shading normals, facing the camera
@@ -53,7 +54,6 @@ class ShadowFilm {
   uint8_t marks(size_t pixel) const { return marks_[pixel]; }
 
   // One array per quantity, for loops that vectorize.
-  float* unblocked[3];
   float* shadowLight[3];
   float* ambientLight[3];
   float *shadowBlocked, *shadowCarried, *ambientBlocked, *ambientCarried, *depth;
@@ -72,9 +72,11 @@ class ShadowFilm {
 // reference image is not blurred).
 int shadowFilterRadius(int spp);
 
-// Writes every pixel's light with its blocked fractions pooled over (2 radius + 1)^2 pixels
-// to `out` (linear RGB, the film's size).
-void filterShadows(const ShadowFilm& film, int radius, Image& out);
+// `image` (linear RGB, the film's size) holds each pixel's unblocked light; takes off each
+// pixel's shadow and ambient light times its blocked fractions pooled over (2 radius + 1)^2
+// pixels. The unblocked light is kept in the image, not in the film: most pixels have nothing
+// blocked near them and keep it as it is, so the filter neither reads nor writes them.
+void filterShadows(const ShadowFilm& film, int radius, Image& image);
 
 // The luminance that weighs light in the pooled fractions (Rec. 709).
 inline float luminance(glm::vec3 c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }

@@ -16,38 +16,50 @@ using namespace animconv::render;
 
 namespace {
 
+// A frame as a render hands it to the filter: the film, and the image of each pixel's
+// unblocked light.
+struct Frame {
+  ShadowFilm film;
+  Image unblocked;
+  Frame(int width, int height) : film(width, height) {
+    unblocked.width = width, unblocked.height = height;
+    unblocked.rgb.assign(film.pixels() * 3, 0.0f);
+  }
+  void set(size_t p, glm::vec3 light, const ShadowFilm::Pixel& split) {
+    for (int c = 0; c < 3; ++c) unblocked.rgb[3 * p + static_cast<size_t>(c)] = light[c];
+    film.set(p, split);
+  }
+};
+
 // A film of one surface facing the camera at 3 m, lit by 1 through its shadow rays, each
 // pixel finding a fraction `blocked(x, y)` of that blocked; albedo(x, y) scales its light.
 template <typename Blocked, typename Albedo>
-ShadowFilm flatFilm(int width, int height, Blocked blocked, Albedo albedo) {
-  ShadowFilm film(width, height);
+Frame flatFrame(int width, int height, Blocked blocked, Albedo albedo) {
+  Frame frame(width, height);
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
       ShadowFilm::Pixel p;
       const float a = albedo(x, y);
-      p.unblocked = glm::vec3(0.2f * a + a);  // an unshadowed light, and what the shadow rays carry
-      p.shadowLight = glm::vec3(a);
+      p.shadowLight = glm::vec3(a);  // of an unshadowed light of 1.2 a, what the shadow rays carry
       p.shadowCarried = luminance(p.shadowLight);
       p.shadowBlocked = blocked(x, y) * p.shadowCarried;
       p.depth = 3.0f;
       p.normal = {0.0f, 0.0f, 1.0f};
-      film.set(static_cast<size_t>(y * width + x), p);
+      frame.set(static_cast<size_t>(y * width + x), glm::vec3(0.2f * a + a), p);
     }
-  return film;
+  return frame;
 }
 
-Image filtered(const ShadowFilm& film, int radius) {
-  Image out;
-  out.width = film.width(), out.height = film.height();
-  out.rgb.assign(film.pixels() * 3, 0.0f);
-  filterShadows(film, radius, out);
+Image filtered(const Frame& frame, int radius) {
+  Image out = frame.unblocked;
+  filterShadows(frame.film, radius, out);
   return out;
 }
 
 // The fraction of the shadow rays' light a filtered pixel lost.
-float lostAt(const Image& image, const ShadowFilm& film, int x, int y) {
-  const size_t p = static_cast<size_t>(y * film.width() + x);
-  return (film.unblocked[0][p] - image.rgb[3 * p]) / film.shadowLight[0][p];
+float lostAt(const Image& image, const Frame& frame, int x, int y) {
+  const size_t p = static_cast<size_t>(y * frame.film.width() + x);
+  return (frame.unblocked.rgb[3 * p] - image.rgb[3 * p]) / frame.film.shadowLight[0][p];
 }
 
 }  // namespace
@@ -58,7 +70,7 @@ TEST_CASE("the shadow filter pools a surface's blocked light, so its grain falls
   // Four rays per pixel, 40 % of them blocked: a soft shadow's grain.
   std::vector<float> blocked(64 * 64);
   for (float& b : blocked) b = static_cast<float>(ray(rng) + ray(rng) + ray(rng) + ray(rng)) / 4.0f;
-  const ShadowFilm film = flatFilm(64, 64, [&](int x, int y) { return blocked[static_cast<size_t>(y * 64 + x)]; },
+  const Frame film = flatFrame(64, 64, [&](int x, int y) { return blocked[static_cast<size_t>(y * 64 + x)]; },
                                    [](int, int) { return 0.7f; });
   const Image out = filtered(film, shadowFilterRadius(4));
   double before = 0, after = 0, mean = 0;
@@ -77,12 +89,12 @@ TEST_CASE("the shadow filter keeps a shadow's edge at a depth or normal edge and
   // Left half in full shadow, right half lit; then the halves differ only in depth, only in
   // normal, or in neither (a shadow edge on one surface, which the filter may soften).
   for (const char* edge : {"depth", "normal"}) {
-    ShadowFilm film = flatFilm(32, 16, [](int x, int) { return x < 16 ? 1.0f : 0.0f; }, [](int, int) { return 0.5f; });
+    Frame film = flatFrame(32, 16, [](int x, int) { return x < 16 ? 1.0f : 0.0f; }, [](int, int) { return 0.5f; });
     for (int y = 0; y < 16; ++y)
       for (int x = 16; x < 32; ++x) {
         const size_t p = static_cast<size_t>(y * 32 + x);
-        if (std::string(edge) == "depth") film.depth[p] = 2.0f;  // 1 m in front of the left half
-        else film.normal[0][p] = 1.0f, film.normal[2][p] = 0.0f;  // a corner
+        if (std::string(edge) == "depth") film.film.depth[p] = 2.0f;  // 1 m in front of the left half
+        else film.film.normal[0][p] = 1.0f, film.film.normal[2][p] = 0.0f;  // a corner
       }
     const Image out = filtered(film, 4);
     INFO(edge << " edge: the pixels beside it lost " << lostAt(out, film, 15, 8) << " and " << lostAt(out, film, 16, 8));
@@ -91,7 +103,7 @@ TEST_CASE("the shadow filter keeps a shadow's edge at a depth or normal edge and
   }
   // Albedo is no guide, and needs none: a checkerboard of albedo under an even half shadow
   // keeps its contrast, since only the blocked fraction is pooled.
-  const ShadowFilm film = flatFilm(32, 32, [](int, int) { return 0.5f; },
+  const Frame film = flatFrame(32, 32, [](int, int) { return 0.5f; },
                                    [](int x, int y) { return ((x / 2 + y / 2) % 2) ? 0.9f : 0.1f; });
   const Image out = filtered(film, 4);
   for (int y = 4; y < 28; ++y)
@@ -101,8 +113,8 @@ TEST_CASE("the shadow filter keeps a shadow's edge at a depth or normal edge and
 TEST_CASE("the shadow filter gives the same bits for 1, 2 and 7 threads", "[render]") {
   std::mt19937 rng(9);
   std::uniform_real_distribution<float> u(0.0f, 1.0f);
-  ShadowFilm film = flatFilm(97, 61, [&](int, int) { return u(rng); }, [&](int, int) { return 0.2f + 0.8f * u(rng); });
-  for (size_t p = 0; p < film.pixels(); ++p) film.depth[p] = 2.0f + u(rng), film.normal[1][p] = u(rng);
+  Frame film = flatFrame(97, 61, [&](int, int) { return u(rng); }, [&](int, int) { return 0.2f + 0.8f * u(rng); });
+  for (size_t p = 0; p < film.film.pixels(); ++p) film.film.depth[p] = 2.0f + u(rng), film.film.normal[1][p] = u(rng);
   std::vector<float> reference;
   for (const int threads : {1, 2, 7}) {
     tbb::task_arena arena(threads);
@@ -120,7 +132,7 @@ TEST_CASE("the shadow filter pools about 64 samples, and none from 64 samples pe
   CHECK(shadowFilterRadius(64) == 0);
   CHECK(shadowFilterRadius(1024) == 0);
   // Radius 0 leaves every pixel as its own rays found it.
-  const ShadowFilm film = flatFilm(8, 8, [](int x, int y) { return ((x + y) % 3) / 2.0f; }, [](int, int) { return 0.6f; });
+  const Frame film = flatFrame(8, 8, [](int x, int y) { return ((x + y) % 3) / 2.0f; }, [](int, int) { return 0.6f; });
   const Image out = filtered(film, 0);
   for (int y = 0; y < 8; ++y)
     for (int x = 0; x < 8; ++x) CHECK(std::abs(lostAt(out, film, x, y) - ((x + y) % 3) / 2.0f) < 1e-5f);
@@ -134,14 +146,14 @@ TEST_CASE("the shadow filter skips only pixels whose light pooling cannot change
   std::mt19937 rng(11);
   std::uniform_real_distribution<float> u(0.0f, 1.0f);
   const int width = 80, height = 48, radius = shadowFilterRadius(1);
-  // Each film is written as a render writes it, through set(); `whole` has a pixel of zero
+  // Each film is written as a render writes it, through ShadowFilm::set(); `whole` has a pixel of zero
   // depth in its corner.
-  ShadowFilm film(width, height), whole(width, height);
+  Frame film(width, height), whole(width, height);
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
       ShadowFilm::Pixel p;
       const float a = 0.2f + 0.8f * u(rng);
-      p.unblocked = glm::vec3(1.2f * a);
+      const glm::vec3 unblocked(1.2f * a);
       // Rays no figure comes near carry nothing the filter pools; a patch is in a grainy shadow.
       if (x >= 20 && x <= 60) p.shadowLight = glm::vec3(a), p.ambientLight = glm::vec3(0.1f * a);
       p.shadowCarried = luminance(p.shadowLight), p.ambientCarried = luminance(p.ambientLight);
@@ -149,9 +161,9 @@ TEST_CASE("the shadow filter skips only pixels whose light pooling cannot change
       p.depth = 2.0f + u(rng);
       p.normal = {0.0f, 0.3f * u(rng), 1.0f};
       const size_t i = static_cast<size_t>(y * width + x);
-      film.set(i, p);
+      film.set(i, unblocked, p);
       if (i == 0) p.depth = 0.0f;
-      whole.set(i, p);
+      whole.set(i, unblocked, p);
     }
   const Image skipping = filtered(film, radius);
   const Image pooledAll = filtered(whole, radius);
@@ -162,7 +174,7 @@ TEST_CASE("the shadow filter skips only pixels whose light pooling cannot change
       const size_t p = static_cast<size_t>(y * width + x);
       ++compared;
       same += std::equal(&skipping.rgb[3 * p], &skipping.rgb[3 * p + 3], &pooledAll.rgb[3 * p]);
-      shadowed += skipping.rgb[3 * p] < film.unblocked[0][p];
+      shadowed += skipping.rgb[3 * p] < film.unblocked.rgb[3 * p];
     }
   CHECK(same == compared);
   CHECK(shadowed > 100);  // the patch's shadow was pooled
