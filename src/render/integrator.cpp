@@ -403,8 +403,8 @@ Image renderFrame(const RenderScene& scene, const CameraRig& camera, const Light
   image.height = settings.height;
   image.rgb.assign(static_cast<size_t>(settings.width) * static_cast<size_t>(settings.height) * 3, 0.0f);
   const int radius = settings.shadowFilter ? shadowFilterRadius(settings.spp) : 0;
-  // The film is kept from frame to frame on the thread that renders them: its 17 floats a
-  // pixel (63 MB at 1280x720, 141 MB at 1920x1080) are above malloc's mmap threshold, so a
+  // The film is kept from frame to frame on the thread that renders them: its 14 floats a
+  // pixel (52 MB at 1280x720, 116 MB at 1920x1080) are above malloc's mmap threshold, so a
   // fresh film came from the kernel as new pages each frame, and faulting them in took a
   // third of a 1080p frame. Every pixel is written before it is read.
   thread_local std::unique_ptr<ShadowFilm> kept;
