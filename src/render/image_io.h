@@ -1,6 +1,6 @@
 #pragma once
 // Frames on disk: 8-bit sRGB PNG (render/png_file.h, a fast compression level) or half-float
-// linear EXR through OpenImageIO, chosen by the extension, written atomically. The PNG carries which animation
+// linear EXR through OpenImageIO (core/image_files.h), chosen by the extension, written atomically. The PNG carries which animation
 // and which settings it shows, so an interrupted render can skip the frames it finished.
 #include <filesystem>
 #include <map>

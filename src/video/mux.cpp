@@ -4,7 +4,6 @@ extern "C" {
 #include <libavcodec/version.h>
 }
 
-#include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
 
 #include <tbb/parallel_for.h>
@@ -18,6 +17,7 @@ extern "C" {
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/image_files.h"
 #include "core/progress.h"
 #include "render/frame_files.h"
 #include "video/frame_stream.h"
@@ -40,22 +40,12 @@ struct RgbImage {
 // Into `img`, reusing its buffer: a frame's worth of fresh pages per frame cost the mux more
 // in page faults than decoding the PNG.
 void readFrameInto(const fs::path& path, RgbImage& img) {
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in) throw InputError(path.string() + ": cannot read the frame: " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.nchannels < 3)
-    throw InputError(fmt::format("{}: expected an RGB frame, found {} channel(s)", path.string(), spec.nchannels));
-  img.width = spec.width;
-  img.height = spec.height;
-  img.pixels.resize(static_cast<size_t>(spec.width) * static_cast<size_t>(spec.height) * 3);
-  // The renderer's 8-bit RGB is read as it is stored; anything else is converted, through a
-  // buffer OpenImageIO allocates (64 MB), which glibc's perturbation would fill (cmd_mux.cpp).
-  const bool native = spec.nchannels == 3 && spec.format == OIIO::TypeDesc::UINT8;
-  const bool ok = native ? in->read_native_scanlines(0, 0, 0, spec.height, 0, img.pixels.data())
-                         : in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, img.pixels.data());
-  if (!ok) throw InputError(path.string() + ": cannot read the frame: " + in->geterror());
+  int channels = 0;
+  const std::string error = image_files::oiio().readRgb8(path.string(), img.width, img.height, channels, img.pixels);
+  if (!error.empty()) throw InputError(path.string() + ": cannot read the frame: " + error);
+  if (channels < 3)
+    throw InputError(fmt::format("{}: expected an RGB frame, found {} channel(s)", path.string(), channels));
 }
-
 
 // Every frame the mux will encode must be there before it starts: a missing one means the
 // render stage did not finish (or rendered another range).

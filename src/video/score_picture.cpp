@@ -1,22 +1,19 @@
 #include "video/score_picture.h"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 #include <fmt/core.h>
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string_view>
 #include <vector>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/image_files.h"
 
 namespace animconv::video {
 namespace {
-
-namespace IBA = OIIO::ImageBufAlgo;
 
 constexpr const char* kFont = "DejaVuSans";
 constexpr const char* kBoldFont = "DejaVuSans-Bold";
@@ -37,7 +34,7 @@ int pictureHeight(const ScoreLayout& layout, const ScorePictureStyle& s) {
 }
 
 struct Canvas {
-  OIIO::ImageBuf img;
+  std::unique_ptr<image_files::Canvas> img;
   ScorePictureStyle style;
   double pps = 0;
   int width = 0;
@@ -46,13 +43,12 @@ struct Canvas {
 
   void box(int x0, int y0, int x1, int y1, Rgb c, bool fill = true) {
     if (x1 <= x0) x1 = x0 + 1;
-    IBA::render_box(img, x0, y0, x1 - 1, y1 - 1, c, fill);
+    img->box(x0, y0, x1 - 1, y1 - 1, c, fill);
   }
-  void text(int x0, int baseline, const std::string& s, Rgb c, OIIO::ROI clip = {}, int size = 0,
+  void text(int x0, int baseline, const std::string& s, Rgb c, image_files::Canvas::Clip clip = {}, int size = 0,
             const char* font = kFont) {
     if (s.empty()) return;
-    IBA::render_text(img, x0, baseline, s, size ? size : style.fontSize, font, c,
-                     IBA::TextAlignX::Left, IBA::TextAlignY::Baseline, 0, clip);
+    img->text(x0, baseline, s, c, clip, size ? size : style.fontSize, font);
   }
 };
 
@@ -105,7 +101,7 @@ void drawRowMarks(Canvas& c, const ScoreRow& row, int top) {
     const bool point = m.start == m.end;
     const bool dark = !point && !m.outline && m.color[0] + m.color[1] + m.color[2] < 1.2f;
     const int tx = c.x(m.start) + (point ? 4 : 2);
-    OIIO::ROI clip(tx, std::max(tx + 1, labelEnd(row, i, c) - 1), y0, y1 + 1);
+    const image_files::Canvas::Clip clip{tx, std::max(tx + 1, labelEnd(row, i, c) - 1), y0, y1 + 1};
     c.text(tx, y1 - 3, m.label, dark ? Rgb{1, 1, 1} : (point ? m.color : kInk), clip);
   }
 }
@@ -121,8 +117,8 @@ void writeScorePicture(const std::filesystem::path& png, const ScoreLayout& layo
   c.pps = std::min(style.pixelsPerSecond, room / duration);
   c.width = c.x(duration) + 20;
   const int height = pictureHeight(layout, style);
-  c.img.reset(OIIO::ImageSpec(c.width, height, 3, OIIO::TypeDesc::UINT8));
-  IBA::fill(c.img, {1.0f, 1.0f, 1.0f});
+  c.img = image_files::oiio().makeCanvas(c.width, height);
+  c.img->fill({1.0f, 1.0f, 1.0f});
 
   c.text(12, 20, fmt::format("score of '{}': {:.2f} s", layout.scene, layout.duration), kInk, {}, 15, kBoldFont);
   // Backgrounds, then the axis's grid, then the marks over both.
@@ -149,12 +145,9 @@ void writeScorePicture(const std::filesystem::path& png, const ScoreLayout& layo
 
   // Encoded in memory and written by writeFileAtomic, which reports a full disk (libpng's
   // writes through a file would end short without a word).
-  std::vector<unsigned char> bytes;
-  OIIO::Filesystem::IOVecOutput proxy(bytes);
-  auto out = OIIO::ImageOutput::create("png");
-  if (!out || !out->set_ioproxy(&proxy) || !out->open(png.filename().string(), c.img.spec()) || !c.img.write(out.get()) ||
-      !out->close())
-    throw Error("cannot encode " + png.string() + ": " + (out ? out->geterror() : OIIO::geterror()));
+  std::string error;
+  const std::vector<unsigned char> bytes = c.img->png(error);
+  if (!error.empty()) throw Error("cannot encode " + png.string() + ": " + error);
   writeFileAtomic(png, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
