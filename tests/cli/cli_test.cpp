@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+
 #include "test_support.h"
 
 using namespace animconv;
@@ -45,4 +47,15 @@ TEST_CASE("a missing scene, an unknown option and a bad option value exit 2") {
   CHECK(r.exitCode == 2);
   CHECK(r.output.find("--resolution: expected WIDTHxHEIGHT") != std::string::npos);
   CHECK(runAnimconv("").exitCode == 2);
+}
+
+TEST_CASE("animconv starts without OpenImageIO, whose module lies beside it for the commands that need it") {
+  // The dynamic loader's list of what it loads (ld.so(8), LD_DEBUG): OpenImageIO's 260
+  // libraries took 0.36 s of every start (core/image_files.h).
+  auto r = test::runCommand("LD_DEBUG=files " + test::animconvBinary() + " check scenes/bank.json");
+  REQUIRE(r.exitCode == 0);
+  CHECK(r.output.find("libembree3") != std::string::npos);  // the list is there
+  CHECK(r.output.find("libOpenImageIO") == std::string::npos);
+  const std::filesystem::path module = std::filesystem::path(test::animconvBinary()).parent_path() / "animconv-oiio.so";
+  CHECK(std::filesystem::exists(module));
 }
