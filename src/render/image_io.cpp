@@ -47,6 +47,7 @@ void writeImage(const std::filesystem::path& path, const Image& image, const Ima
 ImageMetadata readImageMetadata(const std::filesystem::path& path) {
   ImageMetadata m;
   if (!std::filesystem::exists(path)) return m;  // a fresh render does not load OpenImageIO
+  if (auto text = readPngText(path)) return *text;  // nor does a render that finds its frames
   // An unreadable frame is simply rendered again: its error is not reported.
   if (!image_files::oiio().readAttributes(path.string(), m).empty()) m.clear();
   return m;

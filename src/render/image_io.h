@@ -23,7 +23,8 @@ std::vector<uint8_t> toSrgb8(const Image& image);
 void writePng(const std::filesystem::path& path, int width, int height, const std::vector<uint8_t>& rgb,
               const ImageMetadata& metadata);
 
-// The string attributes of an image file; empty when the file is missing or unreadable.
+// The string attributes of an image file; empty when the file is missing or unreadable. A
+// PNG's are its text chunks (render/png_file.h), other files' are read through OpenImageIO.
 ImageMetadata readImageMetadata(const std::filesystem::path& path);
 
 }  // namespace animconv::render

@@ -2,6 +2,8 @@
 
 #include <libdeflate.h>
 
+#include <cstring>
+#include <fstream>
 #include <memory>
 
 #include "core/error.h"
@@ -71,6 +73,33 @@ std::string encodePng(int width, int height, const std::vector<uint8_t>& rgb,
   putChunk(png, "IDAT", idat.data(), packed);
   putChunk(png, "IEND", nullptr, 0);
   return png;
+}
+
+std::optional<std::map<std::string, std::string>> readPngText(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  char signature[8];
+  if (!in.read(signature, 8) || std::memcmp(signature, "\x89PNG\r\n\x1a\n", 8) != 0) return std::nullopt;
+  std::map<std::string, std::string> text;
+  constexpr uint32_t kLongestText = 1u << 20;  // a longer chunk before the image is not ours
+  std::string chunk;
+  for (;;) {
+    unsigned char head[8];
+    if (!in.read(reinterpret_cast<char*>(head), 8)) return std::map<std::string, std::string>{};
+    const uint32_t length = (uint32_t{head[0]} << 24) | (uint32_t{head[1]} << 16) | (uint32_t{head[2]} << 8) | head[3];
+    const std::string type(reinterpret_cast<const char*>(head) + 4, 4);
+    if (type == "IDAT" || type == "IEND") return text;
+    if (length > kLongestText) return std::map<std::string, std::string>{};
+    chunk.assign(type);
+    chunk.resize(4 + length + 4);
+    if (!in.read(chunk.data() + 4, static_cast<std::streamsize>(length + 4))) return std::map<std::string, std::string>{};
+    const auto* crc = reinterpret_cast<const unsigned char*>(chunk.data() + 4 + length);
+    const uint32_t stored = (uint32_t{crc[0]} << 24) | (uint32_t{crc[1]} << 16) | (uint32_t{crc[2]} << 8) | crc[3];
+    if (libdeflate_crc32(0, chunk.data(), 4 + length) != stored) return std::map<std::string, std::string>{};
+    if (type != "tEXt") continue;
+    const std::string data = chunk.substr(4, length);
+    const size_t zero = data.find('\0');
+    if (zero != std::string::npos) text[data.substr(0, zero)] = data.substr(zero + 1);
+  }
 }
 
 }  // namespace animconv::render

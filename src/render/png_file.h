@@ -5,7 +5,9 @@
 // an eighth of the preview's CPU; libdeflate's level 1 takes under half that and compresses
 // better. Any PNG reader opens the result (the muxer reads it back through OpenImageIO).
 #include <cstdint>
+#include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,5 +15,12 @@ namespace animconv::render {
 
 std::string encodePng(int width, int height, const std::vector<uint8_t>& rgb,
                       const std::map<std::string, std::string>& text);
+
+// The tEXt chunks before the image data of the PNG at `path`, as encodePng writes them: what
+// a render reads of each frame on disk to know whether it is done, without loading
+// OpenImageIO (core/image_files.h) for it. Empty when a chunk is cut short or fails its CRC;
+// nullopt when the file is not a PNG. Text after the image data, compressed or international
+// text (zTXt, iTXt) is not read: a frame holding its key only there is drawn again.
+std::optional<std::map<std::string, std::string>> readPngText(const std::filesystem::path& path);
 
 }  // namespace animconv::render

@@ -43,3 +43,24 @@ TEST_CASE("a PNG of the wrong pixel count or text key is refused", "[render]") {
   CHECK_THROWS_AS(encodePng(1, 1, std::vector<uint8_t>(3), {{"", "x"}}), Error);
   CHECK_NOTHROW(encodePng(1, 1, std::vector<uint8_t>(3), {{"k", "v"}}));
 }
+
+TEST_CASE("a PNG frame's text is read back without OpenImageIO, and a damaged one reads as none", "[render]") {
+  const auto dir = test::scratchDir("render-png-text");
+  const std::map<std::string, std::string> text{{"animconv:hash", "abc123"}, {"animconv:settings", "w 64 h 36"}};
+  const std::string png = encodePng(2, 2, std::vector<uint8_t>(12, 7), text);
+  const auto write = [&](const std::string& name, const std::string& bytes) {
+    writeFileAtomic(dir / name, bytes);
+    return dir / name;
+  };
+  CHECK(readPngText(write("whole.png", png)) == text);
+  CHECK(readImageMetadata(dir / "whole.png") == text);
+  // A byte of the first text chunk's value changed: its CRC fails.
+  std::string damaged = png;
+  damaged[damaged.find("abc123")] = 'x';
+  CHECK(readPngText(write("damaged.png", damaged)) == std::map<std::string, std::string>{});
+  // Cut inside the text: nothing is read.
+  CHECK(readPngText(write("cut.png", png.substr(0, png.find("abc123") + 2))) == std::map<std::string, std::string>{});
+  // Not a PNG at all: another reader's business (readImageMetadata asks OpenImageIO).
+  CHECK_FALSE(readPngText(write("frame.exr", "v/1\x01 not a png")).has_value());
+  CHECK(readImageMetadata(dir / "frame.exr").empty());
+}
