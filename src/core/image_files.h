@@ -24,8 +24,8 @@ class Canvas {
   virtual void fill(Rgb c) = 0;
   // The pixels x0..x1, y0..y1 inclusive; an outline unless `fill`.
   virtual void box(int x0, int y0, int x1, int y1, Rgb c, bool fill) = 0;
-  // Text from x along the baseline, clipped to columns clipX0..clipX1 - 1 and rows
-  // clipY0..clipY1 - 1 when clipX1 > clipX0.
+  // Text from x along the baseline, clipped to columns clip.x0 .. clip.x1 - 1 and rows
+  // clip.y0 .. clip.y1 - 1 when clip.x1 > clip.x0.
   struct Clip {
     int x0 = 0, x1 = 0, y0 = 0, y1 = 0;
   };
@@ -34,7 +34,8 @@ class Canvas {
   virtual std::vector<unsigned char> png(std::string& error) const = 0;
 };
 
-// The module's functions. Each returns an empty string on success, else OpenImageIO's message.
+// The module's functions. Those that return a string return an empty one on success, else
+// OpenImageIO's message.
 struct Functions {
   // A half-float RGB EXR (zip) of `halfPixels` (width * height * 3 IEEE halves) at `path`.
   std::string (*writeExr)(const std::string& path, int width, int height, const uint16_t* halfPixels,

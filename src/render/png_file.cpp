@@ -25,6 +25,11 @@ void putChunk(std::string& out, const char type[4], const void* data, size_t siz
   putU32(out, libdeflate_crc32(0, out.data() + typeAt, size + 4));
 }
 
+// A big-endian 32-bit number, as PNG stores its lengths and CRCs (§7.1).
+uint32_t getU32(const unsigned char* p) {
+  return (uint32_t{p[0]} << 24) | (uint32_t{p[1]} << 16) | (uint32_t{p[2]} << 8) | p[3];
+}
+
 struct CompressorDeleter {
   void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
 };
@@ -85,15 +90,14 @@ std::optional<std::map<std::string, std::string>> readPngText(const std::filesys
   for (;;) {
     unsigned char head[8];
     if (!in.read(reinterpret_cast<char*>(head), 8)) return std::map<std::string, std::string>{};
-    const uint32_t length = (uint32_t{head[0]} << 24) | (uint32_t{head[1]} << 16) | (uint32_t{head[2]} << 8) | head[3];
+    const uint32_t length = getU32(head);
     const std::string type(reinterpret_cast<const char*>(head) + 4, 4);
     if (type == "IDAT" || type == "IEND") return text;
     if (length > kLongestText) return std::map<std::string, std::string>{};
     chunk.assign(type);
     chunk.resize(4 + length + 4);
     if (!in.read(chunk.data() + 4, static_cast<std::streamsize>(length + 4))) return std::map<std::string, std::string>{};
-    const auto* crc = reinterpret_cast<const unsigned char*>(chunk.data() + 4 + length);
-    const uint32_t stored = (uint32_t{crc[0]} << 24) | (uint32_t{crc[1]} << 16) | (uint32_t{crc[2]} << 8) | crc[3];
+    const uint32_t stored = getU32(reinterpret_cast<const unsigned char*>(chunk.data() + 4 + length));
     if (libdeflate_crc32(0, chunk.data(), 4 + length) != stored) return std::map<std::string, std::string>{};
     if (type != "tEXt") continue;
     const std::string data = chunk.substr(4, length);
