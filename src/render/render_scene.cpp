@@ -13,7 +13,6 @@
 #include <glm/matrix.hpp>
 
 #include "core/error.h"
-#include "figure/mesh.h"
 
 namespace animconv::render {
 
@@ -125,6 +124,7 @@ int RenderScene::addObject(std::vector<Mesh> meshes, bool morphing) {
     if (morphing) {
       o.current.push_back(mesh.positions);
       o.currentNormals.push_back(mesh.normals);
+      o.shownWeights.emplace_back();
     }
   }
   // A morphing mesh stays within its rest bounds padded by the sum of its targets' largest
@@ -166,45 +166,60 @@ size_t RenderScene::morphMeshCount() const {
 }
 
 // Blends the morph targets on the CPU (glTF 2.0 §3.7.2.2: base + sum of weight * delta).
+// A mesh is blended from the weights of the targets that move it alone: the head's meshes
+// that no target moves (a third of its triangles) keep their rest shape and are not refitted,
+// and a mesh whose own weights did not change since the last frame keeps its blend.
 void RenderScene::morph(Object& o, const std::vector<float>& weights) {
-  if (!o.shownWeights.empty() && o.shownWeights == weights) return;  // a still face: nothing to refit
-  o.shownWeights = weights;
+  bool refit = false;
   for (size_t g = 0; g < o.meshes.size(); ++g) {
     const Mesh& mesh = o.meshes[g];
-    auto& p = o.current[g];
-    auto& n = o.currentNormals[g];
-    p = mesh.positions;
-    n = mesh.normals;
-    bool normalDeltas = false;
-    for (size_t t = 0; t < mesh.targets.size() && t < weights.size(); ++t) {
-      const float w = std::clamp(weights[t], -1.0f, 1.0f);  // the bounds assume |w| <= 1
-      if (w == 0.0f) continue;
-      const auto& target = mesh.targets[t];
-      const bool moves = !target.positionDeltas.empty(), turns = !target.normalDeltas.empty();
-      for (const uint32_t i : target.moved) {
-        if (moves) p[i] += w * target.positionDeltas[i];
-        if (turns) n[i] += w * target.normalDeltas[i];
-      }
-      normalDeltas = normalDeltas || turns;
+    std::vector<float> own(mesh.targets.size(), 0.0f);
+    bool moves = false;
+    for (size_t t = 0; t < mesh.targets.size(); ++t) {
+      if (mesh.targets[t].moved.empty()) continue;
+      moves = true;
+      if (t < weights.size()) own[t] = std::clamp(weights[t], -1.0f, 1.0f);  // the bounds assume |w| <= 1
     }
-    if (normalDeltas) {
-      // Only the turned normals left the unit sphere; a vertex two targets share is
-      // normalized twice, which leaves it as it was.
-      for (size_t t = 0; t < mesh.targets.size() && t < weights.size(); ++t) {
-        if (weights[t] == 0.0f || mesh.targets[t].normalDeltas.empty()) continue;
-        for (const uint32_t i : mesh.targets[t].moved) {
-          const float len = glm::length(n[i]);
-          n[i] = len > 0 ? n[i] / len : glm::vec3(0, 1, 0);
-        }
-      }
-    } else if (!mesh.targets.empty()) {
-      n = figure::smoothNormals(p, mesh.indices);
-    }
-    fillVertices(o.geometries[g], p, false);
-    rtcUpdateGeometryBuffer(o.geometries[g], RTC_BUFFER_TYPE_VERTEX, 0);
-    rtcCommitGeometry(o.geometries[g]);
+    if (!moves || own == o.shownWeights[g]) continue;
+    o.shownWeights[g] = own;
+    refit = true;
+    blend(o, g, own);
   }
-  rtcCommitScene(o.scene);  // a refit: the geometries were created with RTC_BUILD_QUALITY_REFIT
+  if (refit) rtcCommitScene(o.scene);  // a refit: the geometries were created with RTC_BUILD_QUALITY_REFIT
+}
+
+// Mesh g of object o, each target t weighted by weights[t] (already clamped), into its
+// current vertices and normals and its Embree geometry.
+void RenderScene::blend(Object& o, size_t g, const std::vector<float>& weights) {
+  const Mesh& mesh = o.meshes[g];
+  auto& p = o.current[g];
+  auto& n = o.currentNormals[g];
+  p = mesh.positions;
+  n = mesh.normals;
+  // Every target that moves a vertex carries normal deltas (given, or addNormalDeltas), so
+  // with no target weighted the mesh is at rest, its normals too.
+  for (size_t t = 0; t < mesh.targets.size(); ++t) {
+    const float w = weights[t];
+    if (w == 0.0f) continue;
+    const auto& target = mesh.targets[t];
+    const bool moves = !target.positionDeltas.empty(), turns = !target.normalDeltas.empty();
+    for (const uint32_t i : target.moved) {
+      if (moves) p[i] += w * target.positionDeltas[i];
+      if (turns) n[i] += w * target.normalDeltas[i];
+    }
+  }
+  // Only the turned normals left the unit sphere; a vertex two targets share is normalized
+  // twice, which leaves it as it was.
+  for (size_t t = 0; t < mesh.targets.size(); ++t) {
+    if (weights[t] == 0.0f || mesh.targets[t].normalDeltas.empty()) continue;
+    for (const uint32_t i : mesh.targets[t].moved) {
+      const float len = glm::length(n[i]);
+      n[i] = len > 0 ? n[i] / len : glm::vec3(0, 1, 0);
+    }
+  }
+  fillVertices(o.geometries[g], p, false);
+  rtcUpdateGeometryBuffer(o.geometries[g], RTC_BUFFER_TYPE_VERTEX, 0);
+  rtcCommitGeometry(o.geometries[g]);
 }
 
 // The instance's object bounds, carried to the world by their corners.

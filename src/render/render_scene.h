@@ -91,7 +91,9 @@ class RenderScene {
     std::vector<std::vector<glm::vec3>> current;  // morphed positions (morphing objects)
     std::vector<std::vector<glm::vec3>> currentNormals;
     Box bounds;                                   // of the rest shape, in the object's frame
-    std::vector<float> shownWeights;              // the weights `current` was morphed with
+    // Per mesh, the weights of the targets that move it as `current` was blended with
+    // (zero for the others); empty before the first blend.
+    std::vector<std::vector<float>> shownWeights;
   };
   struct Instance {
     int object = -1;
@@ -105,6 +107,7 @@ class RenderScene {
   int addObject(std::vector<Mesh> meshes, bool morphing);
   void addInstance(int object, int node);
   void morph(Object& object, const std::vector<float>& weights);
+  void blend(Object& object, size_t mesh, const std::vector<float>& weights);
   void extendWorldBox(Box& box, const Instance& inst, const glm::mat4& toWorld) const;
   // Each figure instance's world box at `pose`, and each figure's box around its parts.
   void boxesAt(const FramePose& pose, std::vector<Box>& parts, std::vector<Box>& figures) const;

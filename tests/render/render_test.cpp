@@ -6,11 +6,13 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "figure/mesh.h"
 #include "render/animation_clip.h"
 #include "render/image_io.h"
 #include "render/integrator.h"
@@ -70,6 +72,56 @@ TEST_CASE("a synthetic animation.glb loads with its nodes, morph targets and key
   const glm::vec3 armDown0 = glm::vec3(first.world[static_cast<size_t>(shoulder)] * glm::vec4(0, -1, 0, 0));
   const glm::vec3 armDown5 = glm::vec3(last.world[static_cast<size_t>(shoulder)] * glm::vec4(0, -1, 0, 0));
   CHECK(glm::dot(armDown0, armDown5) == Approx(std::cos(glm::radians(60.0f))).margin(1e-4));
+}
+
+TEST_CASE("a face is blended from the targets that move it: at rest it keeps its own normals, and a mesh they "
+          "leave alone keeps its shape",
+          "[render]") {
+  auto dir = test::scratchDir("render-blend");
+  test::writeSyntheticClip(dir / "animation.glb");
+  AnimationClip clip = AnimationClip::load(dir / "animation.glb");
+  int head = -1;
+  for (size_t i = 0; i < clip.nodes.size(); ++i)
+    if (clip.nodes[i].name == "Gilbert/skullbase") head = static_cast<int>(i);
+  REQUIRE(head >= 0);
+  ClipMesh& face = clip.meshes[static_cast<size_t>(clip.nodes[static_cast<size_t>(head)].mesh)];
+  REQUIRE(face.targetCount == 1);
+  // A second part of the head (as the hair is) that the jaw's target leaves where it is.
+  Mesh still = face.primitives.front();
+  for (auto& p : still.positions) p += glm::vec3(0.0f, 0.3f, 0.0f);
+  for (auto& t : still.targets) t.positionDeltas.assign(still.positions.size(), glm::vec3(0.0f));
+  face.primitives.push_back(still);
+  // The sphere's own normals are not the smooth normals of its triangles, so a face that
+  // recomputed them would show it.
+  const std::vector<glm::vec3> smooth = figure::smoothNormals(still.positions, still.indices);
+  float most = 0.0f;
+  for (size_t v = 0; v < smooth.size(); ++v) most = std::max(most, glm::length(smooth[v] - still.normals[v]));
+  REQUIRE(most > 1e-3f);
+
+  RenderScene world(clip, {});
+  for (int64_t frame : {int64_t{0}, clip.frameCount - 1, int64_t{0}}) {
+    world.update(clip.pose(frame));
+    const glm::mat4 toWorld = clip.pose(frame).world[static_cast<size_t>(head)];
+    const glm::mat3 normalToWorld = glm::transpose(glm::inverse(glm::mat3(toWorld)));
+    int seen = 0;
+    world.forEachWorldMesh([&](const Mesh& mesh, const std::vector<glm::vec3>& positions,
+                               const std::vector<glm::vec3>& normals, bool) {
+      if (mesh.targets.empty() || positions.front().x > 0.0f) return;  // George stands at x = +0.6
+      const bool moved = mesh.positions.front() != still.positions.front();
+      const bool atRest = frame == 0 || !moved;  // the jaw's weight is 0 at frame 0
+      ++seen;
+      INFO("frame " << frame << (moved ? ", the face" : ", the still part"));
+      size_t differ = 0;
+      for (size_t v = 0; v < mesh.positions.size(); ++v) {
+        const glm::vec3 p(toWorld * glm::vec4(mesh.positions[v], 1.0f));
+        const glm::vec3 n = glm::normalize(normalToWorld * mesh.normals[v]);
+        if (glm::length(positions[v] - p) > 1e-6f || glm::length(normals[v] - n) > 1e-6f) ++differ;
+      }
+      if (atRest) CHECK(differ == 0);
+      else CHECK(differ > 0);
+    });
+    CHECK(seen == 2);
+  }
 }
 
 TEST_CASE("a frame's bytes are the same for 1, 2 and 16 threads and from run to run", "[render]") {
