@@ -262,8 +262,10 @@ class TileRenderer {
               unblocked += light;
               split.shadowLight += set.shadowLight, split.ambientLight += set.ambientLight;
               split.shadowBlocked += set.shadowBlocked, split.ambientBlocked += set.ambientBlocked;
-              split.depth += still ? layer_->depth(pixel) : std::min(layer_->distance(sampleIndex(x, y, i)), kBackgroundDepth);
-              split.normal += layer_->normal(pixel);
+              if (!still) {
+                split.depth += std::min(layer_->distance(sampleIndex(x, y, i)), kBackgroundDepth);
+                split.normal += layer_->normal(pixel);
+              }
             }
           } else {
             const RTCRay& ray = scratch.primary[scratch.filmRay[k + i]].ray;
@@ -277,11 +279,18 @@ class TileRenderer {
         float* px = out + 3 * pixel;
         px[0] = c.x, px[1] = c.y, px[2] = c.z;
         if (film_) {
+          // A still pixel whose rays no figure comes near holds nothing but the plate's depth
+          // and normal: the film kept them from the last frame on this plate.
+          const bool plain = still && split.shadowLight == glm::vec3(0.0f) && split.ambientLight == glm::vec3(0.0f) &&
+                             split.shadowBlocked == 0.0f && split.ambientBlocked == 0.0f;
+          if (plain && film_->plain(pixel)) continue;
+          if (still)
+            for (uint32_t i = 0; i < spp; ++i) split.depth += layer_->depth(pixel), split.normal += layer_->normal(pixel);
           split.shadowLight *= toMean, split.ambientLight *= toMean;
           split.shadowBlocked *= toMean, split.ambientBlocked *= toMean;
           split.shadowCarried = luminance(split.shadowLight), split.ambientCarried = luminance(split.ambientLight);
           split.depth *= toMean, split.normal *= toMean;
-          film_->set(pixel, split);
+          film_->set(pixel, split, plain);
         }
       }
     }
@@ -413,6 +422,7 @@ Image renderFrame(const RenderScene& scene, const CameraRig& camera, const Light
     if (!kept || kept->width() != settings.width || kept->height() != settings.height)
       kept.reset(), kept = std::make_unique<ShadowFilm>(settings.width, settings.height);
     film = kept.get();
+    film->beginFrame(layer ? layer->plate() : nullptr);
   }
   const TileRenderer tiles(scene, camera, lights, settings, frame, layer, film);
   const int tx = (settings.width + kTileSize - 1) / kTileSize, ty = (settings.height + kTileSize - 1) / kTileSize;

@@ -151,7 +151,7 @@ ShadowFilm::ShadowFilm(int width, int height) : width_(width), height_(height) {
   constexpr size_t kArrays = 14;
   const size_t n = pixels();
   storage_.reset(new float[kArrays * n]);
-  marks_.reset(new uint8_t[n]);
+  marks_.reset(new uint8_t[n]());
   float* next = storage_.get();
   auto array = [&] {
     float* a = next;
@@ -162,7 +162,14 @@ ShadowFilm::ShadowFilm(int width, int height) : width_(width), height_(height) {
   shadowBlocked = array(), shadowCarried = array(), ambientBlocked = array(), ambientCarried = array(), depth = array();
 }
 
-void ShadowFilm::set(size_t i, const Pixel& p) {
+void ShadowFilm::beginFrame(const std::shared_ptr<const void>& plate) {
+  const bool same = plate && !plate_.owner_before(plate) && !plate.owner_before(plate_);
+  if (same) return;
+  std::fill_n(marks_.get(), pixels(), uint8_t{0});
+  plate_ = plate;
+}
+
+void ShadowFilm::set(size_t i, const Pixel& p, bool plain) {
   for (int c = 0; c < 3; ++c) {
     shadowLight[c][i] = p.shadowLight[c], ambientLight[c][i] = p.ambientLight[c];
     normal[c][i] = p.normal[c];
@@ -173,7 +180,7 @@ void ShadowFilm::set(size_t i, const Pixel& p) {
   bool carries = false;
   for (int c = 0; c < 3; ++c) carries = carries || p.shadowLight[c] != 0.0f || p.ambientLight[c] != 0.0f;
   const bool blocked = p.shadowBlocked != 0.0f || p.ambientBlocked != 0.0f;
-  marks_[i] = static_cast<uint8_t>((carries ? kCarries : 0) | (blocked ? kBlocked : 0));
+  marks_[i] = static_cast<uint8_t>((carries ? kCarries : 0) | (blocked ? kBlocked : 0) | (plain ? kPlain : 0));
 }
 
 int shadowFilterRadius(int spp) {

@@ -48,10 +48,17 @@ class ShadowFilm {
   };
   // Also marks whether the pixel's rays carry light and whether any of it was blocked: the
   // filter pools only the pixels those marks say it may need to, so a pixel's light and
-  // blocked fractions are written through set().
-  void set(size_t pixel, const Pixel& p);
-  static constexpr uint8_t kCarries = 1, kBlocked = 2;
+  // blocked fractions are written through set(). `plain`: the pixel is a still pixel of the
+  // frame's plate whose rays carry nothing, so `p` holds the plate's depth and normal alone.
+  void set(size_t pixel, const Pixel& p, bool plain = false);
+  static constexpr uint8_t kCarries = 1, kBlocked = 2, kPlain = 4;
   uint8_t marks(size_t pixel) const { return marks_[pixel]; }
+
+  // The film is kept from frame to frame (render/integrator.h): a pixel set plain on the
+  // frame's plate still holds those values, and need not be written again. A frame on another
+  // plate (or on none) forgets every plain mark first.
+  void beginFrame(const std::shared_ptr<const void>& plate);
+  bool plain(size_t pixel) const { return (marks_[pixel] & kPlain) != 0; }
 
   // One array per quantity, for loops that vectorize.
   float* shadowLight[3];
@@ -65,6 +72,7 @@ class ShadowFilm {
   // would cost a tenth of the frame's time in stores).
   std::unique_ptr<float[]> storage_;
   std::unique_ptr<uint8_t[]> marks_;
+  std::weak_ptr<const void> plate_;  // the plate of the plain marks
 };
 
 // The radius of the filter for `spp` samples per pixel: wide enough that it pools about 64

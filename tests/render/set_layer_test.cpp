@@ -6,6 +6,8 @@
 // through a pixel of the frame's film mask.
 #include <catch2/catch.hpp>
 
+#include <thread>
+
 #include "render/animation_clip.h"
 #include "render/box.h"
 #include "render/cmj_table.h"
@@ -15,6 +17,7 @@
 #include "render/render_scene.h"
 #include "render/sampler.h"
 #include "render/set_layer.h"
+#include "render/shadow_filter.h"
 #include "render/still_plate.h"
 #include "scene/scene.h"
 #include "synthetic_clip.h"
@@ -166,4 +169,54 @@ TEST_CASE("a layer built on its camera's still plate takes the samples' light fr
   const SetLayer retraced(world, camera, lights, s, space, SIZE_MAX, other);
   CHECK(retraced.plate() != other);
   CHECK(retraced.light(samples - 1) == traced.light(samples - 1));
+}
+
+TEST_CASE("a frame drawn on the shadow film kept from earlier frames, of its plate or another, gives the bytes of "
+          "a frame drawn first",
+          "[render]") {
+  // The film keeps a still pixel that no figure comes near from the last frame on the same
+  // plate (ShadowFilm::plain): the frames before must change nothing. Each thread has its own
+  // film, so a frame drawn on a new thread is drawn on a fresh one.
+  test::SyntheticWorld synthetic("render-film-kept");
+  RenderScene& world = synthetic.world;
+  FrameSettings s;
+  s.width = 64, s.height = 36, s.spp = 4, s.seed = synthetic.scene.seed;
+  REQUIRE(shadowFilterRadius(s.spp) > 0);
+  const float aspect = static_cast<float>(s.width) / static_cast<float>(s.height);
+  const CameraRig near = synthetic.camera(aspect);
+  const CameraRig far = CameraRig::lookAt(near.eye + glm::vec3(0.6f, 0.3f, 1.2f), glm::vec3(0.0f, 1.1f, 0.0f), 34.0f, aspect);
+  const LightRig lights = lightsFor(synthetic.scene);
+  const std::vector<Box> space = world.figureSpace(synthetic.clip, 0, synthetic.clip.frameCount - 1);
+  const SetLayer onNear(world, near, lights, s, space), onFar(world, far, lights, s, space);
+  REQUIRE(onNear.complete());
+  REQUIRE(onFar.complete());
+  struct Draw {
+    int64_t frame;
+    const CameraRig* camera;
+    const SetLayer* layer;
+  };
+  auto drawOnOneThread = [&](const std::vector<Draw>& draws) {
+    std::vector<std::vector<float>> images;
+    std::thread([&] {
+      for (const Draw& d : draws) {
+        world.update(synthetic.clip.pose(d.frame));
+        images.push_back(renderFrame(world, *d.camera, lights, s, d.frame, nullptr, nullptr, d.layer).rgb);
+      }
+    }).join();
+    return images;
+  };
+  const int64_t last = synthetic.clip.frameCount - 1;
+  std::vector<Draw> sequence;
+  for (int64_t f = 0; f <= last; ++f) sequence.push_back({f, &near, &onNear});
+  sequence.push_back({last, &far, &onFar});
+  sequence.push_back({last, &near, nullptr});  // the whole scene, no layer
+  sequence.push_back({last, &near, &onNear});
+  const std::vector<std::vector<float>> kept = drawOnOneThread(sequence);
+  for (size_t i = 0; i < sequence.size(); ++i) {
+    INFO("draw " << i << ": frame " << sequence[i].frame);
+    CHECK(kept[i] == drawOnOneThread({sequence[i]}).front());
+  }
+  // The frames differ, or the film would have nothing to forget.
+  CHECK(kept[0] != kept[static_cast<size_t>(last)]);
+  CHECK(kept[static_cast<size_t>(last)] != kept[static_cast<size_t>(last) + 1]);
 }
