@@ -241,13 +241,16 @@ class TileRenderer {
         const size_t pixel = static_cast<size_t>(y) * static_cast<size_t>(s_.width) + static_cast<size_t>(x);
         bool still = layer_ != nullptr;
         for (uint32_t i = 0; i < spp && still; ++i) still = scratch.hitOf[k + i] == kNoHit;
-        glm::vec3 sum(0.0f), unblocked(0.0f);  // with the film, the filter takes the blocked shares off the latter
+        // Without the film, the pixel's light; with it, its unblocked light, which the filter
+        // takes the blocked shares off.
+        glm::vec3 sum(0.0f), unblocked(0.0f);
         ShadowFilm::Pixel split;
         for (uint32_t i = 0; i < spp; ++i) {
           const uint32_t hit = scratch.hitOf[k + i];
           if (hit != kNoHit) {
-            sum += radiance[hit];
-            if (film_) {
+            if (!film_) {
+              sum += radiance[hit];
+            } else {
               unblocked += hits.unblocked[hit];
               split.shadowLight += hits.shadowLight[hit], split.ambientLight += hits.ambientLight[hit];
               split.shadowBlocked += hits.shadowBlocked[hit], split.ambientBlocked += hits.ambientBlocked[hit];
@@ -256,8 +259,9 @@ class TileRenderer {
             }
           } else if (layer_) {
             const glm::vec3& light = still ? layer_->pixelLight(pixel) : layer_->light(sampleIndex(x, y, i));
-            sum += light - scratch.setBlocked[k + i];
-            if (film_) {
+            if (!film_) {
+              sum += light - scratch.setBlocked[k + i];
+            } else {
               const SetSplit& set = scratch.setSplit[k + i];
               unblocked += light;
               split.shadowLight += set.shadowLight, split.ambientLight += set.ambientLight;
