@@ -2,6 +2,8 @@
 // beside it (docs/video.md).
 #include <fmt/core.h>
 
+#include <future>
+
 #include "behavior/score.h"
 #include "cli/stage_context.h"
 #include "direction/shots.h"
@@ -23,6 +25,16 @@ void stageMux(const StageContext& ctx) {
   const speech::Timeline timeline = speech::readTimeline(ctx.outDir / "speech.json", &ctx.scene);
   const behavior::Score score = behavior::readScore(ctx.outDir / "score.json", &ctx.scene);
   const video::ClipRange clip = video::clipRange(timeline.duration, ctx.scene.render.fps, ctx.frames);
+  // The score's picture needs nothing of the frames: it is drawn while they are checked and
+  // joined (loading OpenImageIO's module and drawing took a farm's mux job 0.5 s of its 2).
+  std::future<void> scorePicture;
+  if (!ctx.segmentsWithin)
+    scorePicture = std::async(std::launch::async, [&ctx, &score, &timeline] {
+      // The camera's row when the clip was directed (a run folder from before has no shots.json).
+      std::optional<direction::ShotList> shots;
+      if (fs::exists(ctx.outDir / "shots.json")) shots = direction::readShots(ctx.outDir / "shots.json", &ctx.scene);
+      video::writeScorePicture(ctx.outDir / "score.png", video::layoutScore(score, timeline, shots ? &*shots : nullptr));
+    });
 
   // What the frames show at the render size, each with its shot's camera: the key of the
   // video segments, and of every frame with --verify-frames.
@@ -72,10 +84,7 @@ void stageMux(const StageContext& ctx) {
 
   writeFileAtomic(ctx.outDir / (ctx.scene.name + ".srt"),
                   video::srtText(video::subtitleCues(timeline), clip.start(), clip.end()));
-  // The camera's row when the clip was directed (a run folder from before has no shots.json).
-  std::optional<direction::ShotList> shots;
-  if (fs::exists(ctx.outDir / "shots.json")) shots = direction::readShots(ctx.outDir / "shots.json", &ctx.scene);
-  video::writeScorePicture(ctx.outDir / "score.png", video::layoutScore(score, timeline, shots ? &*shots : nullptr));
+  scorePicture.get();
 
   // Only after the MP4 is complete: until then the frames are what a resumed run starts from.
   if (ctx.discardFrames) {
