@@ -105,38 +105,35 @@ void writeRun(const ShadowFilm& f, const RowSums& sums, int y, int x0, int x1, f
   }
 }
 
-// Whether the filter's weights and sums are finite for row y's pixels: depths positive and
-// finite (their tolerance too), normals of at most unit-ish length, fractions finite and
-// small. Then a pixel that carries no light keeps its unblocked light whatever its sums, and
-// one with no blocked light within the radius pools a blocked fraction of exactly zero (and
-// keeps it too); a frame with any other row has every pixel pooled in full.
-bool rowIsFinite(const ShadowFilm& f, int y) {
+// Whether the filter's weights and sums are finite for a pixel: depth positive and finite
+// (its tolerance too), normal of at most unit-ish length, fractions finite and small. Then a
+// pixel that carries no light keeps its unblocked light whatever its sums, and one with no
+// blocked light within the radius pools a blocked fraction of exactly zero (and keeps it
+// too); a frame with any other pixel has every pixel pooled in full.
+bool guidesAreFinite(const ShadowFilm::Pixel& p) {
   constexpr float kLarge = 1e30f;
-  const size_t row = static_cast<size_t>(y) * static_cast<size_t>(f.width());
-  for (size_t p = row; p < row + static_cast<size_t>(f.width()); ++p) {
-    const float d = f.depth[p];
-    if (!(d > 0.0f && d < kLarge) || !(1.0f / (kDepthTolerance * d) < kLarge)) return false;
-    for (int c = 0; c < 3; ++c)
-      if (!(std::abs(f.normal[c][p]) <= 2.0f)) return false;
-    for (const float v : {f.shadowBlocked[p], f.shadowCarried[p], f.ambientBlocked[p], f.ambientCarried[p]})
-      if (!(std::abs(v) < kLarge)) return false;
-  }
+  if (!(p.depth > 0.0f && p.depth < kLarge) || !(1.0f / (kDepthTolerance * p.depth) < kLarge)) return false;
+  for (int c = 0; c < 3; ++c)
+    if (!(std::abs(p.normal[c]) <= 2.0f)) return false;
+  for (const float v : {p.shadowBlocked, p.shadowCarried, p.ambientBlocked, p.ambientCarried})
+    if (!(std::abs(v) < kLarge)) return false;
   return true;
 }
 
 // Per pixel: whether a pixel of its row within `radius` found light blocked; and whether
-// every row is finite (rowIsFinite).
+// every pixel's guides are finite (guidesAreFinite, marked by ShadowFilm::set).
 bool blockedNearInRow(const ShadowFilm& f, int radius, std::vector<uint8_t>& near) {
   const int width = f.width(), height = f.height();
   near.assign(f.pixels(), 0);
   std::atomic<bool> finite{true};
   tbb::parallel_for(tbb::blocked_range<int>(0, height), [&](const tbb::blocked_range<int>& rows) {
     for (int y = rows.begin(); y != rows.end(); ++y) {
-      if (!rowIsFinite(f, y)) finite = false;
       const size_t row = static_cast<size_t>(y) * static_cast<size_t>(width);
       int last = -1 - 2 * radius;  // the last blocked pixel seen, at x + radius
       for (int x = 0; x < width + radius; ++x) {
-        if (x < width && (f.marks(row + static_cast<size_t>(x)) & ShadowFilm::kBlocked)) last = x;
+        const uint8_t marks = x < width ? f.marks(row + static_cast<size_t>(x)) : ShadowFilm::kFinite;
+        if (!(marks & ShadowFilm::kFinite)) finite = false;
+        if (marks & ShadowFilm::kBlocked) last = x;
         const int at = x - radius;
         if (at >= 0 && x - last <= 2 * radius) near[row + static_cast<size_t>(at)] = 1;
       }
@@ -180,7 +177,8 @@ void ShadowFilm::set(size_t i, const Pixel& p, bool plain) {
   bool carries = false;
   for (int c = 0; c < 3; ++c) carries = carries || p.shadowLight[c] != 0.0f || p.ambientLight[c] != 0.0f;
   const bool blocked = p.shadowBlocked != 0.0f || p.ambientBlocked != 0.0f;
-  marks_[i] = static_cast<uint8_t>((carries ? kCarries : 0) | (blocked ? kBlocked : 0) | (plain ? kPlain : 0));
+  marks_[i] = static_cast<uint8_t>((carries ? kCarries : 0) | (blocked ? kBlocked : 0) | (plain ? kPlain : 0) |
+                                   (guidesAreFinite(p) ? kFinite : 0));
 }
 
 int shadowFilterRadius(int spp) {

@@ -51,7 +51,9 @@ class ShadowFilm {
   // blocked fractions are written through set(). `plain`: the pixel is a still pixel of the
   // frame's plate whose rays carry nothing, so `p` holds the plate's depth and normal alone.
   void set(size_t pixel, const Pixel& p, bool plain = false);
-  static constexpr uint8_t kCarries = 1, kBlocked = 2, kPlain = 4;
+  // kFinite: the pixel's guides and fractions are finite, so the filter may skip the pixels
+  // pooling cannot change (a frame with any other pixel is pooled in full).
+  static constexpr uint8_t kCarries = 1, kBlocked = 2, kPlain = 4, kFinite = 8;
   uint8_t marks(size_t pixel) const { return marks_[pixel]; }
 
   // The film is kept from frame to frame (render/integrator.h): a pixel set plain on the
