@@ -173,17 +173,18 @@ void RenderScene::morph(Object& o, const std::vector<float>& weights) {
   bool refit = false;
   for (size_t g = 0; g < o.meshes.size(); ++g) {
     const Mesh& mesh = o.meshes[g];
-    std::vector<float> own(mesh.targets.size(), 0.0f);
-    bool moves = false;
+    std::vector<float>& shown = o.shownWeights[g];
+    bool moves = false, changed = shown.empty();
+    if (changed) shown.assign(mesh.targets.size(), 0.0f);
     for (size_t t = 0; t < mesh.targets.size(); ++t) {
       if (mesh.targets[t].moved.empty()) continue;
       moves = true;
-      if (t < weights.size()) own[t] = std::clamp(weights[t], -1.0f, 1.0f);  // the bounds assume |w| <= 1
+      const float w = t < weights.size() ? std::clamp(weights[t], -1.0f, 1.0f) : 0.0f;  // the bounds assume |w| <= 1
+      if (!(w == shown[t])) shown[t] = w, changed = true;
     }
-    if (!moves || own == o.shownWeights[g]) continue;
-    o.shownWeights[g] = own;
+    if (!moves || !changed) continue;
     refit = true;
-    blend(o, g, own);
+    blend(o, g, shown);
   }
   if (refit) rtcCommitScene(o.scene);  // a refit: the geometries were created with RTC_BUILD_QUALITY_REFIT
 }
