@@ -91,11 +91,16 @@ inline void orthonormalBasis(glm::vec3 n, glm::vec3& t, glm::vec3& b) {
 }
 
 // A point on the disc of a sphere light (centre, radius > 0) as seen from p, uniform over
-// the disc.
+// the disc: the disc's basis (t, b) faces p, and a point that sends many rays to the light
+// makes it once for all of them (the set layer's own rays).
+inline glm::vec3 pointOnDisc(glm::vec3 centre, float radius, glm::vec3 t, glm::vec3 b, glm::vec2 disc) {
+  return centre + radius * (disc.x * t + disc.y * b);
+}
+
 inline glm::vec3 pointOnSphereLight(glm::vec3 centre, float radius, glm::vec3 p, glm::vec2 disc) {
   glm::vec3 t, b;
   orthonormalBasis(glm::normalize(centre - p), t, b);
-  return centre + radius * (disc.x * t + disc.y * b);
+  return pointOnDisc(centre, radius, t, b, disc);
 }
 
 inline glm::vec3 pointOnLight(const RenderLight& l, glm::vec3 p, glm::vec2 disc) {

@@ -60,13 +60,21 @@ void SetTracer::queueOwnRays(size_t h, uint32_t i, const LightSamplers& samplers
   const uint32_t n = samplers.setRays;
   const CmjTable& table = *samplers.setLight;
   const float share = 1.0f / static_cast<float>(n);
+  const Reflectance reflectance = Reflectance::of(*hit.surface.material);
   for (size_t l = 0; l < shadowLights_.size(); ++l) {
     const RenderLight& light = rig_.lights[shadowLights_[l]];
     if (!lights(light, hit.surface)) continue;
+    // pointOnLight's disc, faced toward the hit once for its n rays.
+    glm::vec3 t(0.0f), b(0.0f);
+    if (light.radius > 0.0f) orthonormalBasis(glm::normalize(light.position - hit.surface.position), t, b);
     for (uint32_t r = 0; r < n; ++r) {
-      const glm::vec3 target = pointOnLight(light, hit.surface.position, table.disc(i * n + r, patterns.light[l]));
+      const glm::vec2 disc = table.disc(i * n + r, patterns.light[l]);
+      const glm::vec3 target = light.radius > 0.0f ? pointOnDisc(light.position, light.radius, t, b, disc) : light.position;
       rays_.push_back(makeRay(hit.origin, target - hit.origin, kShadowRayReach));
-      own_.push_back({static_cast<uint32_t>(h), -1, lightTerm(light, hit.surface, hit.albedo, hit.toViewer, target) * share});
+      own_.push_back({static_cast<uint32_t>(h), -1,
+                      lightTerm(light.irradiance, light.referenceDistance2, hit.surface.position, hit.surface.normal,
+                                hit.toViewer, hit.albedo, reflectance, target) *
+                          share});
     }
   }
   const glm::vec3 sky = rig_.ambient * hit.albedo * share;
