@@ -42,7 +42,7 @@ void stageMux(const StageContext& ctx) {
   const fs::path animation = ctx.outDir / "animation.glb", shotsFile = ctx.outDir / "shots.json";
   if (fs::exists(animation) && fs::exists(shotsFile)) {
     const render::RenderSize size = renderSizeOf(ctx);
-    keys.emplace(render::AnimationClip::load(animation).hash, ctx.scene, size.width, size.height, size.spp,
+    keys.emplace(render::AnimationClip::hashOf(animation), ctx.scene, size.width, size.height, size.spp,
                  direction::readShots(shotsFile, &ctx.scene));
   }
   const auto requireKeys = [&] {

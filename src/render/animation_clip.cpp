@@ -2,8 +2,11 @@
 
 #include <tiny_gltf.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <functional>
 
 #include "core/atomic_file.h"
@@ -253,6 +256,25 @@ AnimationClip AnimationClip::load(const std::filesystem::path& glb) {
   if (!std::filesystem::exists(glb))
     throw InputError(glb.string() + ": no such file (run `animconv animate` first)");
   return fromBytes(readFile(glb), glb.string());
+}
+
+std::string AnimationClip::hashOf(const std::filesystem::path& glb) {
+  if (std::filesystem::exists(glb)) {
+    const std::string bytes = readFile(glb);
+    // A glTF binary: a 12-byte header, then the JSON chunk (its length, "JSON", the text).
+    if (bytes.size() >= 20 && bytes.compare(0, 4, "glTF") == 0 && bytes.compare(16, 4, "JSON") == 0) {
+      uint32_t length = 0;
+      std::memcpy(&length, bytes.data() + 12, sizeof length);
+      if (length <= bytes.size() - 20) {
+        const auto json = nlohmann::json::parse(bytes.begin() + 20, bytes.begin() + 20 + length, nullptr, false);
+        const auto hash = nlohmann::json::json_pointer("/asset/extras/hash");
+        if (!json.is_discarded() && json.contains(hash) && json.at(hash).is_string() &&
+            !json.at(hash).get_ref<const std::string&>().empty())
+          return json.at(hash).get<std::string>();
+      }
+    }
+  }
+  return load(glb).hash;
 }
 
 AnimationClip AnimationClip::fromBytes(const std::string& bytes, const std::string& sourceName) {

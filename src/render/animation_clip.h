@@ -63,6 +63,11 @@ class AnimationClip {
   static AnimationClip fromBytes(const std::string& bytes, const std::string& sourceName);
   static AnimationClip fromModel(const tinygltf::Model& model, const std::string& sourceName,
                                  const std::string& fallbackHash);
+  // The `hash` load() would give, read from the binary's JSON chunk alone (the mux asks only
+  // which animation the frames show; parsing the whole clip took it 0.3 s). A file whose
+  // JSON chunk names no hash, or cannot be read, is loaded in full: the same hash, or
+  // load()'s error.
+  static std::string hashOf(const std::filesystem::path& glb);
 
   FramePose pose(int64_t frame) const;  // frames outside [0, frameCount) clamp to the ends
 

@@ -131,3 +131,22 @@ TEST_CASE("animconv render on a damaged animation.glb exits 2 and leaves the fol
   INFO(changes);
   CHECK(changes.empty());
 }
+
+TEST_CASE("an animation.glb's hash is read from its JSON chunk alone, as loading it in full gives it", "[render]") {
+  const fs::path dir = test::scratchDir("render-glb-hash");
+  test::writeSyntheticClip(dir / "named.glb");
+  const std::string named = render::AnimationClip::load(dir / "named.glb").hash;
+  CHECK_FALSE(named.empty());
+  CHECK(render::AnimationClip::hashOf(dir / "named.glb") == named);
+  // Without asset.extras.hash the file's bytes are the animation's hash, as load() gives it.
+  tinygltf::Model model = loadModel(dir / "named.glb");
+  model.asset.extras = tinygltf::Value(tinygltf::Value::Object{{"fps", tinygltf::Value(30.0)}});
+  saveModel(model, dir / "unnamed.glb");
+  const std::string unnamed = render::AnimationClip::load(dir / "unnamed.glb").hash;
+  CHECK(unnamed != named);
+  CHECK(render::AnimationClip::hashOf(dir / "unnamed.glb") == unnamed);
+  // A file that is no glTF binary, or none at all, is load()'s input error.
+  writeFileAtomic(dir / "text.glb", "not a glTF binary");
+  CHECK_THROWS_WITH(render::AnimationClip::hashOf(dir / "text.glb"), Catch::Contains("not a readable glTF binary"));
+  CHECK_THROWS_WITH(render::AnimationClip::hashOf(dir / "missing.glb"), Catch::Contains("no such file"));
+}
