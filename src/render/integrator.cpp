@@ -83,6 +83,10 @@ class TileRenderer {
     thread_local TileScratch scratch;
     const Tile tile{x0, y0, x1, y1, static_cast<size_t>((x1 - x0) * (y1 - y0)) * static_cast<size_t>(s_.spp)};
     const SetLayer::TileReach reach = layer_ ? layer_->reach(figureReach_, x0, y0, x1, y1) : SetLayer::TileReach{};
+    if (layer_ && !reach.film && !reach.anyRay()) {
+      writeStillPixels(tile, out);
+      return;
+    }
     scratch.hits.reset(std::max(tile.samples, scratch.hits.capacity()), shadowLights_.size(),
                        static_cast<size_t>(s_.aoSamples));
 
@@ -296,6 +300,34 @@ class TileRenderer {
           split.depth *= toMean, split.normal *= toMean;
           film_->set(pixel, split, plain);
         }
+      }
+    }
+  }
+
+  // A tile no figure comes near (SetLayer::reach): no film ray of it can meet a figure and no
+  // ray of its set samples can pass one, so each pixel is still and its rays carry nothing:
+  // the sums writePixels makes for such a pixel, without gathering its samples first.
+  void writeStillPixels(const Tile& t, float* out) const {
+    const auto spp = static_cast<uint32_t>(s_.spp);
+    const float toMean = 1.0f / static_cast<float>(spp);
+    for (int y = t.y0; y < t.y1; ++y) {
+      if (y + 1 < t.y1) prefetchRow(t, y + 1);
+      for (int x = t.x0; x < t.x1; ++x) {
+        const size_t pixel = static_cast<size_t>(y) * static_cast<size_t>(s_.width) + static_cast<size_t>(x);
+        const glm::vec3& light = layer_->pixelLight(pixel);
+        glm::vec3 unblocked(0.0f);
+        for (uint32_t i = 0; i < spp; ++i) unblocked += light;
+        const glm::vec3 c = unblocked * toMean;
+        float* px = out + 3 * pixel;
+        px[0] = c.x, px[1] = c.y, px[2] = c.z;
+        if (!film_ || film_->plain(pixel)) continue;
+        ShadowFilm::Pixel split;
+        for (uint32_t i = 0; i < spp; ++i) split.depth += layer_->depth(pixel), split.normal += layer_->normal(pixel);
+        split.shadowLight *= toMean, split.ambientLight *= toMean;
+        split.shadowBlocked *= toMean, split.ambientBlocked *= toMean;
+        split.shadowCarried = luminance(split.shadowLight), split.ambientCarried = luminance(split.ambientLight);
+        split.depth *= toMean, split.normal *= toMean;
+        film_->set(pixel, split, true);
       }
     }
   }

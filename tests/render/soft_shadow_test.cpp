@@ -149,7 +149,10 @@ TEST_CASE("the set where no figure comes near is unchanged by the figures' motio
 }
 
 TEST_CASE("layers of any span and renders of any chunks give the same frames", "[render]") {
-  // George steps forward, so each frame's figures reach set samples the others do not.
+  // George steps forward, so each frame's figures reach set samples the others do not. A
+  // shorter span's layer keeps fewer samples' rays, so a tile one layer must draw sample by
+  // sample is one no figure comes near in another (TileRenderer's still tiles): both give the
+  // same bytes, the image's and the shadow film's the filter reads.
   struct {
     scene::Scene scene = scene::loadScene("scenes/bank.json");
     AnimationClip clip;
