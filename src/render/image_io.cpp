@@ -25,7 +25,7 @@ void writeExr(const std::filesystem::path& path, int width, int height, const st
 
 std::vector<uint8_t> toSrgb8(const Image& image) {
   std::vector<uint8_t> px(image.rgb.size());
-  for (size_t i = 0; i < px.size(); ++i) px[i] = encodeSrgb8(image.rgb[i]);
+  encodeSrgb8(image.rgb.data(), px.data(), px.size());
   return px;
 }
 

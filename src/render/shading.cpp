@@ -80,14 +80,24 @@ const SrgbThresholds kSrgb;
 
 }  // namespace
 
-uint8_t encodeSrgb8(float x) {
-  const SrgbThresholds& table = kSrgb;
+namespace {
+
+inline uint8_t encodeWith(const SrgbThresholds& table, float x) {
   if (!(x > 0.0f)) return 0;
   if (x >= table.start.back()) return 255;
   // The coarse table gives the code at the start of x's bucket; a step or two finds x's own.
   unsigned code = table.bucket[static_cast<size_t>(x * SrgbThresholds::kBucketsPerUnit)];
   while (x >= table.start[code]) ++code;
   return static_cast<uint8_t>(code);
+}
+
+}  // namespace
+
+uint8_t encodeSrgb8(float x) { return encodeWith(kSrgb, x); }
+
+void encodeSrgb8(const float* linear, uint8_t* out, size_t n) {
+  const SrgbThresholds& table = kSrgb;
+  for (size_t i = 0; i < n; ++i) out[i] = encodeWith(table, linear[i]);
 }
 
 }  // namespace animconv::render

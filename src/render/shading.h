@@ -3,6 +3,7 @@
 // functions of the shading model (docs/render.md): diffuse with a soft normalized
 // Blinn-Phong highlight, sharp for the eyes so they catch the key light.
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 
@@ -45,5 +46,7 @@ glm::vec3 background(glm::vec3 dir);
 
 // Linear radiance to 8-bit sRGB, with a soft shoulder above 0.8 instead of a hard clip.
 uint8_t encodeSrgb8(float linear);
+// The same for n values, a frame's at a time, with the table's lookups inlined.
+void encodeSrgb8(const float* linear, uint8_t* out, size_t n);
 
 }  // namespace animconv::render

@@ -4,10 +4,14 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <cmath>
+#include <limits>
+
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "render/image_io.h"
 #include "render/png_file.h"
+#include "render/shading.h"
 #include "test_support.h"
 
 using namespace animconv;
@@ -63,4 +67,25 @@ TEST_CASE("a PNG frame's text is read back without OpenImageIO, and a damaged on
   // Not a PNG at all: another reader's business (readImageMetadata asks OpenImageIO).
   CHECK_FALSE(readPngText(write("frame.exr", "v/1\x01 not a png")).has_value());
   CHECK(readImageMetadata(dir / "frame.exr").empty());
+}
+
+TEST_CASE("linear light becomes the same sRGB codes one value or a frame at a time, the sRGB curve's", "[render]") {
+  // Values across the range, each code's edges among them, as a frame's channels come.
+  std::vector<float> linear{-1.0f, 0.0f, 1e-9f, 1.0f, 2.0f, 50.0f, std::numeric_limits<float>::quiet_NaN()};
+  for (int i = 0; i <= 20000; ++i) linear.push_back(static_cast<float>(i) / 16000.0f);
+  std::vector<uint8_t> bulk(linear.size());
+  encodeSrgb8(linear.data(), bulk.data(), linear.size());
+  for (size_t i = 0; i < linear.size(); ++i) {
+    INFO(linear[i]);
+    CHECK(bulk[i] == encodeSrgb8(linear[i]));
+  }
+  // Below the shoulder (0.8) a code is the sRGB curve's, rounded.
+  for (float x = 0.0f; x < 0.8f; x += 0.0007f) {
+    const double s = x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1.0 / 2.4) - 0.055;
+    INFO(x);
+    CHECK(std::abs(static_cast<double>(encodeSrgb8(x)) - s * 255.0) <= 0.5 + 1e-3);
+  }
+  CHECK(encodeSrgb8(-1.0f) == 0);
+  CHECK(encodeSrgb8(50.0f) == 255);
+  CHECK(encodeSrgb8(std::numeric_limits<float>::quiet_NaN()) == 0);
 }
