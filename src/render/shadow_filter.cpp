@@ -47,9 +47,11 @@ std::vector<float> binomialWeights(int radius) {
 
 struct RowSums {
   std::vector<float> shadowBlocked, shadowCarried, ambientBlocked, ambientCarried, tolerance;
-  // Room for a row; a pooled pixel's sums start from its own values (filterShadows).
-  void resize(int width) {
-    for (auto* v : {&shadowBlocked, &shadowCarried, &ambientBlocked, &ambientCarried, &tolerance}) v->resize(static_cast<size_t>(width));
+  // Room for a row and a block past it (addAllNeighbours); a pooled pixel's sums start from
+  // its own values (filterShadows).
+  void resize(int width, int block) {
+    for (auto* v : {&shadowBlocked, &shadowCarried, &ambientBlocked, &ambientCarried, &tolerance})
+      v->resize(static_cast<size_t>(width + block));
   }
 };
 
@@ -84,6 +86,57 @@ void addNeighbours(const ShadowFilm& f, RowSums& sums, int y, int dx, int dy, fl
     const float rel = (qDepth[x] - depth[x]) * tolerance[x] * perOffset;
     const float w = spatial * n8 / (1.0f + rel * rel);
     sb[x] += w * qsb[x], sc[x] += w * qsc[x], ab[x] += w * qab[x], ac[x] += w * qac[x];
+  }
+}
+
+// Pixels x0..x1 of row y whose every neighbour within `radius` lies in the film: all their
+// neighbours at once, in addNeighbours' order (dy, then dx), so each pixel's sums take the
+// same steps and give the same bits; a block of kBlock pixels keeps its sums and its own
+// guides in registers across the taps, where addNeighbours loads and stores them for every
+// offset. A block past x1 computes lanes it does not keep: the row below holds pixels to read
+// (the row is inside the film by the radius), and RowSums has room for a block past the row.
+constexpr int kBlock = 16;
+
+ANIMCONV_SIMD_CLONES
+void addAllNeighbours(const ShadowFilm& f, RowSums& sums, int y, int radius, const std::vector<float>& k, int x0, int x1) {
+  const size_t width = static_cast<size_t>(f.width());
+  const size_t row = static_cast<size_t>(y) * width;
+  for (int bx = x0; bx < x1; bx += kBlock) {
+    const size_t at = row + static_cast<size_t>(bx), i0 = static_cast<size_t>(bx);
+    float sb[kBlock], sc[kBlock], ab[kBlock], ac[kBlock], nx[kBlock], ny[kBlock], nz[kBlock], depth[kBlock], tolerance[kBlock];
+    for (int i = 0; i < kBlock; ++i) {
+      const size_t p = at + static_cast<size_t>(i), x = i0 + static_cast<size_t>(i);
+      sb[i] = sums.shadowBlocked[x], sc[i] = sums.shadowCarried[x], ab[i] = sums.ambientBlocked[x], ac[i] = sums.ambientCarried[x];
+      nx[i] = f.normal[0][p], ny[i] = f.normal[1][p], nz[i] = f.normal[2][p], depth[i] = f.depth[p];
+      tolerance[i] = sums.tolerance[x];
+    }
+    for (int dy = -radius; dy <= radius; ++dy)
+      for (int dx = -radius; dx <= radius; ++dx) {
+        if (dx == 0 && dy == 0) continue;
+        const float spatial = k[static_cast<size_t>(dx + radius)] * k[static_cast<size_t>(dy + radius)];
+        const float perOffset = 1.0f / static_cast<float>(std::abs(dx) + std::abs(dy));
+        const size_t q0 = static_cast<size_t>(static_cast<ptrdiff_t>(at) + static_cast<ptrdiff_t>(dy) * static_cast<ptrdiff_t>(width) + dx);
+        const float* qx = f.normal[0] + q0;
+        const float* qy = f.normal[1] + q0;
+        const float* qz = f.normal[2] + q0;
+        const float* qDepth = f.depth + q0;
+        const float* qsb = f.shadowBlocked + q0;
+        const float* qsc = f.shadowCarried + q0;
+        const float* qab = f.ambientBlocked + q0;
+        const float* qac = f.ambientCarried + q0;
+        for (int i = 0; i < kBlock; ++i) {
+          const float m = std::max(nx[i] * qx[i] + ny[i] * qy[i] + nz[i] * qz[i], 0.0f);
+          const float m2 = m * m, m4 = m2 * m2, m8 = m4 * m4;
+          const float rel = (qDepth[i] - depth[i]) * tolerance[i] * perOffset;
+          const float w = spatial * m8 / (1.0f + rel * rel);
+          sb[i] += w * qsb[i], sc[i] += w * qsc[i], ab[i] += w * qab[i], ac[i] += w * qac[i];
+        }
+      }
+    const int n = std::min(kBlock, x1 - bx);
+    for (int i = 0; i < n; ++i) {
+      const size_t x = i0 + static_cast<size_t>(i);
+      sums.shadowBlocked[x] = sb[i], sums.shadowCarried[x] = sc[i], sums.ambientBlocked[x] = ab[i], sums.ambientCarried[x] = ac[i];
+    }
   }
 }
 
@@ -147,7 +200,10 @@ bool blockedNearInRow(const ShadowFilm& f, int radius, std::vector<uint8_t>& nea
 ShadowFilm::ShadowFilm(int width, int height) : width_(width), height_(height) {
   constexpr size_t kArrays = 14;
   const size_t n = pixels();
-  storage_.reset(new float[kArrays * n]);
+  // A block of addAllNeighbours may read a block past the last row's end; the floats there are
+  // read, never kept.
+  storage_.reset(new float[kArrays * n + 2 * kBlock]);
+  std::fill_n(storage_.get() + kArrays * n, 2 * kBlock, 0.0f);
   marks_.reset(new uint8_t[n]());
   float* next = storage_.get();
   auto array = [&] {
@@ -208,7 +264,8 @@ void filterShadows(const ShadowFilm& f, int radius, Image& image) {
   tbb::parallel_for(tbb::blocked_range<int>(0, height), [&](const tbb::blocked_range<int>& rows) {
     RowSums sums;
     std::vector<std::pair<int, int>> runs;  // the row's pixels to pool, [begin, end)
-    sums.resize(width);
+    std::vector<std::pair<int, int>> edges;  // of those, the ones pooled tap by tap
+    sums.resize(width, kBlock);
     for (int y = rows.begin(); y != rows.end(); ++y) {
       const size_t row = static_cast<size_t>(y) * static_cast<size_t>(width);
       runs.clear();
@@ -229,13 +286,30 @@ void filterShadows(const ShadowFilm& f, int radius, Image& image) {
           sums.ambientBlocked[i] = own * f.ambientBlocked[p];
           sums.ambientCarried[i] = own * f.ambientCarried[p];
         }
-      for (int dy = -radius; dy <= radius; ++dy) {
+      // A row whose window lies in the film pools its runs' inner pixels all taps at once;
+      // the pixels within the radius of an edge (and every pixel of the other rows) go tap by tap.
+      edges.clear();
+      if (y >= radius && y + radius < height) {
+        for (const auto& [begin, end] : runs) {
+          const int a = std::max(begin, radius), b = std::min(end, width - radius);
+          if (a >= b) {
+            edges.emplace_back(begin, end);
+            continue;
+          }
+          addAllNeighbours(f, sums, y, radius, k, a, b);
+          if (begin < a) edges.emplace_back(begin, a);
+          if (b < end) edges.emplace_back(b, end);
+        }
+      } else {
+        edges = runs;
+      }
+      for (int dy = -radius; dy <= radius && !edges.empty(); ++dy) {
         if (y + dy < 0 || y + dy >= height) continue;
         for (int dx = -radius; dx <= radius; ++dx) {
           if (dx == 0 && dy == 0) continue;
           const float spatial = k[static_cast<size_t>(dx + radius)] * k[static_cast<size_t>(dy + radius)];
           const int x0 = std::max(0, -dx), x1 = std::min(width, width - dx);
-          for (const auto& [begin, end] : runs)
+          for (const auto& [begin, end] : edges)
             if (std::max(x0, begin) < std::min(x1, end))
               addNeighbours(f, sums, y, dx, dy, spatial, std::max(x0, begin), std::min(x1, end));
         }
