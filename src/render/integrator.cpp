@@ -292,16 +292,24 @@ class TileRenderer {
           const bool plain = still && split.shadowLight == glm::vec3(0.0f) && split.ambientLight == glm::vec3(0.0f) &&
                              split.shadowBlocked == 0.0f && split.ambientBlocked == 0.0f;
           if (plain && film_->plain(pixel)) continue;
-          if (still)
-            for (uint32_t i = 0; i < spp; ++i) split.depth += layer_->depth(pixel), split.normal += layer_->normal(pixel);
-          split.shadowLight *= toMean, split.ambientLight *= toMean;
-          split.shadowBlocked *= toMean, split.ambientBlocked *= toMean;
-          split.shadowCarried = luminance(split.shadowLight), split.ambientCarried = luminance(split.ambientLight);
-          split.depth *= toMean, split.normal *= toMean;
-          film_->set(pixel, split, plain);
+          setFilm(pixel, split, still, plain);
         }
       }
     }
+  }
+
+  // The film's pixel from its samples' sums: a still pixel takes the plate's depth and normal
+  // for each sample (its own were not summed), and every sum becomes the samples' mean.
+  void setFilm(size_t pixel, ShadowFilm::Pixel split, bool still, bool plain) const {
+    const auto spp = static_cast<uint32_t>(s_.spp);
+    const float toMean = 1.0f / static_cast<float>(spp);
+    if (still)
+      for (uint32_t i = 0; i < spp; ++i) split.depth += layer_->depth(pixel), split.normal += layer_->normal(pixel);
+    split.shadowLight *= toMean, split.ambientLight *= toMean;
+    split.shadowBlocked *= toMean, split.ambientBlocked *= toMean;
+    split.shadowCarried = luminance(split.shadowLight), split.ambientCarried = luminance(split.ambientLight);
+    split.depth *= toMean, split.normal *= toMean;
+    film_->set(pixel, split, plain);
   }
 
   // A tile no figure comes near (SetLayer::reach): no film ray of it can meet a figure and no
@@ -320,14 +328,7 @@ class TileRenderer {
         const glm::vec3 c = unblocked * toMean;
         float* px = out + 3 * pixel;
         px[0] = c.x, px[1] = c.y, px[2] = c.z;
-        if (!film_ || film_->plain(pixel)) continue;
-        ShadowFilm::Pixel split;
-        for (uint32_t i = 0; i < spp; ++i) split.depth += layer_->depth(pixel), split.normal += layer_->normal(pixel);
-        split.shadowLight *= toMean, split.ambientLight *= toMean;
-        split.shadowBlocked *= toMean, split.ambientBlocked *= toMean;
-        split.shadowCarried = luminance(split.shadowLight), split.ambientCarried = luminance(split.ambientLight);
-        split.depth *= toMean, split.normal *= toMean;
-        film_->set(pixel, split, true);
+        if (film_ && !film_->plain(pixel)) setFilm(pixel, ShadowFilm::Pixel{}, true, true);
       }
     }
   }
