@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <functional>
 
 #include "core/atomic_file.h"
@@ -259,19 +260,22 @@ AnimationClip AnimationClip::load(const std::filesystem::path& glb) {
 }
 
 std::string AnimationClip::hashOf(const std::filesystem::path& glb) {
-  if (std::filesystem::exists(glb)) {
-    const std::string bytes = readFile(glb);
-    // A glTF binary: a 12-byte header, then the JSON chunk (its length, "JSON", the text).
-    if (bytes.size() >= 20 && bytes.compare(0, 4, "glTF") == 0 && bytes.compare(16, 4, "JSON") == 0) {
-      uint32_t length = 0;
-      std::memcpy(&length, bytes.data() + 12, sizeof length);
-      if (length <= bytes.size() - 20) {
-        const auto json = nlohmann::json::parse(bytes.begin() + 20, bytes.begin() + 20 + length, nullptr, false);
-        const auto hash = nlohmann::json::json_pointer("/asset/extras/hash");
-        if (!json.is_discarded() && json.contains(hash) && json.at(hash).is_string() &&
-            !json.at(hash).get_ref<const std::string&>().empty())
-          return json.at(hash).get<std::string>();
-      }
+  // A glTF binary: a 12-byte header, then the JSON chunk (its length, "JSON", the text); only
+  // those are read, not the clip's buffers.
+  std::ifstream in(glb, std::ios::binary);
+  char head[20];
+  if (in.read(head, sizeof head) && std::memcmp(head, "glTF", 4) == 0 && std::memcmp(head + 16, "JSON", 4) == 0) {
+    uint32_t length = 0;
+    std::memcpy(&length, head + 12, sizeof length);
+    std::error_code ec;
+    const uintmax_t size = std::filesystem::file_size(glb, ec);
+    std::string text(!ec && length <= size - sizeof head ? length : 0, '\0');
+    if (!text.empty() && in.read(text.data(), static_cast<std::streamsize>(length))) {
+      const auto json = nlohmann::json::parse(text, nullptr, false);
+      const auto hash = nlohmann::json::json_pointer("/asset/extras/hash");
+      if (!json.is_discarded() && json.contains(hash) && json.at(hash).is_string() &&
+          !json.at(hash).get_ref<const std::string&>().empty())
+        return json.at(hash).get<std::string>();
     }
   }
   return load(glb).hash;

@@ -55,6 +55,16 @@ struct RowSums {
   }
 };
 
+// The weight of a neighbour q of pixel p: the tap's spatial weight times the likeness of their
+// normals (n.q to the 8th) and of their depths, its tolerance growing with the offset.
+inline float tapWeight(float nx, float ny, float nz, float depth, float tolerance, float qx, float qy, float qz,
+                       float qDepth, float spatial, float perOffset) {
+  const float n = std::max(nx * qx + ny * qy + nz * qz, 0.0f);
+  const float n2 = n * n, n4 = n2 * n2, n8 = n4 * n4;
+  const float rel = (qDepth - depth) * tolerance * perOffset;
+  return spatial * n8 / (1.0f + rel * rel);
+}
+
 // Adds the neighbours at offset (dx, dy) of pixels x0..x1 of row y, their weight `spatial`
 // times the likeness of their normal and depth.
 ANIMCONV_SIMD_CLONES
@@ -81,10 +91,7 @@ void addNeighbours(const ShadowFilm& f, RowSums& sums, int y, int dx, int dy, fl
   const float perOffset = 1.0f / static_cast<float>(std::abs(dx) + std::abs(dy));
 #pragma GCC ivdep
   for (int x = x0; x < x1; ++x) {
-    const float n = std::max(nx[x] * qx[x] + ny[x] * qy[x] + nz[x] * qz[x], 0.0f);
-    const float n2 = n * n, n4 = n2 * n2, n8 = n4 * n4;
-    const float rel = (qDepth[x] - depth[x]) * tolerance[x] * perOffset;
-    const float w = spatial * n8 / (1.0f + rel * rel);
+    const float w = tapWeight(nx[x], ny[x], nz[x], depth[x], tolerance[x], qx[x], qy[x], qz[x], qDepth[x], spatial, perOffset);
     sb[x] += w * qsb[x], sc[x] += w * qsc[x], ab[x] += w * qab[x], ac[x] += w * qac[x];
   }
 }
@@ -125,10 +132,7 @@ void addAllNeighbours(const ShadowFilm& f, RowSums& sums, int y, int radius, con
         const float* qab = f.ambientBlocked + q0;
         const float* qac = f.ambientCarried + q0;
         for (int i = 0; i < kBlock; ++i) {
-          const float m = std::max(nx[i] * qx[i] + ny[i] * qy[i] + nz[i] * qz[i], 0.0f);
-          const float m2 = m * m, m4 = m2 * m2, m8 = m4 * m4;
-          const float rel = (qDepth[i] - depth[i]) * tolerance[i] * perOffset;
-          const float w = spatial * m8 / (1.0f + rel * rel);
+          const float w = tapWeight(nx[i], ny[i], nz[i], depth[i], tolerance[i], qx[i], qy[i], qz[i], qDepth[i], spatial, perOffset);
           sb[i] += w * qsb[i], sc[i] += w * qsc[i], ab[i] += w * qab[i], ac[i] += w * qac[i];
         }
       }
