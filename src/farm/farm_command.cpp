@@ -25,7 +25,7 @@ constexpr int64_t kDefaultFramesPerTask = 100;
 struct SubmitOptions {
   std::vector<std::string> scenes;
   std::string outDir, frames, resolution, partition;
-  int chunks = 0, spp = 0, retries = 2, plateTasks = 0;
+  int chunks = 0, spp = 0, retries = 2, plateTasks = -1;
   int64_t framesPerTask = 0;
   bool preview = false, wait = false, quiet = false;
   std::vector<std::string> sbatchArgs;
@@ -99,9 +99,10 @@ void addFarmCommand(CLI::App& app, int& exitCode) {
   submitCmd->add_option("--retries", so->retries, "Retries of a failed task, each resuming from its frames (default 2)")
       ->check(CLI::Range(0, 100));
   submitCmd->add_option("--plate-tasks", so->plateTasks,
-                        "Trace the still plates in at most this many tasks before the render tasks (default: as "
-                        "many as the partition has responding nodes; never more than the plates or the chunks)")
-      ->check(CLI::Range(1, 100000));
+                        "Trace the still plates in at most this many tasks before the render tasks; 0: the render "
+                        "tasks trace their own (default: as many as the partition has responding nodes, and 0 on a "
+                        "partition of one node; never more than the plates or the chunks)")
+      ->check(CLI::Range(0, 100000));
   submitCmd->add_flag("--wait", so->wait, "Then wait as `farm wait` does");
   submitCmd->add_flag("--quiet,-q", so->quiet, "No progress output");
   submitCmd->callback([so, &exitCode] { exitCode = submit(*so); });

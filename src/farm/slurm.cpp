@@ -77,16 +77,16 @@ bool Slurm::requeuesExit(int code) const {
   return false;
 }
 
-int Slurm::respondingNodes(const std::string& partition) const {
+std::optional<int> Slurm::respondingNodes(const std::string& partition) const {
   std::vector<std::string> argv{"sinfo", "--noheader", "--Node", "--responding", "--format=%N"};
   if (!partition.empty()) argv.push_back("--partition=" + partition);
   ProcessResult r;
   try {
     r = slurmCommand(argv);
   } catch (const Error&) {
-    return 1;
+    return std::nullopt;
   }
-  if (r.exitCode != 0) return 1;
+  if (r.exitCode != 0) return std::nullopt;
   // A node in several partitions is listed once for each.
   std::set<std::string> nodes;
   std::istringstream lines(r.out);

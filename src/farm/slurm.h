@@ -41,8 +41,8 @@ class Slurm {
   bool requeuesExit(int code) const;
 
   // The nodes of the partition (the default one when empty) that respond now (sinfo), at
-  // least 1; 1 when sinfo does not answer.
-  int respondingNodes(const std::string& partition) const;
+  // least 1; none when sinfo does not answer.
+  std::optional<int> respondingNodes(const std::string& partition) const;
 
   // Every task of the given jobs that the controller still knows (squeue --array
   // --states=all); nullopt when squeue does not answer. Jobs finished longer ago than

@@ -99,6 +99,17 @@ void refuseActiveRun(const fs::path& runDir, const Slurm& slurm) {
                                    fmt::join(jobs, " ")));
 }
 
+// The plates array's bound when the submit names none: a task for each node that responds
+// now, since only tasks on nodes of their own trace at once. On a partition of one node there
+// is no array: the render tasks share the node's cores, so an array before them would trace
+// no sooner than they do and only add a job's start and the scheduler's gap; the first task
+// to need a plate traces it and the later ones read it (two tasks running at once on the
+// node may each trace a plate of a shot they share). One task when sinfo does not answer.
+int plateTasksFor(std::optional<int> respondingNodes) {
+  if (!respondingNodes) return 1;
+  return *respondingNodes == 1 ? 0 : *respondingNodes;
+}
+
 // `animconv run SCENE --stop-before render` for every scene, at most as many at once as
 // there are cores; the first failure is thrown with the stage's own message.
 void prepareScenes(std::vector<Planned>& planned, const SubmitRequest& r) {
@@ -153,9 +164,8 @@ void planJobs(Planned& p, const SubmitRequest& r, int plateTasks) {
   }
   // A plates array traces the still plates before the render tasks, which all start at once
   // and would each trace their shots' plates: a task per plate, but no more than there are
-  // chunks (the nodes the user means to give) or nodes to run them at once (on one node a
-  // second task is only another program start); none when the clip draws no set layer
-  // (render/clip_frames.h).
+  // chunks (the nodes the user means to give) or plateTasks (plateTasksFor); none when the
+  // clip draws no set layer (render/clip_frames.h).
   render::RenderJob job(render::RenderSize{run.width, run.height, run.spp});
   job.scene = &p.scene;
   job.animation = run.runDir / "animation.glb";
@@ -266,7 +276,7 @@ std::vector<FarmRun> submitBatch(const SubmitRequest& r) {
   for (const Planned& p : planned) refuseActiveRun(p.run.runDir, slurm);
   const std::string retryBy = slurm.requeuesExit(kRequeueExit) ? "requeue" : "in-place";
   prepareScenes(planned, r);
-  const int plateTasks = r.plateTasks > 0 ? r.plateTasks : slurm.respondingNodes(r.partition);
+  const int plateTasks = r.plateTasks >= 0 ? r.plateTasks : plateTasksFor(slurm.respondingNodes(r.partition));
   for (Planned& p : planned) {
     p.run.retryBy = retryBy;
     planJobs(p, r, plateTasks);

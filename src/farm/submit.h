@@ -27,9 +27,10 @@ struct SubmitRequest {
   std::string partition;
   std::vector<std::string> sbatchArgs;   // the site's own options, passed to every sbatch
   int retries = 2;
-  // Tasks of a scene's plates array at most; 0: as many as the partition has responding
-  // nodes (the plates, and the chunks, cap it too).
-  int plateTasks = 0;
+  // Tasks of a scene's plates array at most (the plates, and the chunks, cap it too); 0: no
+  // plates array, the render tasks trace their own shots' plates; -1: plateTasksFor the
+  // partition.
+  int plateTasks = -1;
   bool quiet = false;
   std::filesystem::path animconv;        // the program the jobs run (this one)
   std::string firstFarmStage = "render"; // the stage the tasks run; `run --stop-before` it prepares

@@ -54,11 +54,13 @@ void requireJobLayout(const fs::path& run, int chunks, int64_t first, int64_t la
 
 // Renders `clip` of the bank on this machine into base/one-machine, then submits it to the
 // farm in `chunks` chunks into run: the reference a killed farm run must end up equal to.
-void oneMachineThenSubmit(const std::string& clip, const fs::path& base, const fs::path& run, int chunks) {
+void oneMachineThenSubmit(const std::string& clip, const fs::path& base, const fs::path& run, int chunks,
+                          const std::string& options = "") {
   const auto one = animconvCommand(std::string("run ") + kBank + " -q" + clip + " --out " + shellPath(base / "one-machine"));
   INFO(one.output);
   REQUIRE(one.exitCode == 0);
-  const auto r = submit(std::string(kBank) + clip + " --chunks " + std::to_string(chunks) + " --out " + shellPath(run));
+  const auto r =
+      submit(std::string(kBank) + clip + " --chunks " + std::to_string(chunks) + options + " --out " + shellPath(run));
   INFO(r.output);
   REQUIRE(r.exitCode == 0);
 }
@@ -126,6 +128,25 @@ void requirePlatesBeforeTasks(const fs::path& run, size_t plates) {
   }
 }
 
+// No plates array (a partition of one node): the render array waits for nothing, and its
+// tasks traced the clip's plates themselves, each reading or tracing its shots' plates (two
+// tasks at once on the node may both trace a plate of a shot they share).
+void requireTasksTracedPlates(const fs::path& run, size_t plates) {
+  const auto record = farmRecord(run);
+  CHECK(record.at("platesJob").is_null());
+  for (const std::string& arg : record.at("renderJob").at("sbatch").get<std::vector<std::string>>())
+    CHECK(arg.rfind("--dependency", 0) == std::string::npos);
+  int traced = 0;
+  for (size_t i = 0; i < record.at("chunks").size(); ++i) {
+    INFO("task " << i);
+    const auto report = nlohmann::json::parse(readFile(run / "farm" / "tasks" / (std::to_string(i) + ".render.json")));
+    traced += report.at("stillPlatesTraced").get<int>();
+    CHECK(report.at("stillPlatesTraced").get<int>() + report.at("stillPlatesRead").get<int>() >= 1);
+  }
+  CHECK(traced >= static_cast<int>(plates));
+  CHECK(wholeFiles(run / "plates") == plates);
+}
+
 }  // namespace
 
 TEST_CASE("a clip rendered in 1, 3 and 7 chunks has the frames and MP4 bytes of one machine's run") {
@@ -143,16 +164,19 @@ TEST_CASE("a clip rendered in 1, 3 and 7 chunks has the frames and MP4 bytes of 
   const std::string expectedMp4 = readFile(base / "one-machine" / "bank.mp4");
 
   std::string runs;
+  // With 3 chunks, no plates array: the test cluster has one node, on which the tasks trace
+  // their own plates. With 1 and 7, a plates array of two tasks at most.
+  const auto platesArray = [](int chunks) { return chunks != 3; };
   for (int chunks : {1, 3, 7}) {
     const fs::path run = base / ("chunks-" + std::to_string(chunks));
-    // Two plates tasks at most, though the test cluster has one node (which alone would make it one).
-    const auto r = submit(std::string(kBank) + clip + " --chunks " + std::to_string(chunks) + " --plate-tasks 2 --out " +
-                          shellPath(run));
+    const auto r = submit(std::string(kBank) + clip + " --chunks " + std::to_string(chunks) +
+                          (platesArray(chunks) ? " --plate-tasks 2" : "") + " --out " + shellPath(run));
     INFO(r.output);
     REQUIRE(r.exitCode == 0);
     // Frames 10:100 are of two camera setups: two plates, a task each up to one per chunk.
-    const std::string platesTasks = chunks == 1 ? "1 task" : "2 tasks";
-    CHECK(std::regex_search(r.output, std::regex("bank: plates job [0-9]+ \\(" + platesTasks + "\\), render job [0-9]+ \\(" + std::to_string(chunks) +
+    const std::string platesJob =
+        !platesArray(chunks) ? "" : chunks == 1 ? "plates job [0-9]+ \\(1 task\\), " : "plates job [0-9]+ \\(2 tasks\\), ";
+    CHECK(std::regex_search(r.output, std::regex("bank: " + platesJob + "render job [0-9]+ \\(" + std::to_string(chunks) +
                                                  " tasks, frames 10:100 at 64x36, 1 spp\\), mux job [0-9]+")));
     runs += " " + shellPath(run);
   }
@@ -164,7 +188,8 @@ TEST_CASE("a clip rendered in 1, 3 and 7 chunks has the frames and MP4 bytes of 
     const fs::path run = base / ("chunks-" + std::to_string(chunks));
     INFO(chunks << " chunks");
     requireJobLayout(run, chunks, 10, 100);
-    requirePlatesBeforeTasks(run, 2);
+    if (platesArray(chunks)) requirePlatesBeforeTasks(run, 2);
+    else requireTasksTracedPlates(run, 2);
     CHECK(frameBytes(run) == expectedFrames);
     CHECK(readFile(run / "bank.mp4") == expectedMp4);
     // Who encoded which segment: the tasks when the chunks hold whole segments, else the mux.
@@ -187,8 +212,11 @@ TEST_CASE("a clip rendered in 1, 3 and 7 chunks has the frames and MP4 bytes of 
     const auto status = animconvCommand("farm status " + shellPath(run));
     INFO(status.output);
     CHECK(status.exitCode == 0);
-    CHECK(status.output.find(fmt::format("done; frames 91/91 on disk; plates: done ({0} of {0} task{1} done)",
-                                         chunks == 1 ? 1 : 2, chunks == 1 ? "" : "s")) != std::string::npos);
+    if (platesArray(chunks))
+      CHECK(status.output.find(fmt::format("done; frames 91/91 on disk; plates: done ({0} of {0} task{1} done)",
+                                           chunks == 1 ? 1 : 2, chunks == 1 ? "" : "s")) != std::string::npos);
+    else
+      CHECK(status.output.find("done; frames 91/91 on disk; tasks: ") != std::string::npos);
     CHECK(status.output.find("tasks: 0 pending, 0 running, " + std::to_string(chunks) +
                              " done, 0 failed; mux: done") != std::string::npos);
     // Without Slurm (its jobs forgotten, or the controller gone), the run folder still tells.
@@ -203,9 +231,10 @@ TEST_CASE("a clip rendered in 1, 3 and 7 chunks has the frames and MP4 bytes of 
 TEST_CASE("a batch of two scenes: each mux waits only for its own scene's chunks") {
   useTestCluster();
   const fs::path base = scratchDir("farm-batch");
-  // Held, so that the queue can be read before anything runs.
-  const auto r = submit(std::string(kBank) + " scenes/train.json --frames 0:9 --chunks 2 --sbatch-arg=--hold" + kTiny +
-                        " --out " + shellPath(base));
+  // Held, so that the queue can be read before anything runs; with a plates task each, which
+  // the test cluster's one node would not have.
+  const auto r = submit(std::string(kBank) + " scenes/train.json --frames 0:9 --chunks 2 --plate-tasks 1 --sbatch-arg=--hold" +
+                        kTiny + " --out " + shellPath(base));
   INFO(r.output);
   REQUIRE(r.exitCode == 0);
   const auto bank = farmRecord(base / "bank"), train = farmRecord(base / "train");
@@ -304,10 +333,10 @@ TEST_CASE("a plates task killed mid-trace is retried, keeps the plates it wrote,
   useTestCluster();
   const fs::path base = scratchDir("farm-plates-killed"), run = base / "farm";
   // Frames of three camera setups (establishing, a closer shot, an over-the-shoulder one), at a
-  // size whose plates take long enough to be caught between two; two chunks, but one plates
-  // task traces all three, since the test cluster has one node.
+  // size whose plates take long enough to be caught between two; two chunks, and one plates
+  // task that traces all three (on the test cluster's one node there would be none).
   const std::string clip = " --frames 40:139 --resolution 640x360 --spp 1";
-  oneMachineThenSubmit(clip, base, run, 2);
+  oneMachineThenSubmit(clip, base, run, 2, " --plate-tasks 1");
   // The plates task's render, once its first plate is on disk.
   killRenderWhen(run, true, [&] { return wholeFiles(run / "plates") >= 1; });
 
@@ -342,15 +371,9 @@ TEST_CASE("a task that fails for good fails its scene: status and wait name the 
   INFO(r.output);
   REQUIRE(r.exitCode == 0);
   const auto record = farmRecord(run);
-  // The plates task (one camera setup) runs first; then the animation is damaged before the
-  // render tasks start: bad input, which no retry mends.
-  slurmOutput("scontrol release " + record.at("platesJob").at("id").get<std::string>());
-  const fs::path plates = run / "farm" / "plates" / "0.json";
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(2);
-  while (!fs::exists(plates) || nlohmann::json::parse(readFile(plates)).at("state") != "done") {
-    REQUIRE(std::chrono::steady_clock::now() < deadline);
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
+  // No plates job on the test cluster's one node. The animation is damaged before the render
+  // tasks start: bad input, which no retry mends.
+  REQUIRE(record.at("platesJob").is_null());
   std::ofstream(run / "animation.glb") << "not a glTF";
   slurmOutput("scontrol release " + record.at("renderJob").at("id").get<std::string>() + " " +
               record.at("muxJob").at("id").get<std::string>());
@@ -373,7 +396,8 @@ TEST_CASE("a task that fails for good fails its scene: status and wait name the 
 TEST_CASE("a plates task that fails fails its scene: the render tasks never run, and status and wait name its log") {
   useTestCluster();
   const fs::path run = scratchDir("farm-plates-failed") / "bank";
-  const auto r = submit(std::string(kBank) + " --frames 0:9 --chunks 2 --sbatch-arg=--hold" + kTiny + " --out " + shellPath(run));
+  const auto r = submit(std::string(kBank) + " --frames 0:9 --chunks 2 --plate-tasks 1 --sbatch-arg=--hold" + kTiny +
+                        " --out " + shellPath(run));
   INFO(r.output);
   REQUIRE(r.exitCode == 0);
   CHECK(std::regex_search(r.output, std::regex("bank: plates job [0-9]+ \\(1 task\\), render job [0-9]+")));
@@ -405,8 +429,10 @@ TEST_CASE("a plates task that fails fails its scene: the render tasks never run,
 TEST_CASE("a clip drawn without set layers needs no still plate: no plates job") {
   useTestCluster();
   const fs::path run = scratchDir("farm-no-plates") / "bank";
-  // At this size a set layer's per-sample part alone passes its budget (render/clip_frames.h).
-  const auto r = submit(std::string(kBank) + " --frames 0:9 --chunks 2 --sbatch-arg=--hold --resolution 7680x4320 --spp 1 --out " +
+  // At this size a set layer's per-sample part alone passes its budget (render/clip_frames.h);
+  // two plates tasks asked for, so that it is the budget, not the one node, that leaves none.
+  const auto r = submit(std::string(kBank) +
+                        " --frames 0:9 --chunks 2 --plate-tasks 2 --sbatch-arg=--hold --resolution 7680x4320 --spp 1 --out " +
                         shellPath(run));
   INFO(r.output);
   REQUIRE(r.exitCode == 0);
