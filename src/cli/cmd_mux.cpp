@@ -1,5 +1,7 @@
 // animconv mux: frames/NNNNN.png + speech.wav -> <scene>.mp4, with <scene>.srt and score.png
 // beside it (docs/video.md).
+#include <malloc.h>
+
 #include <fmt/core.h>
 
 #include <future>
@@ -22,6 +24,12 @@ namespace animconv::cli {
 namespace fs = std::filesystem;
 
 void stageMux(const StageContext& ctx) {
+  // Every one-second video segment gets a fresh libx264 encoder (docs/video.md), and glibc
+  // would give each encoder's buffers back to the kernel when it closes, for the next one to
+  // fault in and clear again: 1.1 of 4.2 CPU-s of encoding 480 preview frames. Kept, they are
+  // reused; the peak is one encoder's (about 190 MB at 640x360 either way).
+  ::mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  ::mallopt(M_TRIM_THRESHOLD, 1 << 30);
   const speech::Timeline timeline = speech::readTimeline(ctx.outDir / "speech.json", &ctx.scene);
   const behavior::Score score = behavior::readScore(ctx.outDir / "score.json", &ctx.scene);
   const video::ClipRange clip = video::clipRange(timeline.duration, ctx.scene.render.fps, ctx.frames);
