@@ -298,9 +298,10 @@ class TileRenderer {
     }
   }
 
-  // The film's pixel from its samples' sums: a still pixel takes the plate's depth and normal
-  // for each sample (its own were not summed), and every sum becomes the samples' mean.
-  void setFilm(size_t pixel, ShadowFilm::Pixel split, bool still, bool plain) const {
+  // The film's pixel from its samples' sums (`split`, made means in place: a copy of it costs a
+  // stall of the store it was just built from): a still pixel takes the plate's depth and
+  // normal for each sample (its own were not summed), and every sum becomes the samples' mean.
+  void setFilm(size_t pixel, ShadowFilm::Pixel& split, bool still, bool plain) const {
     const auto spp = static_cast<uint32_t>(s_.spp);
     const float toMean = 1.0f / static_cast<float>(spp);
     if (still)
@@ -328,7 +329,10 @@ class TileRenderer {
         const glm::vec3 c = unblocked * toMean;
         float* px = out + 3 * pixel;
         px[0] = c.x, px[1] = c.y, px[2] = c.z;
-        if (film_ && !film_->plain(pixel)) setFilm(pixel, ShadowFilm::Pixel{}, true, true);
+        if (film_ && !film_->plain(pixel)) {
+          ShadowFilm::Pixel none;
+          setFilm(pixel, none, true, true);
+        }
       }
     }
   }

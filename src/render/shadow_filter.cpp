@@ -24,10 +24,7 @@ namespace animconv::render {
 
 namespace {
 
-// How far a neighbour's depth may stray, per pixel of offset, as a share of the pixel's own
-// before its weight halves: a surface seen at a grazing angle changes depth by well under a
-// percent per pixel, a figure in front of the wall by tens of percent.
-constexpr float kDepthTolerance = 0.02f;
+constexpr float kDepthTolerance = kShadowFilterDepthTolerance;
 
 // The binomial weights of one axis, C(2r, r + d) / 4^r: a discrete Gaussian with exact
 // float weights.
@@ -162,23 +159,8 @@ void writeRun(const ShadowFilm& f, const RowSums& sums, int y, int x0, int x1, f
   }
 }
 
-// Whether the filter's weights and sums are finite for a pixel: depth positive and finite
-// (its tolerance too), normal of at most unit-ish length, fractions finite and small. Then a
-// pixel that carries no light keeps its unblocked light whatever its sums, and one with no
-// blocked light within the radius pools a blocked fraction of exactly zero (and keeps it
-// too); a frame with any other pixel has every pixel pooled in full.
-bool guidesAreFinite(const ShadowFilm::Pixel& p) {
-  constexpr float kLarge = 1e30f;
-  if (!(p.depth > 0.0f && p.depth < kLarge) || !(1.0f / (kDepthTolerance * p.depth) < kLarge)) return false;
-  for (int c = 0; c < 3; ++c)
-    if (!(std::abs(p.normal[c]) <= 2.0f)) return false;
-  for (const float v : {p.shadowBlocked, p.shadowCarried, p.ambientBlocked, p.ambientCarried})
-    if (!(std::abs(v) < kLarge)) return false;
-  return true;
-}
-
 // Per pixel: whether a pixel of its row within `radius` found light blocked; and whether
-// every pixel's guides are finite (guidesAreFinite, marked by ShadowFilm::set).
+// every pixel's guides are finite (ShadowFilm::guidesAreFinite, marked by ShadowFilm::set).
 bool blockedNearInRow(const ShadowFilm& f, int radius, std::vector<uint8_t>& near) {
   const int width = f.width(), height = f.height();
   near.assign(f.pixels(), 0);
@@ -226,20 +208,6 @@ void ShadowFilm::beginFrame(const std::shared_ptr<const void>& plate) {
   plate_ = plate;
 }
 
-void ShadowFilm::set(size_t i, const Pixel& p, bool plain) {
-  for (int c = 0; c < 3; ++c) {
-    shadowLight[c][i] = p.shadowLight[c], ambientLight[c][i] = p.ambientLight[c];
-    normal[c][i] = p.normal[c];
-  }
-  shadowBlocked[i] = p.shadowBlocked, shadowCarried[i] = p.shadowCarried;
-  ambientBlocked[i] = p.ambientBlocked, ambientCarried[i] = p.ambientCarried;
-  depth[i] = p.depth;
-  bool carries = false;
-  for (int c = 0; c < 3; ++c) carries = carries || p.shadowLight[c] != 0.0f || p.ambientLight[c] != 0.0f;
-  const bool blocked = p.shadowBlocked != 0.0f || p.ambientBlocked != 0.0f;
-  marks_[i] = static_cast<uint8_t>((carries ? kCarries : 0) | (blocked ? kBlocked : 0) | (plain ? kPlain : 0) |
-                                   (guidesAreFinite(p) ? kFinite : 0));
-}
 
 int shadowFilterRadius(int spp) {
   if (spp >= 64) return 0;

@@ -15,6 +15,7 @@
 // is written here. It is a pure function of the frame's buffers with fixed weights and no
 // transcendental functions; built like render/tile_lanes.cpp (no fused multiply-adds), it
 // gives the same bytes for any thread count and every SIMD clone.
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -25,6 +26,11 @@
 namespace animconv::render {
 
 struct Image;
+
+// How far a neighbour's depth may stray, per pixel of offset, as a share of the pixel's own
+// before its weight halves: a surface seen at a grazing angle changes depth by well under a
+// percent per pixel, a figure in front of the wall by tens of percent.
+inline constexpr float kShadowFilterDepthTolerance = 0.02f;
 
 // What the filter reads of a frame, per pixel (row after row), as the mean over its samples.
 // A sample's light splits in three: what would reach the camera if no occlusion ray were
@@ -50,7 +56,37 @@ class ShadowFilm {
   // filter pools only the pixels those marks say it may need to, so a pixel's light and
   // blocked fractions are written through set(). `plain`: the pixel is a still pixel of the
   // frame's plate whose rays carry nothing, so `p` holds the plate's depth and normal alone.
-  void set(size_t pixel, const Pixel& p, bool plain = false);
+  // Inline, so that a tile's sums go from registers to the arrays (a Pixel built in memory
+  // and read back whole stalled on its own stores).
+  void set(size_t pixel, const Pixel& p, bool plain = false) {
+    for (int c = 0; c < 3; ++c) {
+      shadowLight[c][pixel] = p.shadowLight[c], ambientLight[c][pixel] = p.ambientLight[c];
+      normal[c][pixel] = p.normal[c];
+    }
+    shadowBlocked[pixel] = p.shadowBlocked, shadowCarried[pixel] = p.shadowCarried;
+    ambientBlocked[pixel] = p.ambientBlocked, ambientCarried[pixel] = p.ambientCarried;
+    depth[pixel] = p.depth;
+    bool carries = false;
+    for (int c = 0; c < 3; ++c) carries = carries || p.shadowLight[c] != 0.0f || p.ambientLight[c] != 0.0f;
+    const bool blocked = p.shadowBlocked != 0.0f || p.ambientBlocked != 0.0f;
+    marks_[pixel] = static_cast<uint8_t>((carries ? kCarries : 0) | (blocked ? kBlocked : 0) | (plain ? kPlain : 0) |
+                                         (guidesAreFinite(p) ? kFinite : 0));
+  }
+  // Whether the filter's weights and sums are finite for a pixel: depth positive and finite
+  // (its tolerance too), normal of at most unit-ish length, fractions finite and small. Then
+  // a pixel that carries no light keeps its unblocked light whatever its sums, and one with no
+  // blocked light within the radius pools a blocked fraction of exactly zero (and keeps it
+  // too); a frame with any other pixel has every pixel pooled in full.
+  static bool guidesAreFinite(const Pixel& p) {
+    constexpr float kLarge = 1e30f;
+    if (!(p.depth > 0.0f && p.depth < kLarge) || !(1.0f / (kShadowFilterDepthTolerance * p.depth) < kLarge))
+      return false;
+    for (int c = 0; c < 3; ++c)
+      if (!(std::abs(p.normal[c]) <= 2.0f)) return false;
+    for (const float v : {p.shadowBlocked, p.shadowCarried, p.ambientBlocked, p.ambientCarried})
+      if (!(std::abs(v) < kLarge)) return false;
+    return true;
+  }
   // kFinite: the pixel's guides and fractions are finite, so the filter may skip the pixels
   // pooling cannot change (a frame with any other pixel is pooled in full).
   static constexpr uint8_t kCarries = 1, kBlocked = 2, kPlain = 4, kFinite = 8;
