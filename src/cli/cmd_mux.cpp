@@ -6,6 +6,8 @@
 
 #include <future>
 
+#include <tbb/parallel_for.h>
+
 #include "behavior/score.h"
 #include "cli/stage_context.h"
 #include "direction/shots.h"
@@ -36,6 +38,10 @@ void stageMux(const StageContext& ctx) {
   // The score's picture needs nothing of the frames: it is drawn while they are checked and
   // joined (loading OpenImageIO's module and drawing took a farm's mux job 0.5 s of its 2).
   std::future<void> scorePicture;
+  // TBB loads its thread server (libirml) through the dynamic loader at its first parallel
+  // loop: were that the frames' check below, it would wait for this thread's load of
+  // OpenImageIO, which holds the loader's lock for a few tenths of a second.
+  tbb::parallel_for(0, 2, [](int) {});
   if (!ctx.segmentsWithin)
     scorePicture = std::async(std::launch::async, [&ctx, &score, &timeline] {
       // The camera's row when the clip was directed (a run folder from before has no shots.json).
