@@ -1,5 +1,7 @@
 #include "farm/run_status.h"
 
+#include <dirent.h>
+
 #include <set>
 
 #include <fmt/core.h>
@@ -159,19 +161,29 @@ int64_t FrameCounter::count() {
       return 0;
     }
   }
-  int64_t current = 0;
-  for (int64_t f = run_.first; f <= run_.last; ++f) {
-    const fs::path path = render::framePath(run_.runDir / "frames", f);
-    std::error_code ec;
-    const auto time = fs::last_write_time(path, ec);
-    if (ec) {
-      seen_.erase(f);
-      continue;
+  const fs::path framesDir = run_.runDir / "frames";
+  std::map<int64_t, uint64_t> listed;  // frame -> inode, for this run's frames on disk
+  if (DIR* dir = ::opendir(framesDir.c_str())) {
+    while (const dirent* e = ::readdir(dir)) {
+      const std::string_view name = e->d_name;
+      int64_t f = 0;
+      size_t digits = 0;
+      while (digits < name.size() && digits < 12 && name[digits] >= '0' && name[digits] <= '9')
+        f = f * 10 + (name[digits++] - '0');
+      // Exactly the name the renderer gives frame f (not a temporary, not another run's size).
+      if (digits == 0 || f < run_.first || f > run_.last || name != render::framePath({}, f).filename().string())
+        continue;
+      listed.emplace(f, static_cast<uint64_t>(e->d_ino));
     }
-    const uintmax_t size = fs::file_size(path, ec);
+    ::closedir(dir);
+  }
+  std::erase_if(seen_, [&](const auto& s) { return !listed.count(s.first); });
+  int64_t current = 0;
+  for (const auto& [f, inode] : listed) {
     auto it = seen_.find(f);
-    if (it == seen_.end() || it->second.time != time || it->second.size != size)
-      it = seen_.insert_or_assign(f, Seen{time, size, render::readFrameKey(path) == key_->at(f)}).first;
+    if (it == seen_.end() || it->second.inode != inode)
+      it = seen_.insert_or_assign(f, Seen{inode, render::readFrameKey(render::framePath(framesDir, f)) == key_->at(f)})
+               .first;
     current += it->second.current;
   }
   return current;

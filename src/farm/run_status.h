@@ -49,7 +49,10 @@ struct RunStatus {
 };
 
 // Counts a run's frames on disk that carry its frame key, reading each frame's key only when
-// the file changed since it was last read.
+// the file is new since it was last read: one listing of the frames folder a count, no stat
+// of each frame (a waiter that stat'ed all 982 frames of a clip twice a second took a
+// twentieth of a core from the tasks beside it). The renderer puts every frame in place by a
+// rename, so a new file is a new inode.
 class FrameCounter {
  public:
   explicit FrameCounter(const FarmRun& run);
@@ -59,8 +62,7 @@ class FrameCounter {
   const FarmRun& run_;
   std::optional<render::FrameKeys> key_;  // once animation.glb and shots.json are readable
   struct Seen {
-    std::filesystem::file_time_type time;
-    uintmax_t size = 0;
+    uint64_t inode = 0;
     bool current = false;
   };
   std::map<int64_t, Seen> seen_;

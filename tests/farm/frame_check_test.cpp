@@ -9,6 +9,8 @@
 #include <fstream>
 
 #include "core/atomic_file.h"
+#include "farm/farm_run.h"
+#include "farm/run_status.h"
 #include "test_support.h"
 
 namespace fs = std::filesystem;
@@ -128,4 +130,51 @@ TEST_CASE("mux --verify-frames refuses a missing frame, a stale frame and a fram
     CHECK(verifiedMux(run).exitCode == 0);
     CHECK(readFile(mp4) == runMp4);
   }
+}
+
+// `farm status` and `farm wait` count the frames on disk that are this run's from one
+// listing of the frames folder, reading a frame's key only when its file is new (a rename
+// puts a new inode in place): a stale frame put in place, a removed frame, a temporary and a
+// name of another form all count as they are, not as they were.
+TEST_CASE("the farm's frame count follows the folder: a stale frame put in place, a removed one, a temporary") {
+  const fs::path base = test::scratchDir("farm-frame-count");
+  const fs::path run = base / "run";
+  {
+    const auto r = runAnimconv(std::string("run ") + kBank + kSize, run);
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+  }
+  farm::FarmRun record;
+  record.runDir = fs::absolute(run);
+  record.scene = fs::absolute(kBank);
+  record.width = 64, record.height = 36, record.spp = 1;
+  record.first = 40, record.last = 44;
+  farm::FrameCounter counter(record);
+  CHECK(counter.count() == 5);
+
+  // Frame 43 at 2 samples, rendered beside and renamed over the run's own, as a render would.
+  const fs::path other = base / "other";
+  fs::create_directories(other);
+  for (const char* f : {"animation.glb", "shots.json", "speech.json", "score.json"}) fs::copy_file(run / f, other / f);
+  REQUIRE(runAnimconv(std::string("render ") + kBank + " -q --frames 43:43 --resolution 64x36 --spp 2", other).exitCode == 0);
+  const fs::path kept = base / "43.png";
+  fs::copy_file(frame(run, 43), kept);
+  fs::rename(frame(other, 43), frame(run, 43));
+  CHECK(counter.count() == 4);
+  fs::copy_file(kept, base / ".43.png");
+  fs::rename(base / ".43.png", frame(run, 43));
+  CHECK(counter.count() == 5);
+
+  fs::rename(frame(run, 42), base / "42.png");
+  CHECK(counter.count() == 4);
+  // A temporary of frame 42 and a name that is not the renderer's count for nothing.
+  fs::copy_file(base / "42.png", run / "frames" / ".00042.png.tmp-1");
+  fs::copy_file(base / "42.png", run / "frames" / "0042.png");
+  CHECK(counter.count() == 4);
+  fs::rename(base / "42.png", frame(run, 42));
+  CHECK(counter.count() == 5);
+  // Frames outside the run's range are not its.
+  record.last = 43;
+  farm::FrameCounter shorter(record);
+  CHECK(shorter.count() == 4);
 }
