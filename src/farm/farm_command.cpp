@@ -100,8 +100,9 @@ void addFarmCommand(CLI::App& app, int& exitCode) {
       ->check(CLI::Range(0, 100));
   submitCmd->add_option("--plate-tasks", so->plateTasks,
                         "Trace the still plates in at most this many tasks before the render tasks; 0: the render "
-                        "tasks trace their own (default: as many as the partition has responding nodes, and 0 on a "
-                        "partition of one node; never more than the plates or the chunks)")
+                        "tasks trace their own (default: as many as the partition has responding nodes, 0 when one "
+                        "responds, 1 when sinfo does not answer; never more than the plates or the chunks, none for "
+                        "one chunk)")
       ->check(CLI::Range(0, 100000));
   submitCmd->add_flag("--wait", so->wait, "Then wait as `farm wait` does");
   submitCmd->add_flag("--quiet,-q", so->quiet, "No progress output");

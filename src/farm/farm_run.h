@@ -43,8 +43,9 @@ struct FarmRun {
   // The plates array (`render --plates-only --plate-share i/N`), which the render tasks wait
   // for so that they read the still plates instead of each tracing them: task i traces share
   // i of the clip's plates, as many tasks as there are plates, chunks or responding nodes,
-  // whichever is fewest (farm/submit.cpp); no task when the clip draws no set layer, so needs
-  // no plate, and then no job.
+  // whichever is fewest (farm/submit.cpp). No job when the clip draws no set layer (so needs
+  // no plate), when it is one chunk, or when one node responds: the render tasks then trace
+  // the plates themselves.
   std::vector<std::vector<std::string>> platesCommands;
   std::string platesJob;              // the plates array's job id
   std::vector<std::string> platesSbatch;

@@ -92,7 +92,7 @@ std::optional<int> Slurm::respondingNodes(const std::string& partition) const {
   std::istringstream lines(r.out);
   for (std::string line; std::getline(lines, line);)
     if (!line.empty()) nodes.insert(line);
-  return std::max<int>(1, static_cast<int>(nodes.size()));
+  return static_cast<int>(nodes.size());
 }
 
 std::optional<QueueView> Slurm::queue(const std::vector<std::string>& jobIds) const {

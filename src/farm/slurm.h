@@ -40,8 +40,8 @@ class Slurm {
   // Whether the cluster requeues a batch job that exits with `code` (slurm.conf RequeueExit).
   bool requeuesExit(int code) const;
 
-  // The nodes of the partition (the default one when empty) that respond now (sinfo), at
-  // least 1; none when sinfo does not answer.
+  // The nodes of the partition (the default one when empty) that respond now (sinfo), 0 when
+  // none does; nullopt when sinfo does not answer.
   std::optional<int> respondingNodes(const std::string& partition) const;
 
   // Every task of the given jobs that the controller still knows (squeue --array

@@ -99,16 +99,6 @@ void refuseActiveRun(const fs::path& runDir, const Slurm& slurm) {
                                    fmt::join(jobs, " ")));
 }
 
-// The plates array's bound when the submit names none: a task for each node that responds
-// now, since only tasks on nodes of their own trace at once. On a partition of one node there
-// is no array: the render tasks share the node's cores, so an array before them would trace
-// no sooner than they do and only add a job's start and the scheduler's gap; the first task
-// to need a plate traces it and the later ones read it (two tasks running at once on the
-// node may each trace a plate of a shot they share). One task when sinfo does not answer.
-int plateTasksFor(std::optional<int> respondingNodes) {
-  if (!respondingNodes) return 1;
-  return *respondingNodes == 1 ? 0 : *respondingNodes;
-}
 
 // `animconv run SCENE --stop-before render` for every scene, at most as many at once as
 // there are cores; the first failure is thrown with the stage's own message.
@@ -165,14 +155,16 @@ void planJobs(Planned& p, const SubmitRequest& r, int plateTasks) {
   // A plates array traces the still plates before the render tasks, which all start at once
   // and would each trace their shots' plates: a task per plate, but no more than there are
   // chunks (the nodes the user means to give) or plateTasks (plateTasksFor); none when the
-  // clip draws no set layer (render/clip_frames.h).
+  // clip draws no set layer (render/clip_frames.h), and none for one chunk, whose one task
+  // traces every plate as soon as an array would.
   render::RenderJob job(render::RenderSize{run.width, run.height, run.spp});
   job.scene = &p.scene;
   job.animation = run.runDir / "animation.glb";
   job.shots = run.runDir / "shots.json";
   job.frames = {run.first, run.last};
   const int64_t plates = render::stillPlateCount(job, clip);
-  const int64_t shares = std::min<int64_t>({plates, static_cast<int64_t>(run.chunks.size()), plateTasks});
+  const int64_t shares =
+      run.chunks.size() == 1 ? 0 : std::min<int64_t>({plates, static_cast<int64_t>(run.chunks.size()), plateTasks});
   for (int64_t i = 0; i < shares; ++i)
     run.platesCommands.push_back({r.animconv.string(), "render", run.scene.string(), "--out", run.runDir.string(),
                                   "--plates-only", "--plate-share", fmt::format("{}/{}", i, shares), "--frames",
@@ -267,6 +259,18 @@ void submitScene(FarmRun& run, const SubmitRequest& r, const Slurm& slurm, std::
 }
 
 }  // namespace
+
+// The plates array's bound when the submit names none: a task for each node that responds
+// now, since only tasks on nodes of their own trace at once. With one node responding there
+// is no array: the render tasks share its cores, so an array before them would trace no
+// sooner than they do and only add a job's start and the scheduler's gap; the first task to
+// need a plate traces it and the later ones read it (two tasks running at once on the node
+// may each trace a plate of a shot they share). One task when sinfo does not answer or no
+// node responds (the nodes that will run the tasks are not known).
+int plateTasksFor(std::optional<int> respondingNodes) {
+  if (!respondingNodes || *respondingNodes <= 0) return 1;
+  return *respondingNodes == 1 ? 0 : *respondingNodes;
+}
 
 std::vector<FarmRun> submitBatch(const SubmitRequest& r) {
   if (r.scenes.empty()) throw InputError("farm submit: no scene given");

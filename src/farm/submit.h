@@ -36,6 +36,11 @@ struct SubmitRequest {
   std::string firstFarmStage = "render"; // the stage the tasks run; `run --stop-before` it prepares
 };
 
+// How many plates tasks a scene's array may have at most when the submit names no bound,
+// from the partition's nodes that respond now (Slurm::respondingNodes): one each, none when
+// one node responds, one when that is not known (farm/submit.cpp, docs/farm.md).
+int plateTasksFor(std::optional<int> respondingNodes);
+
 // Submits the batch and returns each scene's record (also written as <run>/farm.json).
 // Throws InputError for a bad scene or option, Error when Slurm is missing, does not answer
 // or refuses; in every case nothing stays submitted.

@@ -165,17 +165,17 @@ TEST_CASE("a clip rendered in 1, 3 and 7 chunks has the frames and MP4 bytes of 
 
   std::string runs;
   // With 3 chunks, no plates array: the test cluster has one node, on which the tasks trace
-  // their own plates. With 1 and 7, a plates array of two tasks at most.
-  const auto platesArray = [](int chunks) { return chunks != 3; };
+  // their own plates; with 1 chunk none either, though two plates tasks are allowed, since
+  // one task traces every plate as soon as an array would. With 7, an array of two tasks.
+  const auto platesArray = [](int chunks) { return chunks == 7; };
   for (int chunks : {1, 3, 7}) {
     const fs::path run = base / ("chunks-" + std::to_string(chunks));
     const auto r = submit(std::string(kBank) + clip + " --chunks " + std::to_string(chunks) +
-                          (platesArray(chunks) ? " --plate-tasks 2" : "") + " --out " + shellPath(run));
+                          (chunks != 3 ? " --plate-tasks 2" : "") + " --out " + shellPath(run));
     INFO(r.output);
     REQUIRE(r.exitCode == 0);
     // Frames 10:100 are of two camera setups: two plates, a task each up to one per chunk.
-    const std::string platesJob =
-        !platesArray(chunks) ? "" : chunks == 1 ? "plates job [0-9]+ \\(1 task\\), " : "plates job [0-9]+ \\(2 tasks\\), ";
+    const std::string platesJob = platesArray(chunks) ? "plates job [0-9]+ \\(2 tasks\\), " : "";
     CHECK(std::regex_search(r.output, std::regex("bank: " + platesJob + "render job [0-9]+ \\(" + std::to_string(chunks) +
                                                  " tasks, frames 10:100 at 64x36, 1 spp\\), mux job [0-9]+")));
     runs += " " + shellPath(run);
@@ -213,8 +213,7 @@ TEST_CASE("a clip rendered in 1, 3 and 7 chunks has the frames and MP4 bytes of 
     INFO(status.output);
     CHECK(status.exitCode == 0);
     if (platesArray(chunks))
-      CHECK(status.output.find(fmt::format("done; frames 91/91 on disk; plates: done ({0} of {0} task{1} done)",
-                                           chunks == 1 ? 1 : 2, chunks == 1 ? "" : "s")) != std::string::npos);
+      CHECK(status.output.find("done; frames 91/91 on disk; plates: done (2 of 2 tasks done)") != std::string::npos);
     else
       CHECK(status.output.find("done; frames 91/91 on disk; tasks: ") != std::string::npos);
     CHECK(status.output.find("tasks: 0 pending, 0 running, " + std::to_string(chunks) +

@@ -4,6 +4,7 @@
 
 #include "farm/chunks.h"
 #include "farm/slurm.h"
+#include "farm/submit.h"
 
 using namespace animconv::farm;
 
@@ -88,4 +89,12 @@ TEST_CASE("chunk boundaries move to the nearest video segment start, unless two 
   const auto hundred = alignToSegments(cutIntoChunks(0, 981, {0, 100}), bank);
   requireTiling(hundred, 0, 981);
   for (const auto& c : hundred) CHECK(c.first % 30 == 0);
+}
+
+TEST_CASE("the plates array's default bound: a task a responding node, none for one, one when unknown") {
+  CHECK(animconv::farm::plateTasksFor(std::nullopt) == 1);  // sinfo did not answer
+  CHECK(animconv::farm::plateTasksFor(0) == 1);             // no node responds now: which will run the tasks is not known
+  CHECK(animconv::farm::plateTasksFor(1) == 0);             // one node: the render tasks trace their own
+  CHECK(animconv::farm::plateTasksFor(2) == 2);
+  CHECK(animconv::farm::plateTasksFor(16) == 16);
 }
