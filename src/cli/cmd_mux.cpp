@@ -1,7 +1,5 @@
 // animconv mux: frames/NNNNN.png + speech.wav -> <scene>.mp4, with <scene>.srt and score.png
 // beside it (docs/video.md).
-#include <malloc.h>
-
 #include <fmt/core.h>
 
 #include <future>
@@ -15,6 +13,7 @@
 #include "core/error.h"
 #include "render/animation_clip.h"
 #include "render/frame_key.h"
+#include "render/plate_files.h"
 #include "speech/timeline.h"
 #include "video/clip.h"
 #include "video/mux.h"
@@ -26,12 +25,6 @@ namespace animconv::cli {
 namespace fs = std::filesystem;
 
 void stageMux(const StageContext& ctx) {
-  // Every one-second video segment gets a fresh libx264 encoder (docs/video.md), and glibc
-  // would give each encoder's buffers back to the kernel when it closes, for the next one to
-  // fault in and clear again: 1.1 of 4.2 CPU-s of encoding 480 preview frames. Kept, they are
-  // reused; the peak is one encoder's (about 190 MB at 640x360 either way).
-  ::mallopt(M_MMAP_THRESHOLD, 256 << 20);
-  ::mallopt(M_TRIM_THRESHOLD, 1 << 30);
   const speech::Timeline timeline = speech::readTimeline(ctx.outDir / "speech.json", &ctx.scene);
   const behavior::Score score = behavior::readScore(ctx.outDir / "score.json", &ctx.scene);
   const video::ClipRange clip = video::clipRange(timeline.duration, ctx.scene.render.fps, ctx.frames);
@@ -39,9 +32,10 @@ void stageMux(const StageContext& ctx) {
   // joined (loading OpenImageIO's module and drawing took a farm's mux job 0.5 s of its 2).
   std::future<void> scorePicture;
   // TBB loads its thread server (libirml) through the dynamic loader at its first parallel
-  // loop: were that the frames' check below, it would wait for this thread's load of
-  // OpenImageIO, which holds the loader's lock for a few tenths of a second.
-  tbb::parallel_for(0, 2, [](int) {});
+  // loop: were that the frames' check or decoding below, it would wait for this thread's
+  // load of OpenImageIO, which holds the loader's lock for a few tenths of a second. (A mux
+  // fed by a render reads no frame from disk before that load is long over.)
+  if (!ctx.segmentsWithin && !ctx.framesFromStdin) tbb::parallel_for(0, 2, [](int) {});
   if (!ctx.segmentsWithin)
     scorePicture = std::async(std::launch::async, [&ctx, &score, &timeline] {
       // The camera's row when the clip was directed (a run folder from before has no shots.json).
@@ -70,6 +64,10 @@ void stageMux(const StageContext& ctx) {
     render::requireFrames(ctx.outDir / "frames", clip.first, clip.last, *keys);
   }
   if (ctx.segmentsWithin) requireKeys();
+  // A mux of its own holds the run folder alone (core/run_folder_lock.h), after the renders:
+  // what a killed render left of a plate it was writing goes (farm tasks write plates when
+  // there is no plates array, docs/farm.md).
+  if (!ctx.segmentsWithin && !ctx.framesFromStdin) render::PlateFiles(ctx.outDir / "frames").removeTemporaries();
 
   video::MuxRequest request;
   request.framesDir = ctx.outDir / "frames";

@@ -51,6 +51,19 @@ int64_t PlateFiles::removeAllBut(const std::vector<std::string>& settingsKeys) c
   return removed;
 }
 
+int64_t PlateFiles::removeTemporaries() const {
+  int64_t removed = 0;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir_, ec)) {
+    // ".<hash>.plate.tmp-<host>-<pid>" (core/atomic_file.h).
+    const std::string name = entry.path().filename().string();
+    if (name[0] != '.' || name.find(".plate.tmp-") == std::string::npos) continue;
+    std::error_code gone;
+    removed += std::filesystem::remove(entry.path(), gone) ? 1 : 0;
+  }
+  return removed;
+}
+
 // The file: the magic line, the key's length and the key, the pixel count and the samples
 // per pixel, then the light, normal and depth arrays and the samples' distance and light
 // arrays as the machine lays them out (a plate is a cache of this machine's

@@ -32,6 +32,10 @@ class PlateFiles {
   // Removes every plate in plates/ but those of `settingsKeys` (whole files, not the
   // temporaries of plates being written); returns how many it removed.
   int64_t removeAllBut(const std::vector<std::string>& settingsKeys) const;
+  // Removes the temporaries of plates that a killed render was writing; returns how many.
+  // Only when no render may be writing in the run folder (renders share its lock, and two
+  // farm tasks may write the same plate at once): the mux, which holds the folder alone.
+  int64_t removeTemporaries() const;
 
  private:
   std::filesystem::path dir_;

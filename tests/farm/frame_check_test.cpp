@@ -125,10 +125,20 @@ TEST_CASE("mux --verify-frames refuses a missing frame, a stale frame and a fram
     fs::remove(kept);
   }
   {
-    INFO("every frame restored: the check passes again");
+    INFO("every frame restored: the check passes again, and what a killed render left of a plate it was writing goes");
     fs::remove(mp4);
+    const fs::path plates = run / "plates";
+    REQUIRE(fs::is_directory(plates));
+    size_t whole = 0;
+    for (const auto& e : fs::directory_iterator(plates)) whole += e.path().extension() == ".plate";
+    REQUIRE(whole >= 1);
+    std::ofstream(plates / ".0123456789abcdef.plate.tmp-node07-4242") << "half a plate";
     CHECK(verifiedMux(run).exitCode == 0);
     CHECK(readFile(mp4) == runMp4);
+    CHECK_FALSE(fs::exists(plates / ".0123456789abcdef.plate.tmp-node07-4242"));
+    size_t after = 0;
+    for (const auto& e : fs::directory_iterator(plates)) after += e.path().extension() == ".plate";
+    CHECK(after == whole);
   }
 }
 
