@@ -2,6 +2,8 @@
 
 #include <dirent.h>
 
+#include <cerrno>
+
 #include <set>
 
 #include <fmt/core.h>
@@ -164,29 +166,41 @@ int64_t FrameCounter::count() {
   const fs::path framesDir = run_.runDir / "frames";
   std::map<int64_t, uint64_t> listed;  // frame -> inode, for this run's frames on disk
   if (DIR* dir = ::opendir(framesDir.c_str())) {
-    while (const dirent* e = ::readdir(dir)) {
+    bool listedAll = true;
+    for (;;) {
+      errno = 0;
+      const dirent* e = ::readdir(dir);
+      if (!e) {
+        listedAll = errno == 0;
+        break;
+      }
       const std::string_view name = e->d_name;
       int64_t f = 0;
       size_t digits = 0;
       while (digits < name.size() && digits < 12 && name[digits] >= '0' && name[digits] <= '9')
         f = f * 10 + (name[digits++] - '0');
-      // Exactly the name the renderer gives frame f (not a temporary, not another run's size).
+      // Exactly the name the renderer gives frame f (not a temporary, not "0042.png").
       if (digits == 0 || f < run_.first || f > run_.last || name != render::framePath({}, f).filename().string())
         continue;
       listed.emplace(f, static_cast<uint64_t>(e->d_ino));
     }
     ::closedir(dir);
+    // A listing cut short says nothing of the frames it did not reach: the last count stands.
+    if (!listedAll) return last_;
   }
   std::erase_if(seen_, [&](const auto& s) { return !listed.count(s.first); });
   int64_t current = 0;
   for (const auto& [f, inode] : listed) {
     auto it = seen_.find(f);
-    if (it == seen_.end() || it->second.inode != inode)
+    // A frame that was this run's is trusted while its inode stays; one that was not is read
+    // again at each count, so a good frame renamed over it counts even where a filesystem
+    // gives every file the same inode number.
+    if (it == seen_.end() || it->second.inode != inode || !it->second.current)
       it = seen_.insert_or_assign(f, Seen{inode, render::readFrameKey(render::framePath(framesDir, f)) == key_->at(f)})
                .first;
     current += it->second.current;
   }
-  return current;
+  return last_ = current;
 }
 
 bool hasEnded(const std::string& state) {

@@ -52,7 +52,8 @@ struct RunStatus {
 // the file is new since it was last read: one listing of the frames folder a count, no stat
 // of each frame (a waiter that stat'ed all 982 frames of a clip twice a second took a
 // twentieth of a core from the tasks beside it). The renderer puts every frame in place by a
-// rename, so a new file is a new inode.
+// rename, so a new file is a new inode; a frame found not to be this run's is read again at
+// each count.
 class FrameCounter {
  public:
   explicit FrameCounter(const FarmRun& run);
@@ -66,6 +67,7 @@ class FrameCounter {
     bool current = false;
   };
   std::map<int64_t, Seen> seen_;
+  int64_t last_ = 0;  // the last count made
 };
 
 // Whether a Slurm job state is final (COMPLETED, FAILED, CANCELLED, TIMEOUT, ...).
