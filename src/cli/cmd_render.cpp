@@ -17,9 +17,8 @@ namespace animconv::cli {
 
 // Each frame allocates and frees some megabytes (the film, its bytes, the PNG). glibc would
 // hand them back to the kernel and fault them in again, zeroed, for the next frame: about 5 %
-// of a preview frame. Keeping freed memory in the heap spares that. Only the render's
-// process does this: the mux runs in a fresh process, where libx264 finds zeroed pages
-// (docs/video.md, determinism).
+// of a preview frame. Keeping freed memory in the heap spares that. (The video encoders keep
+// theirs too, in their own process: video/h264_encoder.cpp.)
 void keepFreedMemory() {
   mallopt(M_MMAP_THRESHOLD, 64 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);

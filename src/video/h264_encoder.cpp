@@ -26,8 +26,17 @@ namespace {
 // perturbation fills every block malloc hands out with one byte, so each encoder finds the
 // same memory in any process. It is process-wide and stays on: every allocation after it
 // pays a memset (hence frames are read without OpenImageIO's conversion buffer, mux.cpp).
+// Each one-second segment gets a fresh encoder (docs/video.md), and glibc would give each
+// closed encoder's buffers back to the kernel, for the next one to fault in and clear again
+// (1.1 of 4.2 CPU-s of encoding 480 preview frames): the freed memory is kept for reuse
+// instead, and the peak stays one encoder's (about 190 MB at 640x360). The perturbation
+// fills a reused block as it fills a fresh one, so the bytes do not change.
 void fillAllocatedMemory() {
-  static const bool once = [] { return mallopt(M_PERTURB, 0x5a) == 1; }();
+  static const bool once = [] {
+    mallopt(M_MMAP_THRESHOLD, 256 << 20);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    return mallopt(M_PERTURB, 0x5a) == 1;
+  }();
   (void)once;
 }
 
