@@ -24,8 +24,6 @@ namespace animconv::render {
 
 namespace {
 
-constexpr float kDepthTolerance = kShadowFilterDepthTolerance;
-
 // The binomial weights of one axis, C(2r, r + d) / 4^r: a discrete Gaussian with exact
 // float weights.
 std::vector<float> binomialWeights(int radius) {
@@ -208,7 +206,6 @@ void ShadowFilm::beginFrame(const std::shared_ptr<const void>& plate) {
   plate_ = plate;
 }
 
-
 int shadowFilterRadius(int spp) {
   if (spp >= 64) return 0;
   int radius = 0;
@@ -252,7 +249,7 @@ void filterShadows(const ShadowFilm& f, int radius, Image& image) {
       for (const auto& [begin, end] : runs)
         for (int x = begin; x < end; ++x) {
           const size_t p = row + static_cast<size_t>(x), i = static_cast<size_t>(x);
-          sums.tolerance[i] = 1.0f / (kDepthTolerance * f.depth[p]);
+          sums.tolerance[i] = 1.0f / (kShadowFilterDepthTolerance * f.depth[p]);
           sums.shadowBlocked[i] = own * f.shadowBlocked[p];
           sums.shadowCarried[i] = own * f.shadowCarried[p];
           sums.ambientBlocked[i] = own * f.ambientBlocked[p];
