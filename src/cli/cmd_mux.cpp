@@ -31,11 +31,14 @@ void stageMux(const StageContext& ctx) {
   // The score's picture needs nothing of the frames: it is drawn while they are checked and
   // joined (loading OpenImageIO's module and drawing took a farm's mux job 0.5 s of its 2).
   std::future<void> scorePicture;
+  // A mux of its own, not the encoder beside a render (--segments-within) nor a run's
+  // (--frames-from-stdin): it reads the frames from disk, and holds the run folder alone.
+  const bool ownProcess = !ctx.segmentsWithin && !ctx.framesFromStdin;
   // TBB loads its thread server (libirml) through the dynamic loader at its first parallel
   // loop: were that the frames' check or decoding below, it would wait for this thread's
   // load of OpenImageIO, which holds the loader's lock for a few tenths of a second. (A mux
   // fed by a render reads no frame from disk before that load is long over.)
-  if (!ctx.segmentsWithin && !ctx.framesFromStdin) tbb::parallel_for(0, 2, [](int) {});
+  if (ownProcess) tbb::parallel_for(0, 2, [](int) {});
   if (!ctx.segmentsWithin)
     scorePicture = std::async(std::launch::async, [&ctx, &score, &timeline] {
       // The camera's row when the clip was directed (a run folder from before has no shots.json).
@@ -64,10 +67,10 @@ void stageMux(const StageContext& ctx) {
     render::requireFrames(ctx.outDir / "frames", clip.first, clip.last, *keys);
   }
   if (ctx.segmentsWithin) requireKeys();
-  // A mux of its own holds the run folder alone (core/run_folder_lock.h), after the renders:
-  // what a killed render left of a plate it was writing goes (farm tasks write plates when
-  // there is no plates array, docs/farm.md).
-  if (!ctx.segmentsWithin && !ctx.framesFromStdin) render::PlateFiles(ctx.outDir / "frames").removeTemporaries();
+  // Alone in the run folder (core/run_folder_lock.h), after the renders: what a killed render
+  // left of a plate it was writing goes (farm tasks write plates when there is no plates
+  // array, docs/farm.md).
+  if (ownProcess) render::PlateFiles(ctx.outDir / "frames").removeTemporaries();
 
   video::MuxRequest request;
   request.framesDir = ctx.outDir / "frames";

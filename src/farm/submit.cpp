@@ -99,7 +99,6 @@ void refuseActiveRun(const fs::path& runDir, const Slurm& slurm) {
                                    fmt::join(jobs, " ")));
 }
 
-
 // `animconv run SCENE --stop-before render` for every scene, at most as many at once as
 // there are cores; the first failure is thrown with the stage's own message.
 void prepareScenes(std::vector<Planned>& planned, const SubmitRequest& r) {
