@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <exception>
 
 namespace animconv {
 
@@ -14,10 +15,13 @@ ProgressReporter::ProgressReporter(std::string title, int64_t total, bool quiet)
       total_(total > 0 ? total : 1),
       quiet_(quiet || gQuietByDefault),
       terminal_(isatty(STDERR_FILENO) != 0),
+      uncaught_(std::uncaught_exceptions()),
       start_(std::chrono::steady_clock::now()),
       lastPrint_(start_) {}
 
-ProgressReporter::~ProgressReporter() { done(); }
+ProgressReporter::~ProgressReporter() {
+  finish(std::uncaught_exceptions() > uncaught_ ? Line::Stopped : Line::Done);
+}
 
 double ProgressReporter::elapsedSeconds() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
@@ -28,17 +32,20 @@ void ProgressReporter::update(int64_t n) {
   if (quiet_) return;
   std::lock_guard<std::mutex> lock(mutex_);
   if (finished_) return;
-  print(now, false);
+  print(now, Line::Running);
 }
 
-void ProgressReporter::done() {
+void ProgressReporter::done() { finish(Line::Done); }
+
+void ProgressReporter::finish(Line how) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (finished_) return;
   finished_ = true;
-  if (!quiet_) print(done_.load(), true);
+  if (!quiet_) print(done_.load(), how);
 }
 
-void ProgressReporter::print(int64_t count, bool final) {
+void ProgressReporter::print(int64_t count, Line line) {
+  const bool final = line != Line::Running;
   const auto now = std::chrono::steady_clock::now();
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double rate = elapsed > 0 ? static_cast<double>(count) / elapsed : 0.0;
@@ -50,9 +57,9 @@ void ProgressReporter::print(int64_t count, bool final) {
     const int filled = static_cast<int>(width * count / total_);
     std::string bar(static_cast<size_t>(filled), '=');
     bar.resize(width, ' ');
+    const char* word = line == Line::Done ? "took" : line == Line::Stopped ? "stopped after" : "left";
     std::fprintf(stderr, "\r%s [%s] %lld/%lld  %.1f/s  %s %.0fs", title_.c_str(), bar.c_str(),
-                 static_cast<long long>(count), static_cast<long long>(total_), rate,
-                 final ? "took" : "left", final ? elapsed : left);
+                 static_cast<long long>(count), static_cast<long long>(total_), rate, word, final ? elapsed : left);
     if (final) std::fputc('\n', stderr);
     std::fflush(stderr);
     return;
@@ -61,8 +68,8 @@ void ProgressReporter::print(int64_t count, bool final) {
   if (!final && decile == lastDecile_) return;
   lastDecile_ = decile;
   if (final)
-    std::fprintf(stderr, "%s: %lld/%lld done in %.1fs\n", title_.c_str(),
-                 static_cast<long long>(count), static_cast<long long>(total_), elapsed);
+    std::fprintf(stderr, "%s: %lld/%lld %s %.1fs\n", title_.c_str(), static_cast<long long>(count),
+                 static_cast<long long>(total_), line == Line::Done ? "done in" : "stopped after", elapsed);
   else
     std::fprintf(stderr, "%s: %lld/%lld (%d%%), %.1f/s, %.0fs left\n", title_.c_str(),
                  static_cast<long long>(count), static_cast<long long>(total_), decile * 10, rate,

@@ -1,7 +1,8 @@
 #pragma once
 // A progress reporter for long loops, after pbrt's ProgressReporter: a bar with rate and
 // time left on a terminal, plain lines (every 10 %) otherwise, nothing when quiet.
-// update() may be called from several threads.
+// update() may be called from several threads. A reporter left by an exception says how far
+// its loop got and that it stopped, never that it is done.
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -24,13 +25,16 @@ class ProgressReporter {
   static void setQuietByDefault(bool quiet);  // --quiet on the command line
 
  private:
-  void print(int64_t doneCount, bool final);
+  enum class Line { Running, Done, Stopped };
+  void finish(Line how);
+  void print(int64_t doneCount, Line line);
 
   std::string title_;
   int64_t total_;
   bool quiet_;
   bool terminal_;
   bool finished_ = false;
+  int uncaught_;  // std::uncaught_exceptions() when made: more when the destructor runs means unwinding
   std::atomic<int64_t> done_{0};
   int lastDecile_ = -1;
   std::chrono::steady_clock::time_point start_;
