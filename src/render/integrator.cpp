@@ -478,4 +478,11 @@ Image renderFrame(const RenderScene& scene, const CameraRig& camera, const Light
   return image;
 }
 
+void FrameSettings::setSamplesPerPixel(int samples) {
+  const FrameSettings full;
+  spp = samples;
+  stillSamplesPerPixel = std::min(full.stillSamplesPerPixel, kStillSamplesPerFilmSample * samples);
+  setRaysPerPixel = std::min(full.setRaysPerPixel, kSetRaysPerFilmSample * samples);
+}
+
 }  // namespace animconv::render

@@ -127,7 +127,7 @@ int main(int argc, char** argv) {
     tbb::task_arena arena(threads);
     arena.execute([&] {
       if (!exportDir.empty()) {
-        s.spp = 1;
+        s.setSamplesPerPixel(1);
         ClipFrames posed(sc, clip, shots, s, 0, clip.frameCount - 1, false);
         std::filesystem::create_directories(exportDir);
         writeCameraAndLights(posed.camera(), posed.lights(), std::filesystem::path(exportDir) / "camera.json");
@@ -138,11 +138,11 @@ int main(int argc, char** argv) {
       }
       if (!skipReference || !std::filesystem::exists(framePng(out, reference, frames.back()))) {
         double layer = 0;
-        s.spp = reference;
+        s.setSamplesPerPixel(reference);
         renderAt(sc, clip, shots, s, frames, 0, out, layer);
       }
       for (const int spp : parseList(sppList)) {
-        s.spp = spp;
+        s.setSamplesPerPixel(spp);
         double layer = 0;
         const auto timing = renderAt(sc, clip, shots, s, frames, repeat, out, layer);
         for (const int64_t f : frames) {

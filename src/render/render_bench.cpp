@@ -301,7 +301,8 @@ int main(int argc, char** argv) {
     const AnimationClip clip = AnimationClip::load(o.animation);
     const int64_t frame = o.frame >= 0 ? std::min<int64_t>(o.frame, clip.frameCount - 1) : clip.frameCount / 2;
     FrameSettings s;
-    s.width = o.width, s.height = o.height, s.spp = o.spp;
+    s.width = o.width, s.height = o.height;
+    s.setSamplesPerPixel(o.spp);
     s.seed = sc.seed;
     tbb::task_arena arena(o.threads > 0 ? o.threads : tbb::task_arena::automatic);
     arena.execute([&] {

@@ -77,3 +77,27 @@ TEST_CASE("the render and the mux's check take a frame size's key from the same 
   CHECK(s.seed == bank.seed);
   CHECK(frameKeyFor("clip-1", bank, 96, 54, 2) == FrameKey{"clip-1", renderSettingsKey(bank, s)});
 }
+
+TEST_CASE("under 4 spp the set layer takes 4 still samples and 16 set rays per film sample, from 4 spp the full 16 and 64",
+          "[render]") {
+  const scene::Scene bank = scene::loadScene("scenes/bank.json");
+  const FrameSettings preview = frameSettingsFor(bank, 640, 360, 1);
+  CHECK(preview.stillSamples() == 4);
+  CHECK(preview.setRaysPerPixel == 16);
+  CHECK(preview.setRaysPerSample() == 4);  // a frame's own set rays per sample: those of full quality
+  const FrameSettings two = frameSettingsFor(bank, 640, 360, 2);
+  CHECK(two.stillSamples() == 8);
+  CHECK(two.setRaysPerSample() == 4);
+  for (const int spp : {4, 16, 64}) {
+    INFO(spp << " spp");
+    const FrameSettings s = frameSettingsFor(bank, 640, 360, spp);
+    CHECK(s.stillSamplesPerPixel == FrameSettings{}.stillSamplesPerPixel);
+    CHECK(s.setRaysPerPixel == FrameSettings{}.setRaysPerPixel);
+  }
+  CHECK(frameSettingsFor(bank, 640, 360, 4).setRaysPerSample() == 4);
+  // A preview frame drawn with the full plate has another key: it is not kept as current.
+  FrameSettings full = preview;
+  full.stillSamplesPerPixel = FrameSettings{}.stillSamplesPerPixel;
+  full.setRaysPerPixel = FrameSettings{}.setRaysPerPixel;
+  CHECK(renderSettingsKey(bank, full) != renderSettingsKey(bank, preview));
+}
