@@ -142,12 +142,13 @@ TEST_CASE("the shadow filter skips only pixels whose light pooling cannot change
   // A film drawn through the set layer: most pixels' rays carry no light a figure could
   // block, or none of it blocked; a patch is in a grainy shadow. The filter pools only where
   // blocked light lies within its radius, and gives the bits that pooling every pixel gives:
-  // a pixel of zero depth in a corner makes it pool every pixel (its weights could be NaN).
+  // a pixel whose guides are not finite (a normal of length 1e5, far from the shadow) makes it
+  // pool every pixel, whose weights beside that pixel are then infinite, their sums NaN.
   std::mt19937 rng(11);
   std::uniform_real_distribution<float> u(0.0f, 1.0f);
   const int width = 80, height = 48, radius = shadowFilterRadius(1);
-  // Each film is written as a render writes it, through ShadowFilm::set(); `whole` has a pixel of zero
-  // depth in its corner.
+  // Each film is written as a render writes it, through ShadowFilm::set(); `whole` has the bad pixel.
+  const int badX = 55, badY = 4;
   Frame film(width, height), whole(width, height);
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
@@ -162,20 +163,28 @@ TEST_CASE("the shadow filter skips only pixels whose light pooling cannot change
       p.normal = {0.0f, 0.3f * u(rng), 1.0f};
       const size_t i = static_cast<size_t>(y * width + x);
       film.set(i, unblocked, p);
-      if (i == 0) p.depth = 0.0f;
+      if (x == badX && y == badY) p.normal = {0.0f, 0.0f, 1e5f};
       whole.set(i, unblocked, p);
     }
   const Image skipping = filtered(film, radius);
   const Image pooledAll = filtered(whole, radius);
-  size_t same = 0, compared = 0, shadowed = 0;
+  size_t same = 0, compared = 0, shadowed = 0, spoiled = 0, spoiledSkipping = 0;
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
-      if (x <= 2 * radius && y <= 2 * radius) continue;  // beside the corner pixel
       const size_t p = static_cast<size_t>(y * width + x);
+      if (std::abs(x - badX) <= radius && std::abs(y - badY) <= radius) {  // the bad pixel pools, and is pooled
+        spoiled += !std::isfinite(pooledAll.rgb[3 * p]);
+        spoiledSkipping += !std::isfinite(skipping.rgb[3 * p]);
+        continue;
+      }
       ++compared;
       same += std::equal(&skipping.rgb[3 * p], &skipping.rgb[3 * p + 3], &pooledAll.rgb[3 * p]);
       shadowed += skipping.rgb[3 * p] < film.unblocked.rgb[3 * p];
     }
   CHECK(same == compared);
   CHECK(shadowed > 100);  // the patch's shadow was pooled
+  // Beside the bad pixel, far from any blocked light, only pooling every pixel touches a
+  // pixel: there it spreads the NaN that pooling every pixel spreads.
+  CHECK(spoiled > 0);
+  CHECK(spoiledSkipping == 0);
 }
