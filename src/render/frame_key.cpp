@@ -41,7 +41,7 @@ FrameSettings frameSettingsFor(const scene::Scene& scene, int width, int height,
   FrameSettings s;
   s.width = width;
   s.height = height;
-  s.setSamplesPerPixel(spp);
+  s.useSamplesPerPixel(spp);
   s.seed = scene.seed;
   return s;
 }

@@ -478,7 +478,7 @@ Image renderFrame(const RenderScene& scene, const CameraRig& camera, const Light
   return image;
 }
 
-void FrameSettings::setSamplesPerPixel(int samples) {
+void FrameSettings::useSamplesPerPixel(int samples) {
   const FrameSettings full;
   spp = samples;
   stillSamplesPerPixel = std::min(full.stillSamplesPerPixel, kStillSamplesPerFilmSample * samples);

@@ -53,13 +53,13 @@ struct FrameSettings {
   bool shadowFilter = true;
   uint64_t seed = 1;            // the scene's seed
 
-  // `samples` film samples per pixel, and the set layer's samples and rays that go with them:
-  // kStillSamplesPerFilmSample and kSetRaysPerFilmSample for each film sample, up to the 16 and
-  // 64 above (reached at 4 spp, so full quality keeps them). Under the preview's 1 spp frames, a
-  // plate traced at full strength was an eighth of the run, for still light far cleaner than the
-  // grain of the film samples beside it; a frame's own set rays per sample stay the same.
+  // Draws with `samples` film samples per pixel, and sets the set layer's samples and rays that
+  // go with them (whatever they were): kStillSamplesPerFilmSample and kSetRaysPerFilmSample for
+  // each film sample, up to the 16 and 64 above, reached at 4 spp. At the preview's 1 spp the
+  // full plate's rays would buy still light far cleaner than the grain of the film samples
+  // beside it; a frame's own set rays per sample stay the same (docs/render.md).
   static constexpr int kStillSamplesPerFilmSample = 4, kSetRaysPerFilmSample = 16;
-  void setSamplesPerPixel(int samples);
+  void useSamplesPerPixel(int samples);
 };
 // Every setting is part of the key of the frames on disk (render/frame_key.h): a member
 // missing from this list does not compile.

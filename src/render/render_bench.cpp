@@ -24,6 +24,7 @@
 #include "direction/direct.h"
 #include "render/animation_clip.h"
 #include "render/camera.h"
+#include "render/frame_key.h"
 #include "render/image_io.h"
 #include "render/integrator.h"
 #include "render/lights.h"
@@ -300,10 +301,7 @@ int main(int argc, char** argv) {
     const scene::Scene sc = scene::loadScene(o.scene);
     const AnimationClip clip = AnimationClip::load(o.animation);
     const int64_t frame = o.frame >= 0 ? std::min<int64_t>(o.frame, clip.frameCount - 1) : clip.frameCount / 2;
-    FrameSettings s;
-    s.width = o.width, s.height = o.height;
-    s.setSamplesPerPixel(o.spp);
-    s.seed = sc.seed;
+    const FrameSettings s = frameSettingsFor(sc, o.width, o.height, o.spp);  // as animconv render draws it
     tbb::task_arena arena(o.threads > 0 ? o.threads : tbb::task_arena::automatic);
     arena.execute([&] {
       const auto t0 = Clock::now();

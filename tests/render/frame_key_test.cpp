@@ -95,9 +95,8 @@ TEST_CASE("under 4 spp the set layer takes 4 still samples and 16 set rays per f
     CHECK(s.setRaysPerPixel == FrameSettings{}.setRaysPerPixel);
   }
   CHECK(frameSettingsFor(bank, 640, 360, 4).setRaysPerSample() == 4);
-  // A preview frame drawn with the full plate has another key: it is not kept as current.
-  FrameSettings full = preview;
-  full.stillSamplesPerPixel = FrameSettings{}.stillSamplesPerPixel;
-  full.setRaysPerPixel = FrameSettings{}.setRaysPerPixel;
-  CHECK(renderSettingsKey(bank, full) != renderSettingsKey(bank, preview));
+  const FrameSettings three = frameSettingsFor(bank, 640, 360, 3);  // the last count under the full plate
+  CHECK(three.stillSamples() == 12);
+  CHECK(three.setRaysPerPixel == 48);
+  CHECK(frameSettingsFor(bank, 640, 360, 1024).stillSamples() == 1024);  // a reference: a still sample each
 }

@@ -142,8 +142,8 @@ TEST_CASE("the shadow filter skips only pixels whose light pooling cannot change
   // A film drawn through the set layer: most pixels' rays carry no light a figure could
   // block, or none of it blocked; a patch is in a grainy shadow. The filter pools only where
   // blocked light lies within its radius, and gives the bits that pooling every pixel gives:
-  // a pixel whose guides are not finite (a normal of length 1e5, far from the shadow) makes it
-  // pool every pixel, whose weights beside that pixel are then infinite, their sums NaN.
+  // a pixel that fails ShadowFilm::guidesAreFinite (a normal of length 1e5, far from the shadow)
+  // makes it pool every pixel; the weights of that pixel's window overflow to infinity there.
   std::mt19937 rng(11);
   std::uniform_real_distribution<float> u(0.0f, 1.0f);
   const int width = 80, height = 48, radius = shadowFilterRadius(1);
@@ -183,8 +183,8 @@ TEST_CASE("the shadow filter skips only pixels whose light pooling cannot change
     }
   CHECK(same == compared);
   CHECK(shadowed > 100);  // the patch's shadow was pooled
-  // Beside the bad pixel, far from any blocked light, only pooling every pixel touches a
-  // pixel: there it spreads the NaN that pooling every pixel spreads.
-  CHECK(spoiled > 0);
+  // Far from any blocked light, only the fallback pools the bad pixel's window: its NaN shows
+  // in every pixel of it in `whole`, never in `film`.
+  CHECK(spoiled == static_cast<size_t>((2 * radius + 1) * (2 * radius + 1)));
   CHECK(spoiledSkipping == 0);
 }
