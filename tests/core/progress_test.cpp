@@ -5,11 +5,10 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "core/atomic_file.h"
 #include "core/progress.h"
 #include "test_support.h"
 
@@ -48,10 +47,7 @@ std::string stderrOf(Body body) {
     StderrToFile redirect(path);
     body();
   }
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return readFile(path);
 }
 
 }  // namespace
