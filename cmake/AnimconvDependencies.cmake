@@ -23,6 +23,8 @@ find_package(OpenEXR REQUIRED)                  # OpenEXR::OpenEXR
 find_package(TinyGLTF REQUIRED)                 # TinyGLTF::TinyGLTF
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libswresample libavutil)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # PkgConfig::LIBDEFLATE: frames' PNGs
+find_package(Freetype REQUIRED)                 # Freetype::Freetype: the score picture's text
+find_package(Fontconfig REQUIRED)               # Fontconfig::Fontconfig: its fonts' files
 
 # Festival and the Edinburgh Speech Tools ship no CMake or pkg-config files.
 find_path(FESTIVAL_INCLUDE_DIR festival.h PATH_SUFFIXES festival REQUIRED)

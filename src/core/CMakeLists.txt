@@ -1,6 +1,6 @@
 animconv_library(core
-  SOURCES error.cpp rng.cpp progress.cpp atomic_file.cpp run_folder_lock.cpp json_document.cpp json_strict.cpp json_io.cpp model_files.cpp command_line.cpp image_files.cpp
-  DEPS nlohmann_json::nlohmann_json fmt::fmt Threads::Threads ${CMAKE_DL_LIBS})
+  SOURCES error.cpp rng.cpp progress.cpp atomic_file.cpp run_folder_lock.cpp json_document.cpp json_strict.cpp json_io.cpp model_files.cpp command_line.cpp image_files.cpp png_file.cpp
+  DEPS nlohmann_json::nlohmann_json fmt::fmt Threads::Threads PkgConfig::LIBDEFLATE ${CMAKE_DL_LIBS})
 
 # OpenImageIO's calls, in a module the program loads when it first needs one
 # (core/image_files.h), built beside animconv; the test programs find it in the build folder.

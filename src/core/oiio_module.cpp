@@ -1,9 +1,6 @@
 // animconv-oiio.so: the OpenImageIO calls of core/image_files.h, in a module the program loads
 // when it first needs one. It links OpenImageIO alone (no animconv library: their state, such
 // as the batch of outputs of core/atomic_file.h, lives once, in the program).
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
 #include "core/image_files.h"
@@ -12,7 +9,6 @@ namespace animconv::image_files {
 namespace {
 
 namespace OIIO = OIIO_NAMESPACE;
-namespace IBA = OIIO::ImageBufAlgo;
 
 std::string writeExr(const std::string& path, int width, int height, const uint16_t* halfPixels,
                      const Attributes& attributes) {
@@ -52,34 +48,7 @@ std::string readRgb8(const std::string& path, int& width, int& height, int& chan
   return ok ? std::string() : in->geterror();
 }
 
-class OiioCanvas final : public Canvas {
- public:
-  OiioCanvas(int width, int height) : img_(OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::UINT8)) {}
-  void fill(Rgb c) override { IBA::fill(img_, c); }
-  void box(int x0, int y0, int x1, int y1, Rgb c, bool fill) override { IBA::render_box(img_, x0, y0, x1, y1, c, fill); }
-  void text(int x, int baseline, const std::string& s, Rgb c, Clip clip, int size, const std::string& font) override {
-    const OIIO::ROI roi = clip.x1 > clip.x0 ? OIIO::ROI(clip.x0, clip.x1, clip.y0, clip.y1) : OIIO::ROI();
-    IBA::render_text(img_, x, baseline, s, size, font, c, IBA::TextAlignX::Left, IBA::TextAlignY::Baseline, 0, roi);
-  }
-  std::vector<unsigned char> png(std::string& error) const override {
-    std::vector<unsigned char> bytes;
-    OIIO::Filesystem::IOVecOutput proxy(bytes);
-    auto out = OIIO::ImageOutput::create("png");
-    if (!out || !out->set_ioproxy(&proxy) || !out->open("score.png", img_.spec()) || !img_.write(out.get()) ||
-        !out->close()) {
-      error = out ? out->geterror() : OIIO::geterror();
-      return {};
-    }
-    return bytes;
-  }
-
- private:
-  OIIO::ImageBuf img_;
-};
-
-std::unique_ptr<Canvas> makeCanvas(int width, int height) { return std::make_unique<OiioCanvas>(width, height); }
-
-const Functions kFunctions{writeExr, readAttributes, readRgb8, makeCanvas};
+const Functions kFunctions{writeExr, readAttributes, readRgb8};
 
 }  // namespace
 }  // namespace animconv::image_files

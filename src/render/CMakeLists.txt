@@ -1,9 +1,9 @@
 # The Embree renderer (docs/render.md): animation.glb + the scene's stage -> frames/NNNNN.png.
 animconv_library(render
   SOURCES mesh.cpp animation_clip.cpp gltf_accessor.cpp set_builder.cpp render_scene.cpp camera.cpp
-          lights.cpp cmj_table.cpp light_sampling.cpp ray_packets.cpp hit_batch.cpp tile_lanes.cpp shadow_filter.cpp set_tracer.cpp set_layer.cpp integrator.cpp shading.cpp png_file.cpp image_io.cpp frame_key.cpp plate_files.cpp clip_frames.cpp render_animation.cpp plate_pass.cpp
+          lights.cpp cmj_table.cpp light_sampling.cpp ray_packets.cpp hit_batch.cpp tile_lanes.cpp shadow_filter.cpp set_tracer.cpp set_layer.cpp integrator.cpp shading.cpp image_io.cpp frame_key.cpp plate_files.cpp clip_frames.cpp render_animation.cpp plate_pass.cpp
   DEPS animconv::core animconv::scene animconv::figure animconv::direction embree TBB::tbb
-       OpenEXR::OpenEXR PkgConfig::LIBDEFLATE TinyGLTF::TinyGLTF glm::glm fmt::fmt)
+       OpenEXR::OpenEXR TinyGLTF::TinyGLTF glm::glm fmt::fmt)
 
 # The hits' lighting loops vectorize: a square root is one instruction only without errno, and
 # no multiply-add may fuse, so every SIMD clone rounds as the one-by-one path does.

@@ -5,7 +5,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_files.h"
-#include "render/png_file.h"
+#include "core/png_file.h"
 #include "render/shading.h"
 
 namespace animconv::render {

@@ -1,5 +1,5 @@
 #pragma once
-// Frames on disk: 8-bit sRGB PNG (render/png_file.h, a fast compression level) or half-float
+// Frames on disk: 8-bit sRGB PNG (core/png_file.h, a fast compression level) or half-float
 // linear EXR through OpenImageIO (core/image_files.h), chosen by the extension, written atomically. The PNG carries which animation
 // and which settings it shows, so an interrupted render can skip the frames it finished.
 #include <filesystem>
@@ -24,7 +24,7 @@ void writePng(const std::filesystem::path& path, int width, int height, const st
               const ImageMetadata& metadata);
 
 // The string attributes of an image file; empty when the file is missing or unreadable. A
-// PNG's are its text chunks (render/png_file.h), other files' are read through OpenImageIO.
+// PNG's are its text chunks (core/png_file.h), other files' are read through OpenImageIO.
 ImageMetadata readImageMetadata(const std::filesystem::path& path);
 
 }  // namespace animconv::render

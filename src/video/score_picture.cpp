@@ -5,18 +5,17 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <string_view>
 #include <vector>
 
 #include "core/atomic_file.h"
-#include "core/error.h"
-#include "core/image_files.h"
+#include "video/score_canvas.h"
 
 namespace animconv::video {
 namespace {
 
-constexpr const char* kFont = "DejaVuSans";
-constexpr const char* kBoldFont = "DejaVuSans-Bold";
+// fontconfig names (video/score_canvas.h): fonts-dejavu-core, which scripts/setup installs.
+constexpr const char* kFont = "DejaVu Sans";
+constexpr const char* kBoldFont = "DejaVu Sans:bold";
 constexpr Rgb kInk{0.1f, 0.1f, 0.1f};
 constexpr Rgb kGrid{0.88f, 0.88f, 0.88f};
 constexpr Rgb kShade{0.96f, 0.96f, 0.96f};
@@ -34,7 +33,7 @@ int pictureHeight(const ScoreLayout& layout, const ScorePictureStyle& s) {
 }
 
 struct Canvas {
-  std::unique_ptr<image_files::Canvas> img;
+  std::unique_ptr<ScoreCanvas> img;
   ScorePictureStyle style;
   double pps = 0;
   int width = 0;
@@ -45,7 +44,7 @@ struct Canvas {
     if (x1 <= x0) x1 = x0 + 1;
     img->box(x0, y0, x1 - 1, y1 - 1, c, fill);
   }
-  void text(int x0, int baseline, const std::string& s, Rgb c, image_files::Canvas::Clip clip = {}, int size = 0,
+  void text(int x0, int baseline, const std::string& s, Rgb c, ScoreCanvas::Clip clip = {}, int size = 0,
             const char* font = kFont) {
     if (s.empty()) return;
     img->text(x0, baseline, s, c, clip, size ? size : style.fontSize, font);
@@ -101,7 +100,7 @@ void drawRowMarks(Canvas& c, const ScoreRow& row, int top) {
     const bool point = m.start == m.end;
     const bool dark = !point && !m.outline && m.color[0] + m.color[1] + m.color[2] < 1.2f;
     const int tx = c.x(m.start) + (point ? 4 : 2);
-    const image_files::Canvas::Clip clip{tx, std::max(tx + 1, labelEnd(row, i, c) - 1), y0, y1 + 1};
+    const ScoreCanvas::Clip clip{tx, std::max(tx + 1, labelEnd(row, i, c) - 1), y0, y1 + 1};
     c.text(tx, y1 - 3, m.label, dark ? Rgb{1, 1, 1} : (point ? m.color : kInk), clip);
   }
 }
@@ -117,8 +116,7 @@ void writeScorePicture(const std::filesystem::path& png, const ScoreLayout& layo
   c.pps = std::min(style.pixelsPerSecond, room / duration);
   c.width = c.x(duration) + 20;
   const int height = pictureHeight(layout, style);
-  c.img = image_files::oiio().makeCanvas(c.width, height);
-  c.img->fill({1.0f, 1.0f, 1.0f});
+  c.img = std::make_unique<ScoreCanvas>(c.width, height);
 
   c.text(12, 20, fmt::format("score of '{}': {:.2f} s", layout.scene, layout.duration), kInk, {}, 15, kBoldFont);
   // Backgrounds, then the axis's grid, then the marks over both.
@@ -143,12 +141,8 @@ void writeScorePicture(const std::filesystem::path& png, const ScoreLayout& layo
     if (pass == 0) drawAxis(c, layout.duration, kTitleHeight, height);
   }
 
-  // Encoded in memory and written by writeFileAtomic, which reports a full disk (libpng's
-  // writes through a file would end short without a word).
-  std::string error;
-  const std::vector<unsigned char> bytes = c.img->png(error);
-  if (!error.empty()) throw Error("cannot encode " + png.string() + ": " + error);
-  writeFileAtomic(png, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  // Encoded in memory and written by writeFileAtomic, which reports a full disk.
+  writeFileAtomic(png, c.img->png());
 }
 
 }  // namespace animconv::video

@@ -1,4 +1,4 @@
-// The frames' PNG encoder (render/png_file.h): OpenImageIO reads back every pixel and every
+// The frames' PNG encoder (core/png_file.h): OpenImageIO reads back every pixel and every
 // text entry, for odd sizes too, and a wrong pixel count is one clear error.
 #include <catch2/catch.hpp>
 
@@ -9,8 +9,8 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/png_file.h"
 #include "render/image_io.h"
-#include "render/png_file.h"
 #include "render/shading.h"
 #include "test_support.h"
 

@@ -1,4 +1,4 @@
-#include "render/png_file.h"
+#include "core/png_file.h"
 
 #include <libdeflate.h>
 
@@ -8,7 +8,7 @@
 
 #include "core/error.h"
 
-namespace animconv::render {
+namespace animconv {
 
 namespace {
 
@@ -106,4 +106,4 @@ std::optional<std::map<std::string, std::string>> readPngText(const std::filesys
   }
 }
 
-}  // namespace animconv::render
+}  // namespace animconv

@@ -1,9 +1,10 @@
 #pragma once
 // An 8-bit RGB PNG (ISO/IEC 15948) made in memory: every row behind the "sub" filter, one
-// IDAT of libdeflate's fastest level, and the frame's metadata as tEXt chunks. Frames are
-// written by the thousand: zlib's level 1 through libpng took 7 ms of a 640x360 frame, about
-// an eighth of the preview's CPU; libdeflate's level 1 takes under half that and compresses
-// better. Any PNG reader opens the result (the muxer reads it back through OpenImageIO).
+// IDAT of libdeflate's fastest level, and metadata as tEXt chunks; the render's frames and the
+// mux's score picture (video/score_canvas.h). Frames are written by the thousand: zlib's
+// level 1 through libpng took 7 ms of a 640x360 frame, about an eighth of the preview's CPU;
+// libdeflate's level 1 takes under half that and compresses better. Any PNG reader opens the
+// result (the muxer reads frames back through OpenImageIO).
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -11,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace animconv::render {
+namespace animconv {
 
 std::string encodePng(int width, int height, const std::vector<uint8_t>& rgb,
                       const std::map<std::string, std::string>& text);
@@ -23,4 +24,4 @@ std::string encodePng(int width, int height, const std::vector<uint8_t>& rgb,
 // text (zTXt, iTXt) is not read: a frame holding its key only there is drawn again.
 std::optional<std::map<std::string, std::string>> readPngText(const std::filesystem::path& path);
 
-}  // namespace animconv::render
+}  // namespace animconv
