@@ -121,15 +121,13 @@ int main(int argc, char** argv) {
     const direction::ShotList shots = direction::fixedShots(sc, direction::FigureTrack::load(animation));
     int width = 0, height = 0;
     if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2) throw InputError("--size: expected WIDTHxHEIGHT");
-    // As animconv render draws its frames, at each sample count.
-    FrameSettings s = frameSettingsFor(sc, width, height, 1);
     std::vector<int64_t> frames;
     for (const int f : parseList(frameList)) frames.push_back(std::min<int64_t>(f, clip.frameCount - 1));
     std::sort(frames.begin(), frames.end());
     tbb::task_arena arena(threads);
     arena.execute([&] {
       if (!exportDir.empty()) {
-        s = frameSettingsFor(sc, width, height, 1);
+        const FrameSettings s = frameSettingsFor(sc, width, height, 1);
         ClipFrames posed(sc, clip, shots, s, 0, clip.frameCount - 1, false);
         std::filesystem::create_directories(exportDir);
         writeCameraAndLights(posed.camera(), posed.lights(), std::filesystem::path(exportDir) / "camera.json");
@@ -140,11 +138,11 @@ int main(int argc, char** argv) {
       }
       if (!skipReference || !std::filesystem::exists(framePng(out, reference, frames.back()))) {
         double layer = 0;
-        s = frameSettingsFor(sc, width, height, reference);
-        renderAt(sc, clip, shots, s, frames, 0, out, layer);
+        renderAt(sc, clip, shots, frameSettingsFor(sc, width, height, reference), frames, 0, out, layer);
       }
+      // As animconv render draws its frames, at each sample count.
       for (const int spp : parseList(sppList)) {
-        s = frameSettingsFor(sc, width, height, spp);
+        const FrameSettings s = frameSettingsFor(sc, width, height, spp);
         double layer = 0;
         const auto timing = renderAt(sc, clip, shots, s, frames, repeat, out, layer);
         for (const int64_t f : frames) {

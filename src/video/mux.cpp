@@ -264,12 +264,12 @@ MuxResult muxClip(const MuxRequest& r) {
     audioSent = target;
   }
   source.finish();
-  progress.done();
   if (writer) {
     writer->finish();
     writer.reset();
     file->commit();
   }
+  progress.done();  // only once the MP4 is whole: a full disk at its index is a stop, not "done"
   return result;
 }
 

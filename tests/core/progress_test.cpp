@@ -1,14 +1,10 @@
 #include <catch2/catch.hpp>
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
 
-#include "core/atomic_file.h"
 #include "core/progress.h"
 #include "test_support.h"
 
@@ -16,38 +12,10 @@ using namespace animconv;
 
 namespace {
 
-// Points the process's stderr at a file while it lives, and back when it ends, even if the
-// body throws (dup2 on the descriptor: stderr's stream keeps its unbuffered mode).
-class StderrToFile {
- public:
-  explicit StderrToFile(const std::filesystem::path& path) {
-    std::fflush(stderr);
-    saved_ = ::dup(STDERR_FILENO);
-    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (saved_ < 0 || fd < 0 || ::dup2(fd, STDERR_FILENO) < 0) throw std::runtime_error("cannot send stderr to a file");
-    ::close(fd);
-  }
-  ~StderrToFile() {
-    std::fflush(stderr);
-    ::dup2(saved_, STDERR_FILENO);
-    ::close(saved_);
-  }
-  StderrToFile(const StderrToFile&) = delete;
-  StderrToFile& operator=(const StderrToFile&) = delete;
-
- private:
-  int saved_ = -1;
-};
-
 // What the reporters made inside `body` print to stderr (a file, not a terminal: plain lines).
 template <typename Body>
 std::string stderrOf(Body body) {
-  const std::filesystem::path path = test::scratchDir("core-progress") / "stderr.txt";
-  {
-    StderrToFile redirect(path);
-    body();
-  }
-  return readFile(path);
+  return test::stderrOf("core-progress", body);
 }
 
 }  // namespace

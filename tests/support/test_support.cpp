@@ -1,5 +1,6 @@
 #include "test_support.h"
 
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -32,6 +33,45 @@ std::filesystem::path scratchDir(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+namespace {
+
+// Points the process's stderr at a file while it lives, and back when it ends, even if the
+// body throws (dup2 on the descriptor: stderr's stream keeps its unbuffered mode).
+class StderrToFile {
+ public:
+  explicit StderrToFile(const std::filesystem::path& path) {
+    std::fflush(stderr);
+    saved_ = ::dup(STDERR_FILENO);
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (saved_ < 0 || fd < 0 || ::dup2(fd, STDERR_FILENO) < 0) throw std::runtime_error("cannot send stderr to a file");
+    ::close(fd);
+  }
+  ~StderrToFile() {
+    std::fflush(stderr);
+    ::dup2(saved_, STDERR_FILENO);
+    ::close(saved_);
+  }
+  StderrToFile(const StderrToFile&) = delete;
+  StderrToFile& operator=(const StderrToFile&) = delete;
+
+ private:
+  int saved_ = -1;
+};
+
+}  // namespace
+
+std::string stderrOf(const std::string& name, const std::function<void()>& body) {
+  const std::filesystem::path path = scratchDir(name) / "stderr.txt";
+  {
+    StderrToFile redirect(path);
+    body();
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 CommandResult runCommand(const std::string& commandLine) {

@@ -2,6 +2,7 @@
 // Shared by the tests: where the animconv binary is, a scratch folder per test, and a way
 // to run the binary and capture what it prints.
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
 
@@ -26,6 +27,11 @@ std::map<std::string, std::string> folderContents(const std::filesystem::path& d
 using FolderContents = std::map<std::string, std::string>;
 // What differs between two snapshots ("added x; changed y; removed z"), empty when nothing.
 std::string folderChanges(const FolderContents& before, const FolderContents& after);
+
+// What the process printed to stderr while `body` ran (into a file in scratchDir(name), so
+// not a terminal: progress reporters print plain lines). Stderr is restored even if `body`
+// throws, and the exception goes on.
+std::string stderrOf(const std::string& name, const std::function<void()>& body);
 
 // The exit code CTest reads as "skipped" (SKIP_RETURN_CODE, cmake/AnimconvHelpers.cmake).
 constexpr int kSkipReturnCode = 77;

@@ -70,3 +70,18 @@ TEST_CASE("the clip covers the conversation, or the frames asked for") {
   CHECK_THROWS_AS(video::clipRange(2.5, 30, std::pair<int64_t, int64_t>{75, 80}), InputError);
   CHECK(render::framePath("frames", 7) == fs::path("frames/00007.png"));
 }
+
+TEST_CASE("a mux whose MP4 cannot be put in place says its loop stopped, not done") {
+  const fs::path dir = test::scratchDir("video-commit-fails");
+  test::writeTestFrames(dir / "frames", 0, 6, 64, 36);
+  test::writeWav16(dir / "speech.wav", test::voiceLikeSignal(16000, 0.2), 16000);
+  // A folder with a file in it where the MP4 goes: the rename of the finished file fails.
+  fs::create_directories(dir / "clip.mp4");
+  { std::ofstream(dir / "clip.mp4" / "keep") << "a user's file"; }
+  video::MuxRequest r{dir / "frames", dir / "speech.wav", dir / "clip.mp4", video::clipRange(0.2, 30, std::nullopt)};
+  const std::string printed = test::stderrOf("video-commit-fails-stderr", [&] { CHECK_THROWS_AS(video::muxClip(r), Error); });
+  CHECK_THAT(printed, Catch::Contains("mux: 6/6 stopped after"));
+  CHECK_THAT(printed, !Catch::Contains("done"));
+  CHECK(fs::exists(dir / "clip.mp4" / "keep"));
+  for (const auto& entry : fs::directory_iterator(dir)) CHECK(entry.path().filename().string().find(".tmp") == std::string::npos);
+}
