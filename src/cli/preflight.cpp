@@ -10,6 +10,7 @@
 #include "scene/placement.h"
 #include "speech/synthesize.h"
 #include "speech/voice_settings.h"
+#include "video/score_picture.h"
 
 namespace animconv::cli {
 
@@ -23,12 +24,14 @@ std::string preflight(const scene::Scene& scene) {
   scene::checkPlacement(scene, places);
   behavior::checkInputs(scene, phoneSets, motion::handshapeNames(scene));
   motion::checkInputs(scene);
+  video::requireScoreFonts();  // the mux's, after the render: a missing font is found now
   std::string voices, models;
   for (size_t i = 0; i < scene.agents.size(); ++i) {
     voices += (i ? ", " : "") + scene.agents[i].voice;
     models += (i ? ", " : "") + scene.agents[i].figure.model;
   }
-  return fmt::format("language {}; voices {} installed and speak it; figures {} read; agents and props apart; models/ read",
+  return fmt::format("language {}; voices {} installed and speak it; figures {} read; agents and props apart; models/ read; "
+                     "the score's fonts found",
                      scene.language, voices, models);
 }
 

@@ -84,6 +84,8 @@ struct ScoreCanvas::Fonts {
   }
 };
 
+void ScoreCanvas::requireFont(const std::string& font) { Fonts().file(font); }
+
 ScoreCanvas::ScoreCanvas(int width, int height)
     : width_(width), height_(height), rgb_(static_cast<size_t>(std::max(width, 0)) * static_cast<size_t>(std::max(height, 0)) * 3, 255) {
   if (width <= 0 || height <= 0) throw Error(fmt::format("a score picture of {}x{} pixels", width, height));

@@ -33,6 +33,9 @@ class ScoreCanvas {
   // coverage blended over what is there. Throws Error when that family is not installed.
   void text(int x, int baseline, const std::string& utf8, Rgb c, Clip clip, int size, const std::string& font);
 
+  // Throws the Error text() would when `font`'s family is not installed.
+  static void requireFont(const std::string& font);
+
   int width() const { return width_; }
   int height() const { return height_; }
   const std::vector<uint8_t>& rgb() const { return rgb_; }  // row after row from the top

@@ -107,6 +107,11 @@ void drawRowMarks(Canvas& c, const ScoreRow& row, int top) {
 
 }  // namespace
 
+void requireScoreFonts() {
+  ScoreCanvas::requireFont(kFont);
+  ScoreCanvas::requireFont(kBoldFont);
+}
+
 void writeScorePicture(const std::filesystem::path& png, const ScoreLayout& layout,
                        const ScorePictureStyle& style) {
   Canvas c;

@@ -1,7 +1,7 @@
 #pragma once
 // score.png: the score drawn as the paper draws its examples (Figure 4): one time axis in
-// seconds, a band per agent, a row per channel (video/score_layout.h). Text is drawn with
-// OpenImageIO's render_text in DejaVu Sans (Debian fonts-dejavu-core).
+// seconds, a band per agent, a row per channel (video/score_layout.h). Its text is in DejaVu
+// Sans (Debian's fonts-dejavu-core), drawn by video/score_canvas.h.
 #include <filesystem>
 
 #include "video/score_layout.h"
@@ -15,6 +15,10 @@ struct ScorePictureStyle {
   int laneHeight = 18;
   int fontSize = 12;
 };
+
+// Throws Error, naming the package, when a font the picture's text is drawn in is not
+// installed: `run` and `check` ask before the first stage (cli/preflight.h), not at the mux.
+void requireScoreFonts();
 
 // Writes the PNG atomically; throws Error when it cannot.
 void writeScorePicture(const std::filesystem::path& png, const ScoreLayout& layout,

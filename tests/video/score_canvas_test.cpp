@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "test_support.h"
 #include "video/score_canvas.h"
+#include "video/score_picture.h"
 
 using namespace animconv;
 using video::ScoreCanvas;
@@ -93,6 +94,10 @@ TEST_CASE("a font family that is not installed is one clear error", "[video]") {
     CHECK_THAT(e.what(), Catch::Contains("'Animconv Missing Family' is not installed"));
   }
   CHECK(ink(c, 0, 10, 0, 10) == 0);
+  // What run and check ask before the first stage (cli/preflight.h), with the same words.
+  CHECK_THROWS_WITH(ScoreCanvas::requireFont("Animconv Missing Family"), Catch::Contains("fonts-dejavu-core"));
+  CHECK_NOTHROW(ScoreCanvas::requireFont("DejaVu Sans:bold"));
+  CHECK_NOTHROW(video::requireScoreFonts());
 }
 
 TEST_CASE("the canvas's PNG reads back through OpenImageIO with its pixels", "[video]") {
