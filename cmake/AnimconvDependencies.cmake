@@ -22,7 +22,7 @@ endforeach()
 find_package(OpenEXR REQUIRED)                  # OpenEXR::OpenEXR
 find_package(TinyGLTF REQUIRED)                 # TinyGLTF::TinyGLTF
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libswresample libavutil)
-pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # PkgConfig::LIBDEFLATE: frames' PNGs
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # PkgConfig::LIBDEFLATE: the PNGs (core/png_file.h)
 find_package(Freetype REQUIRED)                 # Freetype::Freetype: the score picture's text
 find_package(Fontconfig REQUIRED)               # Fontconfig::Fontconfig: its fonts' files
 

@@ -4,8 +4,6 @@
 
 #include <future>
 
-#include <tbb/parallel_for.h>
-
 #include "behavior/score.h"
 #include "cli/stage_context.h"
 #include "direction/shots.h"
@@ -29,16 +27,11 @@ void stageMux(const StageContext& ctx) {
   const behavior::Score score = behavior::readScore(ctx.outDir / "score.json", &ctx.scene);
   const video::ClipRange clip = video::clipRange(timeline.duration, ctx.scene.render.fps, ctx.frames);
   // The score's picture needs nothing of the frames: it is drawn while they are checked and
-  // joined (loading OpenImageIO's module and drawing took a farm's mux job 0.5 s of its 2).
+  // joined.
   std::future<void> scorePicture;
   // A mux of its own, not the encoder beside a render (--segments-within) nor a run's
   // (--frames-from-stdin): it reads the frames from disk, and holds the run folder alone.
   const bool ownProcess = !ctx.segmentsWithin && !ctx.framesFromStdin;
-  // TBB loads its thread server (libirml) through the dynamic loader at its first parallel
-  // loop: were that the frames' check or decoding below, it would wait for this thread's
-  // load of OpenImageIO, which holds the loader's lock for a few tenths of a second. (A mux
-  // fed by a render reads no frame from disk before that load is long over.)
-  if (ownProcess) tbb::parallel_for(0, 2, [](int) {});
   if (!ctx.segmentsWithin)
     scorePicture = std::async(std::launch::async, [&ctx, &score, &timeline] {
       // The camera's row when the clip was directed (a run folder from before has no shots.json).

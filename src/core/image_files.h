@@ -8,7 +8,6 @@
 // built beside the program (core/oiio_module.cpp) and holds only OpenImageIO calls.
 #include <cstdint>
 #include <map>
-#include <memory>
 #include <string>
 #include <vector>
 

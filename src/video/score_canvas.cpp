@@ -30,61 +30,86 @@ bool hasFamily(FcPattern* pattern, const std::string& family) {
   return false;
 }
 
+// fontconfig's configuration and its cache of the installed fonts, read once a process (a
+// few tens of milliseconds) and kept: the checks before a run and the picture share it.
+FcConfig* fontConfig() {
+  static FcConfig* const config = FcInitLoadConfigAndFonts();
+  if (!config) throw Error("fontconfig cannot load its configuration");
+  return config;
+}
+
+struct FontFile {
+  std::string path;
+  int index = 0;  // the face within a collection
+};
+
+// The font fontconfig matches to `name`. fontconfig always offers some font; one of another
+// family would draw the score in another face on each machine.
+FontFile fontFile(const std::string& name) {
+  using Pattern = std::unique_ptr<FcPattern, void (*)(FcPattern*)>;
+  const Pattern pattern(FcNameParse(reinterpret_cast<const FcChar8*>(name.c_str())), FcPatternDestroy);
+  FcChar8* family = nullptr;
+  if (!pattern || FcPatternGetString(pattern.get(), FC_FAMILY, 0, &family) != FcResultMatch)
+    throw Error(fmt::format("'{}' is not a font name fontconfig reads (a family first: \"DejaVu Sans:bold\")", name));
+  const std::string wanted = fcText(family);
+  FcConfig* config = fontConfig();
+  FcConfigSubstitute(config, pattern.get(), FcMatchPattern);
+  FcDefaultSubstitute(pattern.get());
+  FcResult result = FcResultNoMatch;
+  const Pattern match(FcFontMatch(config, pattern.get(), &result), FcPatternDestroy);
+  FcChar8* path = nullptr;
+  if (!match || !hasFamily(match.get(), wanted) || FcPatternGetString(match.get(), FC_FILE, 0, &path) != FcResultMatch)
+    throw Error(fmt::format("the font '{}' is not installed (the score picture's text is drawn in it; Debian's "
+                            "package fonts-dejavu-core has it)",
+                            name));
+  FontFile file{fcText(path), 0};
+  FcPatternGetInteger(match.get(), FC_INDEX, 0, &file.index);  // 0 when the match names none
+  return file;
+}
+
 }  // namespace
 
-// FreeType's library and the faces opened so far, by fontconfig name, with fontconfig's
-// configuration for finding more.
+// FreeType's library and the faces opened so far, by fontconfig name, and the size each was
+// last set to.
 struct ScoreCanvas::Fonts {
+  struct Face {
+    FT_Face face = nullptr;
+    int size = 0;
+  };
   FT_Library library = nullptr;
-  FcConfig* config = nullptr;
-  std::map<std::string, FT_Face> faces;
+  std::map<std::string, Face> faces;
 
   Fonts() {
     if (FT_Init_FreeType(&library) != 0) throw Error("FreeType cannot start");
-    config = FcInitLoadConfigAndFonts();
-    if (!config) throw Error("fontconfig cannot load its configuration");
   }
   ~Fonts() {
-    for (auto& [name, face] : faces) FT_Done_Face(face);
+    for (auto& [name, f] : faces) FT_Done_Face(f.face);
     FT_Done_FreeType(library);
-    FcConfigDestroy(config);
   }
   Fonts(const Fonts&) = delete;
   Fonts& operator=(const Fonts&) = delete;
 
-  FT_Face face(const std::string& name) {
-    if (const auto it = faces.find(name); it != faces.end()) return it->second;
-    const std::string path = file(name);
-    FT_Face face = nullptr;
-    if (FT_New_Face(library, path.c_str(), 0, &face) != 0)
-      throw Error(fmt::format("FreeType cannot open the font file {} (for '{}')", path, name));
-    return faces[name] = face;
-  }
-
-  // The file of the font fontconfig matches to `name`. fontconfig always offers some font;
-  // one of another family would draw the score in another face on each machine.
-  std::string file(const std::string& name) const {
-    std::unique_ptr<FcPattern, void (*)(FcPattern*)> pattern(FcNameParse(reinterpret_cast<const FcChar8*>(name.c_str())),
-                                                             FcPatternDestroy);
-    FcChar8* family = nullptr;
-    if (!pattern || FcPatternGetString(pattern.get(), FC_FAMILY, 0, &family) != FcResultMatch)
-      throw Error(fmt::format("'{}' is not a font name fontconfig reads (a family first: \"DejaVu Sans:bold\")", name));
-    const std::string wanted = fcText(family);
-    FcConfigSubstitute(config, pattern.get(), FcMatchPattern);
-    FcDefaultSubstitute(pattern.get());
-    FcResult result = FcResultNoMatch;
-    std::unique_ptr<FcPattern, void (*)(FcPattern*)> match(FcFontMatch(config, pattern.get(), &result),
-                                                           FcPatternDestroy);
-    FcChar8* path = nullptr;
-    if (!match || !hasFamily(match.get(), wanted) || FcPatternGetString(match.get(), FC_FILE, 0, &path) != FcResultMatch)
-      throw Error(fmt::format("the font '{}' is not installed (the score picture's text is drawn in it; Debian's "
-                              "package fonts-dejavu-core has it)",
-                              name));
-    return fcText(path);
+  // The face of `name` at `size` pixels to the em.
+  FT_Face face(const std::string& name, int size) {
+    auto it = faces.find(name);
+    if (it == faces.end()) {
+      const FontFile file = fontFile(name);
+      FT_Face face = nullptr;
+      if (FT_New_Face(library, file.path.c_str(), file.index, &face) != 0)
+        throw Error(fmt::format("FreeType cannot open the font file {} (for '{}')", file.path, name));
+      it = faces.emplace(name, Face{face, 0}).first;
+    }
+    Face& f = it->second;
+    if (f.size != size) {  // setting a size again would run the font's hinting set-up again
+      if (FT_Set_Pixel_Sizes(f.face, 0, static_cast<FT_UInt>(size)) != 0)
+        throw Error(fmt::format("the font '{}' has no size of {} pixels", name, size));
+      f.size = size;
+    }
+    return f.face;
   }
 };
 
-void ScoreCanvas::requireFont(const std::string& font) { Fonts().file(font); }
+void ScoreCanvas::requireFont(const std::string& font) { fontFile(font); }
 
 ScoreCanvas::ScoreCanvas(int width, int height)
     : width_(width), height_(height), rgb_(static_cast<size_t>(std::max(width, 0)) * static_cast<size_t>(std::max(height, 0)) * 3, 255) {
@@ -92,8 +117,6 @@ ScoreCanvas::ScoreCanvas(int width, int height)
 }
 
 ScoreCanvas::~ScoreCanvas() = default;
-
-void ScoreCanvas::fill(Rgb c) { box(0, 0, width_ - 1, height_ - 1, c, true); }
 
 void ScoreCanvas::box(int x0, int y0, int x1, int y1, Rgb c, bool fill) {
   if (!fill) {
@@ -110,18 +133,17 @@ void ScoreCanvas::box(int x0, int y0, int x1, int y1, Rgb c, bool fill) {
 void ScoreCanvas::text(int x, int baseline, const std::string& utf8, Rgb c, Clip clip, int size, const std::string& font) {
   if (utf8.empty()) return;
   if (!fonts_) fonts_ = std::make_unique<Fonts>();
-  const FT_Face face = fonts_->face(font);
-  if (FT_Set_Pixel_Sizes(face, 0, static_cast<FT_UInt>(std::max(size, 1))) != 0)
-    throw Error(fmt::format("the font '{}' has no size of {} pixels", font, size));
+  const FT_Face face = fonts_->face(font, std::max(size, 1));
   if (clip.x1 <= clip.x0) clip = {0, width_, 0, height_};
   const int cx0 = std::max(clip.x0, 0), cx1 = std::min(clip.x1, width_);
   const int cy0 = std::max(clip.y0, 0), cy1 = std::min(clip.y1, height_);
   const float ink[3] = {toByte(c[0]) * 1.0f, toByte(c[1]) * 1.0f, toByte(c[2]) * 1.0f};
+  const bool kerning = FT_HAS_KERNING(face);
   FT_Pos pen = 0;  // 26.6 fixed point, from x
   FT_UInt previous = 0;
   for (const char32_t code : codePoints(utf8)) {
     const FT_UInt glyph = FT_Get_Char_Index(face, code);
-    if (previous != 0 && glyph != 0 && FT_HAS_KERNING(face)) {
+    if (kerning && previous != 0 && glyph != 0) {
       FT_Vector kern{0, 0};
       if (FT_Get_Kerning(face, previous, glyph, FT_KERNING_DEFAULT, &kern) == 0) pen += kern.x;
     }
@@ -131,11 +153,15 @@ void ScoreCanvas::text(int x, int baseline, const std::string& utf8, Rgb c, Clip
     const FT_Bitmap& bitmap = g->bitmap;
     if (bitmap.pixel_mode != FT_PIXEL_MODE_GRAY && bitmap.rows > 0)
       throw Error(fmt::format("the font '{}' draws U+{:04X} in other than grey levels", font, static_cast<uint32_t>(code)));
-    const int left = x + static_cast<int>(pen >> 6) + g->bitmap_left, top = baseline - g->bitmap_top;
+    // The bitmap's top row: its first in memory, or its last when the rows run upward.
+    const unsigned char* top = bitmap.pitch >= 0 || bitmap.rows == 0
+                                   ? bitmap.buffer
+                                   : bitmap.buffer - static_cast<std::ptrdiff_t>(bitmap.rows - 1) * bitmap.pitch;
+    const int left = x + static_cast<int>(pen >> 6) + g->bitmap_left, topRow = baseline - g->bitmap_top;
     for (unsigned r = 0; r < bitmap.rows; ++r) {
-      const int y = top + static_cast<int>(r);
+      const int y = topRow + static_cast<int>(r);
       if (y < cy0 || y >= cy1) continue;
-      const unsigned char* coverage = bitmap.buffer + static_cast<std::ptrdiff_t>(r) * bitmap.pitch;
+      const unsigned char* coverage = top + static_cast<std::ptrdiff_t>(r) * bitmap.pitch;
       for (unsigned col = 0; col < bitmap.width; ++col) {
         const int px = left + static_cast<int>(col);
         if (px < cx0 || px >= cx1 || coverage[col] == 0) continue;

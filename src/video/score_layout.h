@@ -8,17 +8,15 @@
 //   head     nods and other head moves (§4.8)
 // and, when the clip is directed, a last band "camera" with one row of its shots (shots.json).
 // Marks that overlap in time go to separate lanes of their row.
-#include <array>
 #include <string>
 #include <vector>
 
 #include "behavior/score.h"
 #include "direction/shots.h"
 #include "speech/timeline.h"
+#include "video/score_canvas.h"  // Rgb
 
 namespace animconv::video {
-
-using Rgb = std::array<float, 3>;
 
 struct ScoreMark {
   double start = 0, end = 0;     // seconds; start == end for a point (a boundary tone)

@@ -4,7 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/atomic_file.h"
@@ -33,12 +33,12 @@ int pictureHeight(const ScoreLayout& layout, const ScorePictureStyle& s) {
 }
 
 struct Canvas {
-  std::unique_ptr<ScoreCanvas> img;
+  std::optional<ScoreCanvas> img;
   ScorePictureStyle style;
   double pps = 0;
-  int width = 0;
 
   int x(double t) const { return style.labelWidth + 10 + static_cast<int>(std::lround(t * pps)); }
+  int width() const { return img->width(); }
 
   void box(int x0, int y0, int x1, int y1, Rgb c, bool fill = true) {
     if (x1 <= x0) x1 = x0 + 1;
@@ -46,7 +46,6 @@ struct Canvas {
   }
   void text(int x0, int baseline, const std::string& s, Rgb c, ScoreCanvas::Clip clip = {}, int size = 0,
             const char* font = kFont) {
-    if (s.empty()) return;
     img->text(x0, baseline, s, c, clip, size ? size : style.fontSize, font);
   }
 };
@@ -68,7 +67,7 @@ void drawAxis(Canvas& c, double duration, int top, int bottom) {
 
 // A label runs from its mark to the next labelled mark of the same lane, and is cut there.
 int labelEnd(const ScoreRow& row, size_t i, const Canvas& c) {
-  int end = c.width;
+  int end = c.width();
   const auto& m = row.marks[i];
   for (size_t j = 0; j < row.marks.size(); ++j) {
     const auto& n = row.marks[j];
@@ -79,7 +78,7 @@ int labelEnd(const ScoreRow& row, size_t i, const Canvas& c) {
 }
 
 void drawRowBackground(Canvas& c, const ScoreRow& row, int top, bool shaded) {
-  if (shaded) c.box(0, top, c.width, top + rowHeight(row, c.style), kShade);
+  if (shaded) c.box(0, top, c.width(), top + rowHeight(row, c.style), kShade);
   c.text(12, top + c.style.laneHeight - 5, row.title, kInk);
 }
 
@@ -119,9 +118,8 @@ void writeScorePicture(const std::filesystem::path& png, const ScoreLayout& layo
   const double duration = std::max(layout.duration, 0.1);
   const int room = style.maxWidth - style.labelWidth - 30;
   c.pps = std::min(style.pixelsPerSecond, room / duration);
-  c.width = c.x(duration) + 20;
   const int height = pictureHeight(layout, style);
-  c.img = std::make_unique<ScoreCanvas>(c.width, height);
+  c.img.emplace(c.x(duration) + 20, height);
 
   c.text(12, 20, fmt::format("score of '{}': {:.2f} s", layout.scene, layout.duration), kInk, {}, 15, kBoldFont);
   // Backgrounds, then the axis's grid, then the marks over both.
@@ -129,7 +127,7 @@ void writeScorePicture(const std::filesystem::path& png, const ScoreLayout& layo
     int y = kTitleHeight + kAxisHeight;
     for (const auto& band : layout.bands) {
       if (pass == 0) {
-        c.box(0, y, c.width, y + kBandHeader, {0.25f, 0.3f, 0.4f});
+        c.box(0, y, c.width(), y + kBandHeader, {0.25f, 0.3f, 0.4f});
         c.text(12, y + kBandHeader - 6, band.agent, {1, 1, 1}, {}, 13, kBoldFont);
       }
       y += kBandHeader;

@@ -1,7 +1,6 @@
 #include <catch2/catch.hpp>
 
 #include <cstdio>
-#include <filesystem>
 #include <stdexcept>
 #include <string>
 
@@ -10,18 +9,9 @@
 
 using namespace animconv;
 
-namespace {
-
-// What the reporters made inside `body` print to stderr (a file, not a terminal: plain lines).
-template <typename Body>
-std::string stderrOf(Body body) {
-  return test::stderrOf("core-progress", body);
-}
-
-}  // namespace
 
 TEST_CASE("a progress reporter prints its tenths and says when its loop is done") {
-  const std::string out = stderrOf([] {
+  const std::string out = test::stderrOf("core-progress", [] {
     ProgressReporter progress("count", 10);
     for (int i = 0; i < 10; ++i) progress.update();
     progress.done();
@@ -32,7 +22,7 @@ TEST_CASE("a progress reporter prints its tenths and says when its loop is done"
 }
 
 TEST_CASE("a progress reporter left by an exception says how far it got and that it stopped, not done") {
-  const std::string out = stderrOf([] {
+  const std::string out = test::stderrOf("core-progress", [] {
     try {
       ProgressReporter progress("count", 10);
       for (int i = 0; i < 3; ++i) progress.update();
@@ -52,7 +42,7 @@ TEST_CASE("a progress reporter made while an exception unwinds, and ended with i
       progress.update(2);
     }
   };
-  const std::string out = stderrOf([] {
+  const std::string out = test::stderrOf("core-progress", [] {
     try {
       Cleanup c;
       throw std::runtime_error("unwinding");
@@ -63,7 +53,7 @@ TEST_CASE("a progress reporter made while an exception unwinds, and ended with i
 }
 
 TEST_CASE("a quiet progress reporter prints nothing") {
-  const std::string out = stderrOf([] {
+  const std::string out = test::stderrOf("core-progress", [] {
     ProgressReporter progress("count", 4, true);
     progress.update(4);
   });

@@ -15,7 +15,7 @@ using video::ScoreCanvas;
 
 namespace {
 
-constexpr ScoreCanvas::Rgb kBlack{0, 0, 0};
+constexpr video::Rgb kBlack{0, 0, 0};
 
 // Darkness summed over the columns x0..x1-1 and rows y0..y1-1 (255 a black channel).
 long ink(const ScoreCanvas& c, int x0, int x1, int y0, int y1) {
@@ -67,11 +67,25 @@ TEST_CASE("text stays inside its clip and the canvas", "[video]") {
   CHECK(ink(clipped, 60, 200, 0, 40) == 0);
   CHECK(ink(clipped, 10, 60, 0, 40) == ink(whole, 10, 60, 0, 40));
   CHECK(ink(whole, 60, 200, 0, 40) > 0);
-  // Past the canvas's edges nothing is written (the sanitized build would see it).
-  ScoreCanvas small(20, 10);
+  // Rows too: a lane's label is cut at its lane's bottom (video/score_picture.cpp).
+  ScoreCanvas rows(200, 40), unclipped(200, 40);
+  rows.text(10, 25, "Gilbert, George", kBlack, {0, 200, 0, 20}, 16, "DejaVu Sans");
+  unclipped.text(10, 25, "Gilbert, George", kBlack, {}, 16, "DejaVu Sans");
+  CHECK(ink(rows, 0, 200, 20, 40) == 0);
+  CHECK(ink(unclipped, 0, 200, 20, 40) > 0);
+  CHECK(ink(rows, 0, 200, 0, 20) == ink(unclipped, 0, 200, 0, 20));
+  // Past the canvas's edges nothing is written: a canvas that shows a window of a larger one
+  // holds exactly the larger one's pixels there.
+  ScoreCanvas small(20, 10), large(60, 30);
   small.text(-5, 8, "Gilbert", kBlack, {}, 24, "DejaVu Sans");
-  small.box(-10, -10, 30, 30, {0.5f, 0.5f, 0.5f}, false);
-  CHECK(ink(small, 0, 20, 0, 10) > 0);
+  large.text(15, 18, "Gilbert", kBlack, {}, 24, "DejaVu Sans");
+  for (int y = 0; y < 10; ++y)
+    for (int x = 0; x < 20; ++x)
+      CHECK(ink(small, x, x + 1, y, y + 1) == ink(large, x + 20, x + 21, y + 10, y + 11));
+  const long drawn = ink(small, 0, 20, 0, 10);
+  CHECK(drawn > 0);
+  small.box(-10, -10, 30, 30, {0.5f, 0.5f, 0.5f}, false);  // every edge outside: nothing drawn
+  CHECK(ink(small, 0, 20, 0, 10) == drawn);
 }
 
 TEST_CASE("boxes fill or outline their inclusive corners", "[video]") {
