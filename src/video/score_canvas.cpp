@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 
 #include "core/error.h"
 #include "core/png_file.h"
@@ -31,11 +32,13 @@ bool hasFamily(FcPattern* pattern, const std::string& family) {
 }
 
 // fontconfig's configuration and its cache of the installed fonts, read once a process (a
-// few tens of milliseconds) and kept: the checks before a run and the picture share it.
+// few tens of milliseconds) and kept: the checks before a run and the picture share it. It
+// is destroyed at exit: fontconfig links its parts by offsets, which LeakSanitizer does not
+// follow, so a configuration left to the end would be reported as leaked.
 FcConfig* fontConfig() {
-  static FcConfig* const config = FcInitLoadConfigAndFonts();
+  static const std::unique_ptr<FcConfig, void (*)(FcConfig*)> config(FcInitLoadConfigAndFonts(), FcConfigDestroy);
   if (!config) throw Error("fontconfig cannot load its configuration");
-  return config;
+  return config.get();
 }
 
 struct FontFile {
