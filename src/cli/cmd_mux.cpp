@@ -10,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "render/animation_clip.h"
+#include "render/frame_files.h"
 #include "render/frame_key.h"
 #include "render/plate_files.h"
 #include "speech/timeline.h"
@@ -79,11 +80,16 @@ void stageMux(const StageContext& ctx) {
   request.segmentsDir = ctx.outDir / "segments";
   if (keys) request.framesKey = keys->clipKey();
   request.segmentsWithin = ctx.segmentsWithin;
+  if (keys)
+    request.frameIsCurrent = [&](int64_t f) {
+      return render::frameMismatch(render::framePath(request.framesDir, f), keys->at(f)).empty();
+    };
   const video::MuxResult result = video::muxClip(request);
   if (ctx.segmentsWithin) {
     if (!ctx.quiet)
-      fmt::print(stderr, "mux: {} video segments encoded into {}, {} there already\n", result.segmentsEncoded,
-                 request.segmentsDir.string(), result.segmentsJoined);
+      fmt::print(stderr,
+                 "mux: {} video segments encoded into {}, {} there already, {} shared left to the chunk beside\n",
+                 result.segmentsEncoded, request.segmentsDir.string(), result.segmentsJoined, result.segmentsLeft);
     return;
   }
   if (!ctx.quiet)

@@ -84,8 +84,9 @@ void addMuxStageOptions(CLI::App* cmd, Options& o) {
   cmd->add_option("--spp", o.spp, "The samples per pixel the frames were rendered with (as --resolution)")
       ->check(CLI::Range(1, 1024));
   cmd->add_option("--segments-within", o.segmentsWithin,
-                  "Only encode the clip's video segments that lie within frames FIRST:LAST, into segments/; "
-                  "no MP4 (a farm task's share)");
+                  "Only encode the clip's video segments that lie within frames FIRST:LAST, into segments/, "
+                  "and those it shares with the chunks beside once all their frames are on disk; no MP4 (a "
+                  "farm task's share)");
 }
 
 // One command per stage, each with the options that stage reads.

@@ -26,23 +26,4 @@ std::vector<Chunk> cutIntoChunks(int64_t first, int64_t last, const Chunking& ru
   return chunks;
 }
 
-std::vector<Chunk> alignToSegments(const std::vector<Chunk>& chunks, const std::vector<int64_t>& segmentStarts) {
-  if (chunks.size() < 2 || segmentStarts.empty()) return chunks;
-  auto nearestStart = [&](int64_t f) {
-    const auto above = std::lower_bound(segmentStarts.begin(), segmentStarts.end(), f);
-    if (above == segmentStarts.end()) return segmentStarts.back();
-    if (above == segmentStarts.begin()) return *above;
-    const int64_t below = *(above - 1);
-    return f - below <= *above - f ? below : *above;
-  };
-  std::vector<Chunk> aligned = chunks;
-  for (size_t i = 1; i < aligned.size(); ++i) {
-    const int64_t start = nearestStart(chunks[i].first);
-    if (start <= aligned[i - 1].first) return chunks;  // two boundaries meet
-    aligned[i].first = start;
-    aligned[i - 1].last = start - 1;
-  }
-  return aligned;
-}
-
 }  // namespace animconv::farm

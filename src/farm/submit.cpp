@@ -23,7 +23,6 @@
 #include "render/plate_pass.h"
 #include "render/render_size.h"
 #include "scene/scene.h"
-#include "video/clip.h"
 
 namespace animconv::farm {
 
@@ -137,14 +136,10 @@ void planJobs(Planned& p, const SubmitRequest& r, int plateTasks) {
     run.last = std::min(run.last, r.frames->second);
   }
   const std::string size = fmt::format("{}x{}", run.width, run.height), spp = std::to_string(run.spp);
-  // Each task encodes the video segments of its chunk as it draws them (docs/farm.md), so the
-  // chunks end where segments do.
-  std::vector<int64_t> segmentStarts;
-  const video::ClipRange frames{run.first, run.last, clip.fps};
-  for (const video::ClipRange& s : video::clipSegments(frames, video::segmentFramesFor(clip.fps)))
-    segmentStarts.push_back(s.first);
   const std::string clipFrames = fmt::format("{}:{}", run.first, run.last);
-  for (const Chunk& c : alignToSegments(cutIntoChunks(run.first, run.last, r.chunking), segmentStarts)) {
+  // Each task encodes the video segments of its chunk as it draws them, those it shares with
+  // the chunks beside it too when it draws its part last (docs/farm.md).
+  for (const Chunk& c : cutIntoChunks(run.first, run.last, r.chunking)) {
     std::vector<std::string> command{r.animconv.string(), "render", run.scene.string(), "--out", run.runDir.string(),
                                      "--frames", fmt::format("{}:{}", c.first, c.last), "--set-layer-frames", clipFrames,
                                      "--encode-segments", clipFrames, "--resolution", size, "--spp", spp};

@@ -117,6 +117,14 @@ class StreamedFrames {
     return image_;
   }
 
+  // Reads the stream up to frame f, which is then on disk: a shared segment's part in this
+  // chunk is drawn (video/mux.h).
+  void passThrough(int64_t f) {
+    while (record_.frame < f)
+      if (!readStreamedFrame(r_.streamFd, record_))
+        throw Error(fmt::format("the run stopped handing over frames before frame {}", f));
+  }
+
   // Reads what is left of the stream, so that the render handing it over never finds the
   // pipe closed: a farm task's mux needs only the frames of whole segments.
   void drain() {
@@ -138,19 +146,26 @@ std::string segmentKey(const MuxRequest& r, const ClipRange& segment) {
                      LIBAVCODEC_IDENT, libx264Build());
 }
 
-// The mux's frames: handed over by run, or read from frames/ a segment at a time.
+// The mux's frames: handed over by run, or read from frames/ a segment at a time (a shared
+// segment's always: most of it was drawn by another task).
 class FrameSource {
  public:
   explicit FrameSource(const MuxRequest& r) : r_(r) {}
-  void startSegment(const ClipRange& segment) {
-    if (r_.streamFd >= 0) {
+  void startSegment(const ClipRange& segment, bool fromDisk = false) {
+    onDisk_.reset();  // its decoder thread ends before the next one starts
+    if (r_.streamFd >= 0 && !fromDisk) {
       if (!streamed_) streamed_.emplace(r_);
     } else {
-      onDisk_.reset();  // its decoder thread ends before the next one starts
       onDisk_ = std::make_unique<FramesOnDisk>(r_, segment);
     }
   }
-  const RgbImage& frame(int64_t f) { return streamed_ ? streamed_->frame(f) : onDisk_->frame(f); }
+  const RgbImage& frame(int64_t f) { return onDisk_ ? onDisk_->frame(f) : streamed_->frame(f); }
+  // Waits until frame f is on disk: handed over by the render, which writes it first.
+  void passThrough(int64_t f) {
+    if (r_.streamFd < 0) return;
+    if (!streamed_) streamed_.emplace(r_);
+    streamed_->passThrough(f);
+  }
   void finish() {
     onDisk_.reset();
     if (r_.streamFd >= 0) {
@@ -171,29 +186,44 @@ class FrameSource {
 
 namespace {
 
-// The clip's segments this mux makes: all of them, or those whole within segmentsWithin (a
-// farm task's share), after what a killed task left of its own temporaries is removed
-// (never another task's, which may be writing) and the frames a segment needs are checked.
-std::vector<ClipRange> segmentsToMake(const MuxRequest& r, bool useSegmentFiles) {
+// A segment to make, and whether this mux holds only part of its frames (video/mux.h).
+struct SegmentToMake {
+  ClipRange range;
+  bool shared = false;
+};
+
+// The clip's segments this mux makes: all of them, or those within segmentsWithin (a farm
+// task's share) with those it shares with the chunks beside it, after what a killed task left
+// of its own temporaries is removed (never those of a shared segment, which the task beside
+// may be writing; the mux job, alone in the run folder, removes those) and the frames a
+// segment needs are checked.
+std::vector<SegmentToMake> segmentsToMake(const MuxRequest& r, bool useSegmentFiles) {
   if (r.segmentsWithin && !useSegmentFiles) throw Error("muxClip: segmentsWithin needs segmentsDir and framesKey");
   const int64_t segmentFrames = r.segmentFrames > 0 ? r.segmentFrames : segmentFramesFor(r.clip.fps);
-  std::vector<ClipRange> segments = clipSegments(r.clip, segmentFrames);
-  if (r.segmentsWithin)
-    std::erase_if(segments, [&](const ClipRange& s) {
-      return s.first < r.segmentsWithin->first || s.last > r.segmentsWithin->second;
-    });
-  if (r.segmentsWithin)
-    for (const ClipRange& s : segments) removeStaleTemporaries(segmentPath(r.segmentsDir, s.first));
+  std::vector<SegmentToMake> segments;
+  for (const ClipRange& s : clipSegments(r.clip, segmentFrames)) {
+    if (!r.segmentsWithin) {
+      segments.push_back({s});
+      continue;
+    }
+    const auto [first, last] = *r.segmentsWithin;
+    if (s.last < first || s.first > last) continue;
+    segments.push_back({s, s.first < first || s.last > last});
+  }
+  for (const SegmentToMake& s : segments)
+    if (useSegmentFiles && (r.segmentsWithin ? !s.shared : r.streamFd < 0))
+      removeStaleTemporaries(segmentPath(r.segmentsDir, s.range.first));
   if (r.streamFd < 0)
-    for (const ClipRange& s : segments)
-      if (!useSegmentFiles || !fs::exists(segmentPath(r.segmentsDir, s.first))) requireFrames(r, s);
+    for (const SegmentToMake& s : segments)
+      if (!s.shared && (!useSegmentFiles || !fs::exists(segmentPath(r.segmentsDir, s.range.first))))
+        requireFrames(r, s.range);
   return segments;
 }
 
 // One segment encoded from its frames, all of the clip's first frame's size.
 EncodedSegment encodeSegment(const MuxRequest& r, const ClipRange& s, FrameSource& source, VideoSettings& vs,
-                             MuxResult& result, bool keyed, ProgressReporter& progress) {
-  source.startSegment(s);
+                             MuxResult& result, bool keyed, ProgressReporter& progress, bool fromDisk = false) {
+  source.startSegment(s, fromDisk);
   const RgbImage& first = source.frame(s.first);
   if (result.width == 0) result.width = first.width, result.height = first.height;
   vs.width = result.width, vs.height = result.height;
@@ -209,11 +239,37 @@ EncodedSegment encodeSegment(const MuxRequest& r, const ClipRange& s, FrameSourc
   return encoder.finish();
 }
 
+// A segment shared with the chunks beside this one: once this chunk's part of it is on disk,
+// encoded from frames/ when every frame of it is there and current. Each task sharing it
+// looks only after its own part is written, so the last of them to get there finds them all;
+// when a task fails before its part, the mux job encodes the segment.
+void makeSharedSegment(const MuxRequest& r, const ClipRange& s, FrameSource& source, VideoSettings& vs,
+                       MuxResult& result, ProgressReporter& progress) {
+  source.passThrough(std::min(s.last, r.segmentsWithin->second));
+  const fs::path file = segmentPath(r.segmentsDir, s.first);
+  const std::string key = segmentKey(r, s);
+  if (readSegmentFile(file, key)) {
+    ++result.segmentsJoined;
+    progress.update(s.frames());
+    return;
+  }
+  for (int64_t f = s.first; f <= s.last; ++f) {
+    const bool there = r.frameIsCurrent ? r.frameIsCurrent(f) : fs::exists(framePath(r.framesDir, f));
+    if (!there) {
+      ++result.segmentsLeft;
+      progress.update(s.frames());
+      return;
+    }
+  }
+  writeSegmentFile(file, encodeSegment(r, s, source, vs, result, true, progress, true));
+  ++result.segmentsEncoded;
+}
+
 }  // namespace
 
 MuxResult muxClip(const MuxRequest& r) {
   const bool useSegmentFiles = !r.framesKey.empty() && !r.segmentsDir.empty();
-  const std::vector<ClipRange> segments = segmentsToMake(r, useSegmentFiles);
+  const std::vector<SegmentToMake> segments = segmentsToMake(r, useSegmentFiles);
   auto segmentFile = [&](const ClipRange& s) { return segmentPath(r.segmentsDir, s.first); };
 
   std::optional<SpeechAudio> audio;
@@ -232,14 +288,18 @@ MuxResult muxClip(const MuxRequest& r) {
   MuxResult result{r.clip.frames(), 0, 0, r.clip.duration()};
   FrameSource source(r);
   int64_t total = 0;
-  for (const ClipRange& s : segments) total += s.frames();
+  for (const SegmentToMake& s : segments) total += s.range.frames();
   ProgressReporter progress(r.segmentsWithin ? "encode" : "mux", total, r.quiet);
   // The sound of the clip's frames up to the end of each segment, after its video: the two
   // streams stay interleaved, and the calls are the same whether a segment was encoded here
   // or joined from a file, so the bytes are too.
   const auto clipStartSample = static_cast<int64_t>(std::llround(r.clip.start() * as.sampleRate));
   int64_t audioSent = 0;
-  for (const ClipRange& s : segments) {
+  for (const auto& [s, shared] : segments) {
+    if (shared) {
+      makeSharedSegment(r, s, source, vs, result, progress);
+      continue;
+    }
     std::optional<EncodedSegment> segment;
     if (useSegmentFiles) segment = readSegmentFile(segmentFile(s), segmentKey(r, s));
     if (segment) {

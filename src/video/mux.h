@@ -6,6 +6,7 @@
 // encoded here. A farm task's mux encodes only the segments of its chunk, into segments/.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -30,8 +31,15 @@ struct MuxRequest {
   std::string framesKey{};
   int64_t segmentFrames = 0;         // 0: segmentFramesFor(clip.fps)
   // Encode only the clip's segments that lie within these frames into segmentsDir (those
-  // there already with the key are kept), and write no MP4: a farm task's share.
+  // there already with the key are kept), and write no MP4: a farm task's share. A segment
+  // these frames hold only part of is shared with the chunks beside them: it is encoded, from
+  // frames/, by whichever of them finds every frame of it there once its own part is
+  // (docs/farm.md).
   std::optional<std::pair<int64_t, int64_t>> segmentsWithin{};
+  // Whether frames/NNNNN.png holds the clip's frame f as it is drawn now (its key,
+  // render/frame_key.h); a shared segment is only encoded when every frame of it does.
+  // Unset: a frame that exists will do.
+  std::function<bool(int64_t frame)> frameIsCurrent{};
 };
 
 struct MuxResult {
@@ -40,6 +48,7 @@ struct MuxResult {
   double duration = 0;               // seconds of video (and of audio)
   int64_t segmentsJoined = 0;        // taken from segmentsDir as they were
   int64_t segmentsEncoded = 0;       // encoded by this mux
+  int64_t segmentsLeft = 0;          // shared segments whose other frames were not there yet
 };
 
 // Throws InputError naming the first missing or mismatched frame before anything is written

@@ -152,9 +152,10 @@ void requireTasksTracedPlates(const fs::path& run, size_t plates) {
 TEST_CASE("a clip rendered in 1, 3 and 7 chunks has the frames and MP4 bytes of one machine's run") {
   useTestCluster();
   const fs::path base = scratchDir("farm-chunkings");
-  // 91 frames: video segments 10-39, 40-69 and 70-100 (docs/video.md). Three chunks end
-  // where segments do, and each task encodes its own; seven are too many for three segments,
-  // so the mux encodes the segments that no chunk holds whole.
+  // 91 frames: video segments 10-39, 40-69 and 70-100 (docs/video.md). Three chunks are cut
+  // at 41 and 71, so two segments are shared by two chunks each; seven chunks share every
+  // segment among two or three. Either way the tasks encode every segment (a shared one by
+  // the task that draws its part last), and the mux only joins them.
   const std::string clip = std::string(" --frames 10:100") + kTiny;
   const auto one = animconvCommand(std::string("run ") + kBank + " -q" + clip + " --out " + shellPath(base / "one-machine"));
   INFO(one.output);
@@ -192,19 +193,17 @@ TEST_CASE("a clip rendered in 1, 3 and 7 chunks has the frames and MP4 bytes of 
     else requireTasksTracedPlates(run, 2);
     CHECK(frameBytes(run) == expectedFrames);
     CHECK(readFile(run / "bank.mp4") == expectedMp4);
-    // Who encoded which segment: the tasks when the chunks hold whole segments, else the mux.
+    // Every segment encoded by a task, the shared ones too: the mux only joins.
     const auto record = farmRecord(run);
     if (chunks == 3) {
-      CHECK(record.at("chunks")[1].at("first") == 40);
-      CHECK(record.at("chunks")[2].at("first") == 70);
+      CHECK(record.at("chunks")[1].at("first") == 41);
+      CHECK(record.at("chunks")[2].at("first") == 71);
     }
-    const int byTasks = chunks == 7 ? 0 : 3;
-    for (const char* segment : {"00010.seg", "00040.seg", "00070.seg"})
-      CHECK(fs::exists(run / "segments" / segment) == (byTasks == 3));
+    for (const char* segment : {"00010.seg", "00040.seg", "00070.seg"}) CHECK(fs::exists(run / "segments" / segment));
     const std::string muxLog = readFile(run / record.at("muxJob").at("log").get<std::string>());
     INFO(muxLog);
-    CHECK(muxLog.find(fmt::format("mux: {} video segments joined from {}, {} encoded here", byTasks,
-                                  (run / "segments").string(), 3 - byTasks)) != std::string::npos);
+    CHECK(muxLog.find(fmt::format("mux: 3 video segments joined from {}, 0 encoded here", (run / "segments").string())) !=
+          std::string::npos);
     // The joined stream decodes cleanly, every frame of it.
     CHECK(runCommand("ffmpeg -nostdin -v error -i " + shellPath(run / "bank.mp4") + " -f null - 2>&1").output.empty());
     CHECK(runCommand("ffprobe -v error -select_streams v -count_packets -show_entries stream=nb_read_packets -of csv=p=0 " +

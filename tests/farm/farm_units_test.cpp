@@ -67,30 +67,6 @@ TEST_CASE("RequeueExit's list of exit codes, as slurm.conf writes it") {
   CHECK_FALSE(exitCodeListed("", 75));
 }
 
-TEST_CASE("chunk boundaries move to the nearest video segment start, unless two would meet") {
-  // The segments of frames 10:100 (video/clip.h): 10-39, 40-69, 70-100.
-  const std::vector<int64_t> starts{10, 40, 70};
-  const auto three = alignToSegments(cutIntoChunks(10, 100, {3, 0}), starts);  // cut at 41 and 71
-  requireTiling(three, 10, 100);
-  REQUIRE(three.size() == 3);
-  CHECK(three[1].first == 40);
-  CHECK(three[2].first == 70);
-  const auto two = alignToSegments(cutIntoChunks(10, 100, {2, 0}), starts);  // cut at 56: nearer 70 than 40
-  requireTiling(two, 10, 100);
-  CHECK(two[1].first == 70);
-  // Seven chunks of three segments: boundaries would meet, so the frames' cut stays.
-  const auto seven = cutIntoChunks(10, 100, {7, 0});
-  const auto kept = alignToSegments(seven, starts);
-  REQUIRE(kept.size() == 7);
-  for (size_t i = 0; i < kept.size(); ++i) CHECK(kept[i].first == seven[i].first);
-  // 100 frames a task over the bank clip's one-second segments: cuts at 90, 210, 300, ...
-  std::vector<int64_t> bank;
-  for (int64_t a = 0; a <= 960; a += 30) bank.push_back(a);
-  const auto hundred = alignToSegments(cutIntoChunks(0, 981, {0, 100}), bank);
-  requireTiling(hundred, 0, 981);
-  for (const auto& c : hundred) CHECK(c.first % 30 == 0);
-}
-
 TEST_CASE("the plates array's default bound: a task a responding node, none for one, one when unknown") {
   CHECK(animconv::farm::plateTasksFor(std::nullopt) == 1);  // sinfo did not answer
   CHECK(animconv::farm::plateTasksFor(0) == 1);             // no node responds now: which will run the tasks is not known

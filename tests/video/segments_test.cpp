@@ -89,24 +89,40 @@ TEST_CASE("segments encoded apart, as farm tasks encode them, join to the bytes 
   video::MuxRequest task = whole;
   task.segmentsDir = dir / "segments";
   task.framesKey = "frames of the test";
-  task.segmentsWithin = std::pair<int64_t, int64_t>{0, 44};  // segment 0-29; 30-59 is not whole
-  auto first = video::muxClip(task);
+  task.segmentsWithin = std::pair<int64_t, int64_t>{0, 44};  // segment 0-29, and 30-44 of 30-59
+  // Frames 45 on are not drawn yet (the chunk beside has not got there): segment 30-59,
+  // shared with it, is left to that chunk.
+  task.frameIsCurrent = [](int64_t f) { return f <= 44; };
+  const auto first = video::muxClip(task);
   CHECK(first.segmentsEncoded == 1);
-  task.segmentsWithin = std::pair<int64_t, int64_t>{45, 74};  // segment 60-74
-  CHECK(video::muxClip(task).segmentsEncoded == 1);
-  CHECK(fs::exists(dir / "segments" / "00000.seg"));
+  CHECK(first.segmentsLeft == 1);
   CHECK_FALSE(fs::exists(dir / "segments" / "00030.seg"));
-  CHECK(fs::exists(dir / "segments" / "00060.seg"));
+  // The chunk beside finds every frame of the shared segment there once its own part is: it
+  // encodes that segment, from the frames on disk, and its own.
+  task.segmentsWithin = std::pair<int64_t, int64_t>{45, 74};  // 45-59 of 30-59, and segment 60-74
+  task.frameIsCurrent = {};
+  const auto second = video::muxClip(task);
+  CHECK(second.segmentsEncoded == 2);
+  CHECK(second.segmentsLeft == 0);
+  for (const char* file : {"00000.seg", "00030.seg", "00060.seg"}) CHECK(fs::exists(dir / "segments" / file));
   CHECK_FALSE(fs::exists(whole.output));  // a task's share writes no MP4
-  // Run again, a task keeps what it encoded.
-  CHECK(video::muxClip(task).segmentsJoined == 1);
+  // Run again, a task keeps what it encoded, and what the chunk beside did.
+  CHECK(video::muxClip(task).segmentsJoined == 2);
+  // A frame of the shared segment that is not this clip's (another animation's, left in
+  // frames/) keeps it from being encoded.
+  fs::remove(dir / "segments" / "00030.seg");
+  task.frameIsCurrent = [](int64_t f) { return f != 31; };
+  CHECK(video::muxClip(task).segmentsLeft == 1);
+  CHECK_FALSE(fs::exists(dir / "segments" / "00030.seg"));
+  task.frameIsCurrent = {};
+  CHECK(video::muxClip(task).segmentsEncoded == 1);
 
   video::MuxRequest join = whole;
   join.segmentsDir = task.segmentsDir;
   join.framesKey = task.framesKey;
   const auto joined = video::muxClip(join);
-  CHECK(joined.segmentsJoined == 2);
-  CHECK(joined.segmentsEncoded == 1);
+  CHECK(joined.segmentsJoined == 3);
+  CHECK(joined.segmentsEncoded == 0);
   CHECK(readFile(join.output) == expected);
 
 
@@ -122,8 +138,8 @@ TEST_CASE("segments encoded apart, as farm tasks encode them, join to the bytes 
   const std::string bytes = readFile(dir / "segments" / "00060.seg");
   { std::ofstream(dir / "segments" / "00060.seg", std::ios::binary) << bytes.substr(0, bytes.size() - 40); }
   const auto damaged = video::muxClip(join);
-  CHECK(damaged.segmentsJoined == 1);
-  CHECK(damaged.segmentsEncoded == 2);
+  CHECK(damaged.segmentsJoined == 2);
+  CHECK(damaged.segmentsEncoded == 1);
   CHECK(readFile(join.output) == expected);
 
   // Nor one that another libx264 build encoded: its key names the build, as libx264 names
@@ -137,8 +153,8 @@ TEST_CASE("segments encoded apart, as farm tasks encode them, join to the bytes 
   last = last == '0' ? '1' : '0';
   { std::ofstream(dir / "segments" / "00000.seg", std::ios::binary) << segment; }
   const auto otherBuild = video::muxClip(join);
-  CHECK(otherBuild.segmentsJoined == 0);
-  CHECK(otherBuild.segmentsEncoded == 3);
+  CHECK(otherBuild.segmentsJoined == 1);
+  CHECK(otherBuild.segmentsEncoded == 2);
   CHECK(readFile(join.output) == expected);
 }
 
