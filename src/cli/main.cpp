@@ -58,8 +58,9 @@ void addRenderStageOptions(CLI::App* cmd, Options& o) {
                 "Only trace the still plate of each shot of --frames into plates/ (those not there yet) and "
                 "render no frame; later renders read them, as a farm's tasks do (docs/farm.md)");
   cmd->add_option("--plate-share", o.plateShare,
-                  "With --plates-only: trace share INDEX of COUNT of the plates (plate k, in the order the "
-                  "shots first need them, in share k mod COUNT), as a farm's plates array does")
+                  "With --plates-only: trace share INDEX of COUNT of the plates' rows (the plates end to end in "
+                  "the order the shots first need them, cut into COUNT even runs; a part of a plate is "
+                  "written as a band), as a farm's plates array does")
       ->type_name("INDEX/COUNT");
   cmd->add_option("--set-layer-frames", o.layerFrames,
                   "Build the set layer for the figures of frames FIRST:LAST (default: --frames); a chunk of a "

@@ -147,10 +147,11 @@ void planJobs(Planned& p, const SubmitRequest& r, int plateTasks) {
     run.chunks.push_back({c, command});
   }
   // A plates array traces the still plates before the render tasks, which all start at once
-  // and would each trace their shots' plates: a task per plate, but no more than there are
-  // chunks (the nodes the user means to give) or plateTasks (plateTasksFor); none when the
-  // clip draws no set layer (render/clip_frames.h), and none for one chunk, whose one task
-  // traces every plate as soon as an array would.
+  // and would each trace their shots' plates: as many tasks as there are chunks (the nodes
+  // the user means to give), each an even share of the plates' rows, but no more than
+  // plateTasks (plateTasksFor) nor kPlateTasksPerPlate a plate; none when the clip draws no
+  // set layer (render/clip_frames.h), and none for one chunk, whose one task traces every
+  // plate as soon as an array would.
   render::RenderJob job(render::RenderSize{run.width, run.height, run.spp});
   job.scene = &p.scene;
   job.animation = run.runDir / "animation.glb";
@@ -158,7 +159,9 @@ void planJobs(Planned& p, const SubmitRequest& r, int plateTasks) {
   job.frames = {run.first, run.last};
   const int64_t plates = render::stillPlateCount(job, clip);
   const int64_t shares =
-      run.chunks.size() == 1 ? 0 : std::min<int64_t>({plates, static_cast<int64_t>(run.chunks.size()), plateTasks});
+      run.chunks.size() == 1 || plates == 0
+          ? 0
+          : std::min<int64_t>({kPlateTasksPerPlate * plates, static_cast<int64_t>(run.chunks.size()), plateTasks});
   for (int64_t i = 0; i < shares; ++i)
     run.platesCommands.push_back({r.animconv.string(), "render", run.scene.string(), "--out", run.runDir.string(),
                                   "--plates-only", "--plate-share", fmt::format("{}/{}", i, shares), "--frames",

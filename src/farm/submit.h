@@ -27,7 +27,7 @@ struct SubmitRequest {
   std::string partition;
   std::vector<std::string> sbatchArgs;   // the site's own options, passed to every sbatch
   int retries = 2;
-  // Tasks of a scene's plates array at most (the plates, and the chunks, cap it too); 0: no
+  // Tasks of a scene's plates array at most (the chunks, and kPlateTasksPerPlate, cap it too); 0: no
   // plates array, the render tasks trace their own shots' plates; -1: plateTasksFor the
   // partition.
   int plateTasks = -1;
@@ -35,6 +35,11 @@ struct SubmitRequest {
   std::filesystem::path animconv;        // the program the jobs run (this one)
   std::string firstFarmStage = "render"; // the stage the tasks run; `run --stop-before` it prepares
 };
+
+// A plates array has at most this many tasks per still plate: each traces a band of a plate
+// or more (render/plate_pass.h); past it a task's own start and scene (about 0.7 s at
+// 1280x720) would outweigh its band.
+inline constexpr int64_t kPlateTasksPerPlate = 4;
 
 // How many plates tasks a scene's array may have at most when the submit names no bound,
 // from the partition's nodes that respond now (Slurm::respondingNodes): one each, none when

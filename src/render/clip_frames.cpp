@@ -46,8 +46,7 @@ void ClipFrames::layerFor(int64_t frame) {
   const bool inMemory = plate != nullptr;
   const std::string plateKey = plateFiles_ ? plateKeys_->at(frame).settings : std::string();
   if (!plate && plateFiles_) {
-    plate = plateFiles_->load(plateKey, static_cast<size_t>(settings_.width) * static_cast<size_t>(settings_.height),
-                              static_cast<size_t>(settings_.spp));
+    plate = plateFiles_->load(plateKey, settings_.width, settings_.height, static_cast<size_t>(settings_.spp));
     if (plate) ++platesRead_;
   }
   for (int64_t length = last - frame + 1; length >= 1; length = length / 2) {

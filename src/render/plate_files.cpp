@@ -2,7 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <fstream>
+#include <functional>
+#include <map>
 #include <optional>
 #include <set>
 #include <system_error>
@@ -16,6 +20,7 @@ namespace animconv::render {
 namespace {
 
 constexpr std::string_view kMagic = "animconv still plate 2\n";
+constexpr std::string_view kBandMagic = "animconv still plate band 1\n";
 
 template <typename T>
 void put(std::string& out, const T* data, size_t count) {
@@ -36,15 +41,20 @@ std::filesystem::path PlateFiles::pathFor(const std::string& settingsKey) const 
   return dir_ / fmt::format("{:016x}.plate", hashName(settingsKey));
 }
 
+std::filesystem::path PlateFiles::bandPathFor(const std::string& settingsKey, int first, int end) const {
+  return dir_ / fmt::format("{:016x}.rows-{}-{}.plate", hashName(settingsKey), first, end);
+}
+
 int64_t PlateFiles::removeAllBut(const std::vector<std::string>& settingsKeys) const {
-  std::set<std::filesystem::path> keep;
-  for (const std::string& key : settingsKeys) keep.insert(pathFor(key).filename());
+  // A plate's file and its bands all start with the key's hash.
+  std::set<std::string> keep;
+  for (const std::string& key : settingsKeys) keep.insert(fmt::format("{:016x}", hashName(key)));
   int64_t removed = 0;
   std::error_code ec;
   for (const auto& entry : std::filesystem::directory_iterator(dir_, ec)) {
     const std::filesystem::path name = entry.path().filename();
     // A temporary starts with '.' (core/atomic_file.h): its writer clears it.
-    if (name.extension() != ".plate" || name.string()[0] == '.' || keep.count(name)) continue;
+    if (name.extension() != ".plate" || name.string()[0] == '.' || keep.count(name.string().substr(0, 16))) continue;
     std::error_code gone;
     removed += std::filesystem::remove(entry.path(), gone) ? 1 : 0;
   }
@@ -68,65 +78,152 @@ int64_t PlateFiles::removeTemporaries() const {
 // per pixel, then the light, normal and depth arrays and the samples' distance and light
 // arrays as the machine lays them out (a plate is a cache of this machine's
 // renders, like the frames it serves).
-bool PlateFiles::save(const std::string& settingsKey, const StillPlate& plate) const {
-  std::string header(kMagic);
-  const uint64_t keyBytes = settingsKey.size(), pixels = plate.pixels(), spp = plate.samplesPerPixel();
+namespace {
+
+// A band's file is a plate's with its place in the plate after the key: the width and the
+// first and end rows.
+struct BandPlace {
+  uint64_t width = 0, first = 0, end = 0;
+};
+
+std::string headerOf(const std::string& settingsKey, uint64_t pixels, uint64_t spp, const BandPlace* band) {
+  std::string header(band ? kBandMagic : kMagic);
+  const uint64_t keyBytes = settingsKey.size();
   put(header, &keyBytes, 1);
   header += settingsKey;
+  if (band) put(header, &band->width, 3);
   put(header, &pixels, 1);
   put(header, &spp, 1);
+  return header;
+}
+
+bool writePlate(const std::filesystem::path& path, const std::string& header, const StillPlate& plate) {
   auto bytesOf = [](const auto& v) {
     return std::string_view(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(v[0]));
   };
   try {
-    writeFileAtomic(pathFor(settingsKey), {header, bytesOf(plate.light), bytesOf(plate.normal), bytesOf(plate.depth),
-                                           bytesOf(plate.sampleDistance), bytesOf(plate.sampleLight)});
+    writeFileAtomic(path, {header, bytesOf(plate.light), bytesOf(plate.normal), bytesOf(plate.depth),
+                           bytesOf(plate.sampleDistance), bytesOf(plate.sampleLight)});
   } catch (const Error&) {
     return false;
   }
   return true;
 }
 
+}  // namespace
+
+bool PlateFiles::save(const std::string& settingsKey, const StillPlate& plate) const {
+  return writePlate(pathFor(settingsKey), headerOf(settingsKey, plate.pixels(), plate.samplesPerPixel(), nullptr), plate);
+}
+
+bool PlateFiles::saveBand(const std::string& settingsKey, int width, int first, int end, const StillPlate& band) const {
+  const BandPlace place{static_cast<uint64_t>(width), static_cast<uint64_t>(first), static_cast<uint64_t>(end)};
+  return writePlate(bandPathFor(settingsKey, first, end),
+                    headerOf(settingsKey, band.pixels(), band.samplesPerPixel(), &place), band);
+}
+
 namespace {
 
-// The file at `path`, past its header, if the header is the one a plate of `settingsKey`,
-// `pixels` and `spp` has and the file is as long as such a plate.
+// The file at `path`, past its header, if the header is the one a plate (or with `band`, a
+// band) of `settingsKey`, `pixels` and `spp` has and the file is as long as such a plate.
 std::optional<std::ifstream> openPlate(const std::filesystem::path& path, const std::string& settingsKey, size_t pixels,
-                                       size_t spp) {
+                                       size_t spp, const BandPlace* band = nullptr) {
   std::ifstream file(path, std::ios::binary | std::ios::ate);
   if (!file) return std::nullopt;
   const auto size = static_cast<uint64_t>(file.tellg());
   file.seekg(0);
-  std::string magic(kMagic.size(), '\0'), key;
-  uint64_t keyBytes = 0, count = 0, samples = 0;
-  if (!read(file, magic.data(), magic.size()) || magic != kMagic || !read(file, &keyBytes, 1) ||
-      keyBytes != settingsKey.size())
-    return std::nullopt;
-  key.resize(keyBytes);
-  if (!read(file, key.data(), key.size()) || key != settingsKey || !read(file, &count, 1) || count != pixels ||
-      !read(file, &samples, 1) || samples != spp)
-    return std::nullopt;
-  const uint64_t header = kMagic.size() + 3 * sizeof(uint64_t) + keyBytes;
-  if (size != header + StillPlate::bytesFor(pixels, spp)) return std::nullopt;  // cut short or grown
+  const std::string expected = headerOf(settingsKey, pixels, spp, band);
+  std::string header(expected.size(), '\0');
+  if (!read(file, header.data(), header.size()) || header != expected) return std::nullopt;
+  if (size != header.size() + StillPlate::bytesFor(pixels, spp)) return std::nullopt;  // cut short or grown
   return file;
-}
-
-}  // namespace
-
-bool PlateFiles::has(const std::string& settingsKey, size_t pixels, size_t spp) const {
-  return openPlate(pathFor(settingsKey), settingsKey, pixels, spp).has_value();
 }
 
 // Read straight into the plate's arrays (tens of megabytes): through a string first, the
 // copy and its pages cost more than the read.
-std::shared_ptr<const StillPlate> PlateFiles::load(const std::string& settingsKey, size_t pixels, size_t spp) const {
-  std::optional<std::ifstream> file = openPlate(pathFor(settingsKey), settingsKey, pixels, spp);
-  if (!file) return nullptr;
+bool readArrays(std::ifstream& file, StillPlate& plate) {
+  const size_t pixels = plate.pixels(), spp = plate.samplesPerPixel();
+  return read(file, plate.light.data(), pixels) && read(file, plate.normal.data(), pixels) &&
+         read(file, plate.depth.data(), pixels) && read(file, plate.sampleDistance.data(), pixels * spp) &&
+         read(file, plate.sampleLight.data(), pixels * spp);
+}
+
+}  // namespace
+
+// The bands on disk whose rows tile rows 0..height-1, first to last: one chain through the
+// band files of this key's hash ("<hash>.rows-<first>-<end>.plate"), any of them, since
+// plates tasks of runs with other shares may have left bands of other heights. Empty when
+// none reaches the last row.
+std::vector<std::pair<int, int>> PlateFiles::bandsOf(const std::string& settingsKey, int height) const {
+  const std::string prefix = fmt::format("{:016x}.rows-", hashName(settingsKey));
+  std::map<int, std::vector<int>> ends;  // first row -> the ends of the bands from it
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir_, ec)) {
+    const std::string name = entry.path().filename().string();
+    int first = 0, end = 0;
+    char tail[8] = {};
+    if (name.rfind(prefix, 0) != 0 ||
+        std::sscanf(name.c_str() + prefix.size(), "%d-%d%7s", &first, &end, tail) != 3 ||
+        std::string_view(tail) != ".plate" || first < 0 || end <= first || end > height)
+      continue;
+    ends[first].push_back(end);
+  }
+  // The longest band first from each row: the fewest files.
+  std::vector<std::pair<int, int>> chain;
+  std::set<int> deadEnds;
+  std::function<bool(int)> reach = [&](int row) {
+    if (row == height) return true;
+    if (deadEnds.count(row) || !ends.count(row)) return false;
+    std::vector<int> options = ends[row];
+    std::sort(options.rbegin(), options.rend());
+    for (int end : options) {
+      chain.emplace_back(row, end);
+      if (reach(end)) return true;
+      chain.pop_back();
+    }
+    deadEnds.insert(row);
+    return false;
+  };
+  if (!reach(0)) chain.clear();
+  return chain;
+}
+
+bool PlateFiles::has(const std::string& settingsKey, int width, int height, size_t spp) const {
+  const size_t pixels = static_cast<size_t>(width) * static_cast<size_t>(height);
+  if (openPlate(pathFor(settingsKey), settingsKey, pixels, spp)) return true;
+  const auto bands = bandsOf(settingsKey, height);
+  return !bands.empty() && std::all_of(bands.begin(), bands.end(), [&](const std::pair<int, int>& b) {
+    return hasBand(settingsKey, width, height, b.first, b.second, spp);
+  });
+}
+
+bool PlateFiles::hasBand(const std::string& settingsKey, int width, int height, int first, int end, size_t spp) const {
+  if (first == 0 && end == height) return has(settingsKey, width, height, spp);
+  const BandPlace place{static_cast<uint64_t>(width), static_cast<uint64_t>(first), static_cast<uint64_t>(end)};
+  return openPlate(bandPathFor(settingsKey, first, end), settingsKey,
+                   static_cast<size_t>(width) * static_cast<size_t>(end - first), spp, &place)
+      .has_value();
+}
+
+std::shared_ptr<const StillPlate> PlateFiles::load(const std::string& settingsKey, int width, int height,
+                                                   size_t spp) const {
+  const size_t pixels = static_cast<size_t>(width) * static_cast<size_t>(height);
+  if (std::optional<std::ifstream> file = openPlate(pathFor(settingsKey), settingsKey, pixels, spp)) {
+    auto plate = std::make_shared<StillPlate>(pixels, spp);
+    return readArrays(*file, *plate) ? plate : nullptr;
+  }
+  const auto bands = bandsOf(settingsKey, height);
+  if (bands.empty()) return nullptr;
   auto plate = std::make_shared<StillPlate>(pixels, spp);
-  if (!read(*file, plate->light.data(), pixels) || !read(*file, plate->normal.data(), pixels) ||
-      !read(*file, plate->depth.data(), pixels) || !read(*file, plate->sampleDistance.data(), pixels * spp) ||
-      !read(*file, plate->sampleLight.data(), pixels * spp))
-    return nullptr;
+  for (const auto& [first, end] : bands) {
+    const size_t bandPixels = static_cast<size_t>(width) * static_cast<size_t>(end - first);
+    const BandPlace place{static_cast<uint64_t>(width), static_cast<uint64_t>(first), static_cast<uint64_t>(end)};
+    std::optional<std::ifstream> file =
+        openPlate(bandPathFor(settingsKey, first, end), settingsKey, bandPixels, spp, &place);
+    StillPlate band(bandPixels, spp);
+    if (!file || !readArrays(*file, band)) return nullptr;
+    plate->place(band, static_cast<size_t>(first) * static_cast<size_t>(width));
+  }
   return plate;
 }
 

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "render/still_plate.h"
@@ -20,17 +21,24 @@ namespace animconv::render {
 class PlateFiles {
  public:
   explicit PlateFiles(const std::filesystem::path& framesDir);
-  // The plate stored for `settingsKey`, of `pixels` pixels and `spp` samples per pixel; null
-  // when there is none to use.
-  std::shared_ptr<const StillPlate> load(const std::string& settingsKey, size_t pixels, size_t spp) const;
-  // Whether load() would find that plate, from its header and length alone.
-  bool has(const std::string& settingsKey, size_t pixels, size_t spp) const;
+  // The plate stored for `settingsKey`, width x height pixels with `spp` samples per pixel:
+  // its file, or else band files (saveBand) whose rows tile the plate; null when there is
+  // none to use.
+  std::shared_ptr<const StillPlate> load(const std::string& settingsKey, int width, int height, size_t spp) const;
+  // Whether load() would find that plate, from the files' headers and lengths alone.
+  bool has(const std::string& settingsKey, int width, int height, size_t spp) const;
   // Writes the plate atomically; returns false when it could not (a full disk). To a render
   // that only costs the next render the tracing, so it is not an error there.
   bool save(const std::string& settingsKey, const StillPlate& plate) const;
+  // Rows first..end-1 of that plate, `width` pixels each: a band, as a farm's plates tasks
+  // trace a plate between them (docs/farm.md). Atomic, as save().
+  bool saveBand(const std::string& settingsKey, int width, int first, int end, const StillPlate& band) const;
+  // Whether that band is on disk, whole and of this key; for all the rows, whether has().
+  bool hasBand(const std::string& settingsKey, int width, int height, int first, int end, size_t spp) const;
+  std::filesystem::path bandPathFor(const std::string& settingsKey, int first, int end) const;
   std::filesystem::path pathFor(const std::string& settingsKey) const;
-  // Removes every plate in plates/ but those of `settingsKeys` (whole files, not the
-  // temporaries of plates being written); returns how many it removed.
+  // Removes every plate and band in plates/ but those of `settingsKeys` (whole files, not
+  // the temporaries of plates being written); returns how many it removed.
   int64_t removeAllBut(const std::vector<std::string>& settingsKeys) const;
   // Removes the temporaries of plates that a killed render was writing; returns how many.
   // Only when no render may be writing in the run folder (renders share its lock, and two
@@ -38,6 +46,7 @@ class PlateFiles {
   int64_t removeTemporaries() const;
 
  private:
+  std::vector<std::pair<int, int>> bandsOf(const std::string& settingsKey, int height) const;
   std::filesystem::path dir_;
 };
 

@@ -2,7 +2,9 @@
 
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <set>
 #include <string>
 #include <utility>
@@ -40,6 +42,29 @@ std::vector<std::pair<size_t, std::string>> distinctPlates(const RenderJob& job,
   return plates;
 }
 
+// A unit of a pass's work: rows first..end-1 of the plate of plates[plate] (all its rows:
+// the whole plate, written as one file; fewer: a band, docs/farm.md).
+struct PlateWork {
+  size_t plate = 0;
+  int first = 0, end = 0;
+};
+
+// Share `index` of `count`: the plates' rows laid end to end and cut into `count` even runs,
+// so that the tasks of a plates array share the work evenly, more tasks than plates too.
+// Each run holds whole plates and at most a band at either end; with one share, every
+// plate whole.
+std::vector<PlateWork> workOf(size_t plates, int height, PlateShare share) {
+  const auto rows = static_cast<int64_t>(plates) * height;
+  const int64_t from = rows * share.index / share.count, to = rows * (share.index + 1) / share.count;
+  std::vector<PlateWork> work;
+  for (size_t k = 0; k < plates; ++k) {
+    const int64_t top = static_cast<int64_t>(k) * height;
+    const int64_t first = std::max(from, top) - top, end = std::min(to, top + height) - top;
+    if (first < end) work.push_back({k, static_cast<int>(first), static_cast<int>(end)});
+  }
+  return work;
+}
+
 }  // namespace
 
 int64_t stillPlateCount(const RenderJob& job, const AnimationClip& clip) {
@@ -55,14 +80,13 @@ PlatePassReport makeStillPlates(const RenderJob& job, PlateShare share) {
   const FrameSettings settings = frameSettingsFor(scene, job.width, job.height, job.spp);
   PlatePassReport report;
   const PlateFiles files(job.framesDir);
-  const size_t pixels = static_cast<size_t>(settings.width) * static_cast<size_t>(settings.height);
 
   const std::vector<std::pair<size_t, std::string>> plates = distinctPlates(job, clip, shots, settings);
-  std::vector<std::pair<size_t, std::string>> toTrace;  // a shot and its plate's key
-  for (size_t k = 0; k < plates.size(); ++k) {
-    if (static_cast<int>(k % static_cast<size_t>(share.count)) != share.index) continue;
-    if (files.has(plates[k].second, pixels, static_cast<size_t>(settings.spp))) ++report.existed;
-    else toTrace.push_back(plates[k]);
+  const auto spp = static_cast<size_t>(settings.spp);
+  std::vector<PlateWork> toTrace;
+  for (const PlateWork& w : workOf(plates.size(), settings.height, share)) {
+    if (files.hasBand(plates[w.plate].second, settings.width, settings.height, w.first, w.end, spp)) ++report.existed;
+    else toTrace.push_back(w);
   }
 
   if (!toTrace.empty()) {
@@ -73,14 +97,18 @@ PlatePassReport makeStillPlates(const RenderJob& job, PlateShare share) {
       const LightRig lights = lightsFor(scene);
       const float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
       ProgressReporter progress("plates", static_cast<int64_t>(toTrace.size()), job.quiet);
-      for (const auto& [i, key] : toTrace) {
+      for (const PlateWork& w : toTrace) {
+        const auto& [shotIndex, key] = plates[w.plate];
+        const bool whole = w.first == 0 && w.end == settings.height;
+        const std::filesystem::path path = whole ? files.pathFor(key) : files.bandPathFor(key, w.first, w.end);
         // A plates job killed while writing this plate left its temporary; its retry, the
         // plate's only writer, clears it (core/atomic_file.h).
-        removeStaleTemporaries(files.pathFor(key));
-        const direction::Shot& shot = shots.shots[i];
-        const auto plate = traceStillPlate(world, cameraOf(shot, aspect), lights, settings);
-        if (!files.save(key, *plate))
-          throw Error(files.pathFor(key).string() + ": could not write the still plate");
+        removeStaleTemporaries(path);
+        const CameraRig camera = cameraOf(shots.shots[shotIndex], aspect);
+        const bool saved = whole ? files.save(key, *traceStillPlate(world, camera, lights, settings))
+                                 : files.saveBand(key, settings.width, w.first, w.end,
+                                                  *traceStillPlateRows(world, camera, lights, settings, w.first, w.end));
+        if (!saved) throw Error(path.string() + ": could not write the still plate");
         ++report.traced;
         progress.update();
       }

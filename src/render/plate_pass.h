@@ -11,14 +11,16 @@
 namespace animconv::render {
 
 struct PlatePassReport {
-  int64_t traced = 0;   // plates traced and written now
-  int64_t existed = 0;  // plates already in plates/, whole and of these settings
+  int64_t traced = 0;   // plates (or bands of plates) traced and written now
+  int64_t existed = 0;  // plates (or bands) already in plates/, whole and of these settings
   double seconds = 0;
 };
 
-// Which of the plates a pass traces: share `index` of `count`, the plates dealt in the order
-// their shots first appear (plate k to share k mod count), so that a farm's plates array
-// traces them on several nodes at once, each plate by one task (docs/farm.md).
+// Which of the plates a pass traces: share `index` of `count` of their rows, the plates laid
+// end to end in the order their shots first appear and cut into `count` even runs of rows,
+// so that a farm's plates array traces them on several nodes at once, more nodes than
+// plates too (docs/farm.md). A plate wholly in a share is written whole, a part of one as a
+// band (render/plate_files.h); a render reads either.
 struct PlateShare {
   int index = 0;
   int count = 1;

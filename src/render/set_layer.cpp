@@ -179,4 +179,27 @@ std::shared_ptr<const StillPlate> traceStillPlate(const RenderScene& scene, cons
   return SetLayer(scene, camera, lights, s, noFigures).plate();
 }
 
+std::shared_ptr<const StillPlate> traceStillPlateRows(const RenderScene& scene, const CameraRig& camera,
+                                                      const LightRig& lights, const FrameSettings& s, int firstRow,
+                                                      int endRow) {
+  const std::vector<Box> noFigures;
+  const auto spp = static_cast<size_t>(s.spp), width = static_cast<size_t>(s.width);
+  auto band = std::make_shared<StillPlate>(width * static_cast<size_t>(endRow - firstRow), spp);
+  tbb::parallel_for(tbb::blocked_range<int>(firstRow, endRow), [&](const tbb::blocked_range<int>& range) {
+    SetTracer tracer(scene, camera, lights, s, noFigures);
+    std::vector<SetSample> samples(spp);
+    std::vector<SetRay> rays(spp * tracer.raysPerSample());
+    for (int y = range.begin(); y != range.end(); ++y)
+      for (size_t x = 0; x < width; ++x) {
+        const size_t p = static_cast<size_t>(y - firstRow) * width + x;
+        StillPixel still;
+        tracer.trace(static_cast<int>(x), y, &still, samples.data(), rays.data());
+        band->light[p] = still.light, band->normal[p] = still.normal, band->depth[p] = still.depth;
+        for (size_t i = 0; i < spp; ++i)
+          band->sampleDistance[p * spp + i] = samples[i].distance, band->sampleLight[p * spp + i] = samples[i].light;
+      }
+  });
+  return band;
+}
+
 }  // namespace animconv::render

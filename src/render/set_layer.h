@@ -148,5 +148,11 @@ class SetLayer {
 // samples' records depend on the figures, and none are kept).
 std::shared_ptr<const StillPlate> traceStillPlate(const RenderScene& scene, const CameraRig& camera,
                                                   const LightRig& lights, const FrameSettings& s);
+// Rows firstRow..endRow-1 of that plate alone, as a plates task of a farm traces a band of
+// it (docs/farm.md): each pixel is traced as the whole plate traces it, so the bands placed
+// side by side (StillPlate::place) are the whole plate's bytes.
+std::shared_ptr<const StillPlate> traceStillPlateRows(const RenderScene& scene, const CameraRig& camera,
+                                                      const LightRig& lights, const FrameSettings& s, int firstRow,
+                                                      int endRow);
 
 }  // namespace animconv::render

@@ -9,6 +9,7 @@
 // camera — a cut back to a camera setup (direction/direct.h), a farm task after the plates
 // task — takes the plate instead of tracing it again, with the same bytes, and traces only
 // the samples' rays that the figures of its frames may block.
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -34,6 +35,17 @@ struct StillPlate {
     return pixels * (2 * sizeof(glm::vec3) + sizeof(float)) + pixels * spp * (sizeof(float) + sizeof(glm::vec3));
   }
   size_t pixels() const { return depth.size(); }
+  // Copies `band`, a plate of consecutive pixels (a band of rows, traced apart: docs/farm.md),
+  // into this one from pixel `firstPixel` on; the samples per pixel must match.
+  void place(const StillPlate& band, size_t firstPixel) {
+    const size_t spp = samplesPerPixel();
+    std::copy(band.light.begin(), band.light.end(), light.begin() + static_cast<std::ptrdiff_t>(firstPixel));
+    std::copy(band.normal.begin(), band.normal.end(), normal.begin() + static_cast<std::ptrdiff_t>(firstPixel));
+    std::copy(band.depth.begin(), band.depth.end(), depth.begin() + static_cast<std::ptrdiff_t>(firstPixel));
+    const auto at = static_cast<std::ptrdiff_t>(firstPixel * spp);
+    std::copy(band.sampleDistance.begin(), band.sampleDistance.end(), sampleDistance.begin() + at);
+    std::copy(band.sampleLight.begin(), band.sampleLight.end(), sampleLight.begin() + at);
+  }
   size_t samplesPerPixel() const { return depth.empty() ? 0 : sampleDistance.size() / depth.size(); }
   size_t bytes() const { return bytesFor(pixels(), samplesPerPixel()); }
 };

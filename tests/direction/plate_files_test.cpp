@@ -146,7 +146,7 @@ TEST_CASE("render --plates-only traces every shot's plate and no frame: a render
   CHECK(again["stillPlatesExisted"] == cameras);
 }
 
-TEST_CASE("render --plates-only --plate-share deals the plates out: the shares trace each plate once between them",
+TEST_CASE("render --plates-only --plate-share deals the plates' rows out: bands that a render reads as the plates",
           "[direction][render]") {
   // The first five shots: a cut back to a camera setup needs no plate of its own.
   const auto& shots = test::bankRun().shots;
@@ -172,14 +172,39 @@ TEST_CASE("render --plates-only --plate-share deals the plates out: the shares t
     REQUIRE(r.exitCode == 0);
     return nlohmann::json::parse(bytesOf(dir / "plates-report.json"));
   };
-  // Plate k in share k mod 2.
-  const auto first = share("0/2"), second = share("1/2");
-  CHECK(first["stillPlatesTraced"] == (setups.size() + 1) / 2);
-  CHECK(second["stillPlatesTraced"] == setups.size() / 2);
-  CHECK(plateFiles(dir).size() == setups.size());
+  // More shares than plates, as a plates array on more nodes than camera setups: the plates'
+  // rows laid end to end in 2N + 1 even runs, each under half a plate, so every share
+  // traces one band or two and no plate is whole in one.
+  const size_t count = 2 * setups.size() + 1;
+  int traced = 0;
+  for (size_t i = 0; i < count; ++i) {
+    const auto made = share(std::to_string(i) + "/" + std::to_string(count));
+    CHECK(made["stillPlatesTraced"].get<int>() >= 1);
+    CHECK(made["stillPlatesTraced"].get<int>() <= 2);
+    traced += made["stillPlatesTraced"].get<int>();
+  }
+  CHECK(traced >= static_cast<int>(count));
+  const auto files = plateFiles(dir);
+  CHECK(static_cast<int>(files.size()) == traced);
+  for (const fs::path& f : files) CHECK(f.filename().string().find(".rows-") != std::string::npos);
+  // One share of all finds every plate there, in bands.
   const auto whole = share("0/1");
   CHECK(whole["stillPlatesTraced"] == 0);
   CHECK(whole["stillPlatesExisted"] == setups.size());
+
+  // Frames of two camera setups drawn on the bands: every plate read, none traced, and the
+  // bytes of frames whose render traced its plates itself.
+  const fs::path itself = test::copyOfDirectedBankRun("plates-share-itself");
+  for (const direction::Shot* setup : {setups[0], setups[1]}) {
+    const std::string f = std::to_string(setup->first) + ":" + std::to_string(setup->first);
+    INFO("frame " << f);
+    const auto drawn = render(dir, f);
+    CHECK(drawn["stillPlatesTraced"] == 0);
+    CHECK(drawn["stillPlatesRead"] == 1);
+    CHECK(render(itself, f)["stillPlatesTraced"] == 1);
+    const std::string name = fmt::format("{:05d}.png", setup->first);
+    CHECK(bytesOf(dir / "frames" / name) == bytesOf(itself / "frames" / name));
+  }
 
   // A share that is not one, or one without --plates-only, is refused.
   for (const std::string bad : {"--plates-only --plate-share 2/2", "--plates-only --plate-share 0/0",

@@ -91,12 +91,12 @@ void killRenderWhen(const fs::path& run, bool platesJob, Ready ready) {
 // The plates array ran, a task per plate up to one per chunk; its tasks traced the clip's
 // still plates between them and all ended before any render task started; every render task
 // read its plates and traced none.
-void requirePlatesBeforeTasks(const fs::path& run, size_t plates) {
+void requirePlatesBeforeTasks(const fs::path& run, size_t plates, size_t platesTasks) {
   const auto record = farmRecord(run);
   REQUIRE(record.at("platesJob").is_object());
   const std::string array = record.at("platesJob").at("id");
   const auto& tasks = record.at("platesJob").at("tasks");
-  REQUIRE(tasks.size() == std::min(plates, record.at("chunks").size()));
+  REQUIRE(tasks.size() == platesTasks);
   std::string dependency = "--dependency=afterok";
   for (size_t t = 0; t < tasks.size(); ++t) dependency += ":" + array + "_" + std::to_string(t);
   const auto sbatch = record.at("renderJob").at("sbatch").get<std::vector<std::string>>();
@@ -114,10 +114,13 @@ void requirePlatesBeforeTasks(const fs::path& run, size_t plates) {
     CHECK(done.at("state") == "done");
     platesEnded = std::max(platesEnded, done.at("ended").get<double>());
     const auto made = nlohmann::json::parse(readFile(run / "farm" / "plates" / (std::to_string(t) + ".render.json")));
-    CHECK(made.at("stillPlatesTraced").get<int>() >= 1);  // every share holds a plate
+    CHECK(made.at("stillPlatesTraced").get<int>() >= 1);  // every share holds a plate or a band of one
     traced += made.at("stillPlatesTraced").get<int>();
   }
-  CHECK(traced == static_cast<int>(plates));
+  // Each plate whole in one task, or in bands across several (render/plate_pass.h).
+  CHECK(traced >= static_cast<int>(plates));
+  CHECK(traced == static_cast<int>(wholeFiles(run / "plates")));
+  if (platesTasks > plates) CHECK(traced > static_cast<int>(plates));
   for (size_t i = 0; i < record.at("chunks").size(); ++i) {
     INFO("task " << i);
     const auto task = nlohmann::json::parse(readFile(run / "farm" / "tasks" / (std::to_string(i) + ".json")));
@@ -166,17 +169,18 @@ TEST_CASE("a clip rendered in 1, 3 and 7 chunks has the frames and MP4 bytes of 
 
   std::string runs;
   // With 3 chunks, no plates array: the test cluster has one node, on which the tasks trace
-  // their own plates; with 1 chunk none either, though two plates tasks are allowed, since
-  // one task traces every plate as soon as an array would. With 7, an array of two tasks.
+  // their own plates; with 1 chunk none either, though three plates tasks are allowed, since
+  // one task traces every plate as soon as an array would. With 7, an array of three tasks
+  // for the two plates, which trace them in bands.
   const auto platesArray = [](int chunks) { return chunks == 7; };
   for (int chunks : {1, 3, 7}) {
     const fs::path run = base / ("chunks-" + std::to_string(chunks));
     const auto r = submit(std::string(kBank) + clip + " --chunks " + std::to_string(chunks) +
-                          (chunks != 3 ? " --plate-tasks 2" : "") + " --out " + shellPath(run));
+                          (chunks != 3 ? " --plate-tasks 3" : "") + " --out " + shellPath(run));
     INFO(r.output);
     REQUIRE(r.exitCode == 0);
-    // Frames 10:100 are of two camera setups: two plates, a task each up to one per chunk.
-    const std::string platesJob = platesArray(chunks) ? "plates job [0-9]+ \\(2 tasks\\), " : "";
+    // Frames 10:100 are of two camera setups: two plates, traced by as many tasks as allowed.
+    const std::string platesJob = platesArray(chunks) ? "plates job [0-9]+ \\(3 tasks\\), " : "";
     CHECK(std::regex_search(r.output, std::regex("bank: " + platesJob + "render job [0-9]+ \\(" + std::to_string(chunks) +
                                                  " tasks, frames 10:100 at 64x36, 1 spp\\), mux job [0-9]+")));
     runs += " " + shellPath(run);
@@ -189,7 +193,7 @@ TEST_CASE("a clip rendered in 1, 3 and 7 chunks has the frames and MP4 bytes of 
     const fs::path run = base / ("chunks-" + std::to_string(chunks));
     INFO(chunks << " chunks");
     requireJobLayout(run, chunks, 10, 100);
-    if (platesArray(chunks)) requirePlatesBeforeTasks(run, 2);
+    if (platesArray(chunks)) requirePlatesBeforeTasks(run, 2, 3);
     else requireTasksTracedPlates(run, 2);
     CHECK(frameBytes(run) == expectedFrames);
     CHECK(readFile(run / "bank.mp4") == expectedMp4);
@@ -212,7 +216,7 @@ TEST_CASE("a clip rendered in 1, 3 and 7 chunks has the frames and MP4 bytes of 
     INFO(status.output);
     CHECK(status.exitCode == 0);
     if (platesArray(chunks))
-      CHECK(status.output.find("done; frames 91/91 on disk; plates: done (2 of 2 tasks done)") != std::string::npos);
+      CHECK(status.output.find("done; frames 91/91 on disk; plates: done (3 of 3 tasks done)") != std::string::npos);
     else
       CHECK(status.output.find("done; frames 91/91 on disk; tasks: ") != std::string::npos);
     CHECK(status.output.find("tasks: 0 pending, 0 running, " + std::to_string(chunks) +
