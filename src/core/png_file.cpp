@@ -2,6 +2,7 @@
 
 #include <libdeflate.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <memory>
@@ -104,6 +105,99 @@ std::optional<std::map<std::string, std::string>> readPngText(const std::filesys
     const size_t zero = data.find('\0');
     if (zero != std::string::npos) text[data.substr(0, zero)] = data.substr(zero + 1);
   }
+}
+
+namespace {
+
+struct DecompressorDeleter {
+  void operator()(libdeflate_decompressor* d) const { libdeflate_free_decompressor(d); }
+};
+
+// The Paeth predictor (§9.4): the neighbour, left, above or upper left, nearest to
+// left + above - upper left.
+uint8_t paeth(int a, int b, int c) {
+  const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+  if (pa <= pb && pa <= pc) return static_cast<uint8_t>(a);
+  return static_cast<uint8_t>(pb <= pc ? b : c);
+}
+
+// Row `y` of `filtered` (its filter type byte, then `stride` bytes) undone into `out`, given
+// the row above it (null for the first): §9.2, 3 bytes a pixel.
+bool unfilterRow(const uint8_t* filtered, const uint8_t* above, uint8_t* out, size_t stride) {
+  constexpr size_t bpp = 3;
+  const uint8_t type = filtered[0];
+  const uint8_t* in = filtered + 1;
+  for (size_t i = 0; i < stride; ++i) {
+    const int a = i >= bpp ? out[i - bpp] : 0, b = above ? above[i] : 0, c = above && i >= bpp ? above[i - bpp] : 0;
+    int predictor = 0;
+    switch (type) {
+      case 0: predictor = 0; break;
+      case 1: predictor = a; break;
+      case 2: predictor = b; break;
+      case 3: predictor = (a + b) / 2; break;
+      case 4: predictor = paeth(a, b, c); break;
+      default: return false;
+    }
+    out[i] = static_cast<uint8_t>(in[i] + predictor);
+  }
+  return true;
+}
+
+}  // namespace
+
+bool readPngRgb8(const std::filesystem::path& path, int& width, int& height, std::vector<uint8_t>& rgb) {
+  // Reused from frame to frame: a fresh buffer's pages cost the mux more than the read.
+  thread_local std::string file;
+  thread_local std::vector<uint8_t> idat, filtered;
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return false;
+  file.resize(static_cast<size_t>(in.tellg()));
+  in.seekg(0);
+  if (!in.read(file.data(), static_cast<std::streamsize>(file.size()))) return false;
+  const auto* bytes = reinterpret_cast<const unsigned char*>(file.data());
+  if (file.size() < 8 || std::memcmp(bytes, "\x89PNG\r\n\x1a\n", 8) != 0) return false;
+  size_t at = 8;
+  bool header = false;
+  idat.clear();
+  for (;;) {
+    if (at + 12 > file.size()) return false;  // cut short before IEND
+    const uint32_t length = getU32(bytes + at);
+    if (length > file.size() - at - 12) return false;
+    const unsigned char* type = bytes + at + 4;
+    const unsigned char* data = type + 4;
+    if (libdeflate_crc32(0, type, length + 4) != getU32(data + length)) return false;
+    at += 12 + length;
+    if (std::memcmp(type, "IHDR", 4) == 0) {
+      // 8 bits, truecolour, deflate, the standard filters, no interlace.
+      if (length != 13 || std::memcmp(data + 8, "\x08\x02\x00\x00\x00", 5) != 0) return false;
+      width = static_cast<int>(getU32(data)), height = static_cast<int>(getU32(data + 4));
+      if (width <= 0 || height <= 0 || width > (1 << 16) || height > (1 << 16)) return false;
+      header = true;
+    } else if (std::memcmp(type, "IDAT", 4) == 0) {
+      if (!header) return false;
+      idat.insert(idat.end(), data, data + length);
+    } else if (std::memcmp(type, "IEND", 4) == 0) {
+      break;
+    } else if (std::memcmp(type, "PLTE", 4) == 0 || !(type[0] & 0x20)) {
+      return false;  // a palette, or a critical chunk this reader does not know
+    }
+  }
+  if (!header || idat.empty()) return false;
+  const size_t stride = 3 * static_cast<size_t>(width), rows = static_cast<size_t>(height);
+  filtered.resize((stride + 1) * rows);
+  thread_local std::unique_ptr<libdeflate_decompressor, DecompressorDeleter> decompressor(
+      libdeflate_alloc_decompressor());
+  if (!decompressor) return false;
+  size_t out = 0;
+  if (libdeflate_zlib_decompress(decompressor.get(), idat.data(), idat.size(), filtered.data(), filtered.size(),
+                                 &out) != LIBDEFLATE_SUCCESS ||
+      out != filtered.size())
+    return false;
+  rgb.resize(stride * rows);
+  for (size_t y = 0; y < rows; ++y)
+    if (!unfilterRow(&filtered[y * (stride + 1)], y > 0 ? &rgb[(y - 1) * stride] : nullptr, &rgb[y * stride], stride))
+      return false;
+  return true;
 }
 
 }  // namespace animconv

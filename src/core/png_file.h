@@ -4,7 +4,7 @@
 // mux's score picture (video/score_canvas.h). Frames are written by the thousand: zlib's
 // level 1 through libpng took 7 ms of a 640x360 frame, about an eighth of the preview's CPU;
 // libdeflate's level 1 takes under half that and compresses better. Any PNG reader opens the
-// result (the muxer reads frames back through OpenImageIO).
+// result (the muxer reads frames back with readPngRgb8 below, others through OpenImageIO).
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -23,5 +23,14 @@ std::string encodePng(int width, int height, const std::vector<uint8_t>& rgb,
 // nullopt when the file is not a PNG. Text after the image data, compressed or international
 // text (zTXt, iTXt) is not read: a frame holding its key only there is drawn again.
 std::optional<std::map<std::string, std::string>> readPngText(const std::filesystem::path& path);
+
+// The pixels of the PNG at `path` into `rgb` (its buffer reused: width * height * 3 bytes,
+// rows from the top), when it is a PNG as encodePng writes its frames: 8-bit truecolour, not
+// interlaced; any of the five row filters (§9.2) and any split of the image data into IDAT
+// chunks are read, and every chunk's CRC is checked. False for any other PNG, and for a
+// damaged one: the caller reads those through OpenImageIO, which names what is wrong. The mux
+// decodes thousands of frames, some of them at a farm task's end (docs/farm.md); this spares
+// it OpenImageIO's load (0.3 s of a task's end) and inflates them with libdeflate.
+bool readPngRgb8(const std::filesystem::path& path, int& width, int& height, std::vector<uint8_t>& rgb);
 
 }  // namespace animconv

@@ -18,6 +18,7 @@ extern "C" {
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_files.h"
+#include "core/png_file.h"
 #include "core/progress.h"
 #include "render/frame_files.h"
 #include "video/frame_stream.h"
@@ -40,6 +41,8 @@ struct RgbImage {
 // Into `img`, reusing its buffer: a frame's worth of fresh pages per frame cost the mux more
 // in page faults than decoding the PNG.
 void readFrameInto(const fs::path& path, RgbImage& img) {
+  // The render's own PNGs without OpenImageIO (core/png_file.h); any other through it.
+  if (readPngRgb8(path, img.width, img.height, img.pixels)) return;
   int channels = 0;
   const std::string error = image_files::oiio().readRgb8(path.string(), img.width, img.height, channels, img.pixels);
   if (!error.empty()) throw InputError(path.string() + ": cannot read the frame: " + error);
