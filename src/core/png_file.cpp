@@ -145,10 +145,11 @@ bool unfilterRow(const uint8_t* filtered, const uint8_t* above, uint8_t* out, si
 
 }  // namespace
 
-bool readPngRgb8(const std::filesystem::path& path, int& width, int& height, std::vector<uint8_t>& rgb) {
-  // Reused from frame to frame: a fresh buffer's pages cost the mux more than the read.
-  thread_local std::string file;
-  thread_local std::vector<uint8_t> idat, filtered;
+bool readPngRgb8(const std::filesystem::path& path, int& width, int& height, std::vector<uint8_t>& rgb,
+                 PngReadBuffers& buffers) {
+  std::string& file = buffers.file;
+  std::vector<uint8_t>& idat = buffers.idat;
+  std::vector<uint8_t>& filtered = buffers.filtered;
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) return false;
   file.resize(static_cast<size_t>(in.tellg()));
@@ -184,6 +185,9 @@ bool readPngRgb8(const std::filesystem::path& path, int& width, int& height, std
   }
   if (!header || idat.empty()) return false;
   const size_t stride = 3 * static_cast<size_t>(width), rows = static_cast<size_t>(height);
+  // Deflate packs at most 1032 bytes into one: a header that claims more pixels than the
+  // data could hold is refused before its buffer is made.
+  if ((stride + 1) * rows > idat.size() * 1032 + 1032) return false;
   filtered.resize((stride + 1) * rows);
   thread_local std::unique_ptr<libdeflate_decompressor, DecompressorDeleter> decompressor(
       libdeflate_alloc_decompressor());

@@ -31,6 +31,13 @@ std::optional<std::map<std::string, std::string>> readPngText(const std::filesys
 // damaged one: the caller reads those through OpenImageIO, which names what is wrong. The mux
 // decodes thousands of frames, some of them at a farm task's end (docs/farm.md); this spares
 // it OpenImageIO's load (0.3 s of a task's end) and inflates them with libdeflate.
-bool readPngRgb8(const std::filesystem::path& path, int& width, int& height, std::vector<uint8_t>& rgb);
+// What the reader needs besides the pixels, kept by the caller from frame to frame: fresh
+// buffers' pages cost a mux more than the reading.
+struct PngReadBuffers {
+  std::string file;
+  std::vector<uint8_t> idat, filtered;
+};
+bool readPngRgb8(const std::filesystem::path& path, int& width, int& height, std::vector<uint8_t>& rgb,
+                 PngReadBuffers& buffers);
 
 }  // namespace animconv

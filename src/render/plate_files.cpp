@@ -91,7 +91,11 @@ std::string headerOf(const std::string& settingsKey, uint64_t pixels, uint64_t s
   const uint64_t keyBytes = settingsKey.size();
   put(header, &keyBytes, 1);
   header += settingsKey;
-  if (band) put(header, &band->width, 3);
+  if (band) {
+    put(header, &band->width, 1);
+    put(header, &band->first, 1);
+    put(header, &band->end, 1);
+  }
   put(header, &pixels, 1);
   put(header, &spp, 1);
   return header;
@@ -150,11 +154,20 @@ bool readArrays(std::ifstream& file, StillPlate& plate) {
 
 }  // namespace
 
-// The bands on disk whose rows tile rows 0..height-1, first to last: one chain through the
-// band files of this key's hash ("<hash>.rows-<first>-<end>.plate"), any of them, since
+// Whether the band file of rows first..end-1 is whole and of this key, width and spp.
+bool PlateFiles::bandUsable(const std::string& settingsKey, int width, int first, int end, size_t spp) const {
+  const BandPlace place{static_cast<uint64_t>(width), static_cast<uint64_t>(first), static_cast<uint64_t>(end)};
+  return openPlate(bandPathFor(settingsKey, first, end), settingsKey,
+                   static_cast<size_t>(width) * static_cast<size_t>(end - first), spp, &place)
+      .has_value();
+}
+
+// The usable bands on disk whose rows tile rows 0..height-1, first to last: one chain through
+// the band files of this key's hash ("<hash>.rows-<first>-<end>.plate"), any of them, since
 // plates tasks of runs with other shares may have left bands of other heights. Empty when
 // none reaches the last row.
-std::vector<std::pair<int, int>> PlateFiles::bandsOf(const std::string& settingsKey, int height) const {
+std::vector<std::pair<int, int>> PlateFiles::bandsOf(const std::string& settingsKey, int width, int height,
+                                                     size_t spp) const {
   const std::string prefix = fmt::format("{:016x}.rows-", hashName(settingsKey));
   std::map<int, std::vector<int>> ends;  // first row -> the ends of the bands from it
   std::error_code ec;
@@ -168,7 +181,7 @@ std::vector<std::pair<int, int>> PlateFiles::bandsOf(const std::string& settings
       continue;
     ends[first].push_back(end);
   }
-  // The longest band first from each row: the fewest files.
+  // The longest usable band first from each row: the fewest files.
   std::vector<std::pair<int, int>> chain;
   std::set<int> deadEnds;
   std::function<bool(int)> reach = [&](int row) {
@@ -177,6 +190,7 @@ std::vector<std::pair<int, int>> PlateFiles::bandsOf(const std::string& settings
     std::vector<int> options = ends[row];
     std::sort(options.rbegin(), options.rend());
     for (int end : options) {
+      if (!bandUsable(settingsKey, width, row, end, spp)) continue;
       chain.emplace_back(row, end);
       if (reach(end)) return true;
       chain.pop_back();
@@ -190,19 +204,11 @@ std::vector<std::pair<int, int>> PlateFiles::bandsOf(const std::string& settings
 
 bool PlateFiles::has(const std::string& settingsKey, int width, int height, size_t spp) const {
   const size_t pixels = static_cast<size_t>(width) * static_cast<size_t>(height);
-  if (openPlate(pathFor(settingsKey), settingsKey, pixels, spp)) return true;
-  const auto bands = bandsOf(settingsKey, height);
-  return !bands.empty() && std::all_of(bands.begin(), bands.end(), [&](const std::pair<int, int>& b) {
-    return hasBand(settingsKey, width, height, b.first, b.second, spp);
-  });
+  return openPlate(pathFor(settingsKey), settingsKey, pixels, spp) || !bandsOf(settingsKey, width, height, spp).empty();
 }
 
 bool PlateFiles::hasBand(const std::string& settingsKey, int width, int height, int first, int end, size_t spp) const {
-  if (first == 0 && end == height) return has(settingsKey, width, height, spp);
-  const BandPlace place{static_cast<uint64_t>(width), static_cast<uint64_t>(first), static_cast<uint64_t>(end)};
-  return openPlate(bandPathFor(settingsKey, first, end), settingsKey,
-                   static_cast<size_t>(width) * static_cast<size_t>(end - first), spp, &place)
-      .has_value();
+  return bandUsable(settingsKey, width, first, end, spp) || has(settingsKey, width, height, spp);
 }
 
 std::shared_ptr<const StillPlate> PlateFiles::load(const std::string& settingsKey, int width, int height,
@@ -212,7 +218,7 @@ std::shared_ptr<const StillPlate> PlateFiles::load(const std::string& settingsKe
     auto plate = std::make_shared<StillPlate>(pixels, spp);
     return readArrays(*file, *plate) ? plate : nullptr;
   }
-  const auto bands = bandsOf(settingsKey, height);
+  const auto bands = bandsOf(settingsKey, width, height, spp);
   if (bands.empty()) return nullptr;
   auto plate = std::make_shared<StillPlate>(pixels, spp);
   for (const auto& [first, end] : bands) {

@@ -33,7 +33,9 @@ class PlateFiles {
   // Rows first..end-1 of that plate, `width` pixels each: a band, as a farm's plates tasks
   // trace a plate between them (docs/farm.md). Atomic, as save().
   bool saveBand(const std::string& settingsKey, int width, int first, int end, const StillPlate& band) const;
-  // Whether that band is on disk, whole and of this key; for all the rows, whether has().
+  // Whether those rows are on disk: that band, whole and of this key, or the whole plate
+  // (its file, or bands of any cut that tile it), so that a pass resumes whatever the
+  // shares of the run before.
   bool hasBand(const std::string& settingsKey, int width, int height, int first, int end, size_t spp) const;
   std::filesystem::path bandPathFor(const std::string& settingsKey, int first, int end) const;
   std::filesystem::path pathFor(const std::string& settingsKey) const;
@@ -46,7 +48,8 @@ class PlateFiles {
   int64_t removeTemporaries() const;
 
  private:
-  std::vector<std::pair<int, int>> bandsOf(const std::string& settingsKey, int height) const;
+  bool bandUsable(const std::string& settingsKey, int width, int first, int end, size_t spp) const;
+  std::vector<std::pair<int, int>> bandsOf(const std::string& settingsKey, int width, int height, size_t spp) const;
   std::filesystem::path dir_;
 };
 

@@ -3,7 +3,8 @@
 // draws through a set layer, traced and written to plates/ (render/plate_files.h), and no
 // frame. A farm runs it once before its render tasks (docs/farm.md), which all start at once
 // and would otherwise each trace the plates of their shots; then every task reads them. A
-// plate already in plates/ under its shot's settings key is kept, so the pass resumes too.
+// plate or band already in plates/ under its shot's settings key (or a plate that bands of
+// another cut tile) is kept, so the pass resumes too.
 #include <cstdint>
 
 #include "render/render_animation.h"

@@ -29,10 +29,11 @@ ClipRange clipRange(double duration, double fps,
 // The video of a clip is encoded in segments: from the clip's first frame, runs of
 // `segmentFrames` frames (the last one shorter, or up to half a segment longer), each by a fresh encoder, so that each starts
 // at a key frame and needs nothing of the others. A farm task encodes the segments of its own
-// chunk and the mux only joins them (docs/farm.md), and `animconv run` encodes the very same
-// segments: the segmentation depends on the clip alone, never on how it was cut into chunks.
-// One second of frames: a seek lands at most a second before its target, and a chunk's
-// boundary can fall within half a second of where an even cut would put it.
+// chunk (and a segment it shares with the chunk beside, when it draws its part last) and the
+// mux only joins them (docs/farm.md), and `animconv run` encodes the very same segments: the
+// segmentation depends on the clip alone, never on how it was cut into chunks. One second of
+// frames: a seek lands at most a second before its target, and a key frame a second costs
+// little of the stream.
 int64_t segmentFramesFor(double fps);
 
 // The clip's segments in order; every one a ClipRange of the same fps.

@@ -35,6 +35,7 @@ namespace {
 struct RgbImage {
   int width = 0, height = 0;
   std::vector<uint8_t> pixels;  // rows of width * 3 bytes
+  PngReadBuffers png;           // the PNG reader's, reused with the pixels
 };
 
 // The first three channels as 8-bit RGB, whatever the PNG holds (RGB, RGBA, 16-bit).
@@ -42,7 +43,7 @@ struct RgbImage {
 // in page faults than decoding the PNG.
 void readFrameInto(const fs::path& path, RgbImage& img) {
   // The render's own PNGs without OpenImageIO (core/png_file.h); any other through it.
-  if (readPngRgb8(path, img.width, img.height, img.pixels)) return;
+  if (readPngRgb8(path, img.width, img.height, img.pixels, img.png)) return;
   int channels = 0;
   const std::string error = image_files::oiio().readRgb8(path.string(), img.width, img.height, channels, img.pixels);
   if (!error.empty()) throw InputError(path.string() + ": cannot read the frame: " + error);
@@ -129,7 +130,8 @@ class StreamedFrames {
   }
 
   // Reads what is left of the stream, so that the render handing it over never finds the
-  // pipe closed: a farm task's mux needs only the frames of whole segments.
+  // pipe closed: a farm task's mux needs only the frames of its own segments and of its
+  // part of the shared ones.
   void drain() {
     while (readStreamedFrame(r_.streamFd, record_)) {
     }
@@ -150,7 +152,7 @@ std::string segmentKey(const MuxRequest& r, const ClipRange& segment) {
 }
 
 // The mux's frames: handed over by run, or read from frames/ a segment at a time (a shared
-// segment's always: most of it was drawn by another task).
+// segment's always: part of it was drawn by another task).
 class FrameSource {
  public:
   explicit FrameSource(const MuxRequest& r) : r_(r) {}

@@ -3,7 +3,8 @@
 // speech.wav into one MP4, written under a temporary name and renamed when complete. The
 // video is encoded segment by segment (video/clip.h); a segment that a farm task encoded
 // already (segments/NNNNN.seg with this clip's key) is joined as it is, the others are
-// encoded here. A farm task's mux encodes only the segments of its chunk, into segments/.
+// encoded here. A farm task's mux encodes only the segments of its chunk, and those it
+// shares with the chunks beside when it finds all their frames, into segments/.
 #include <cstdint>
 #include <filesystem>
 #include <functional>

@@ -88,7 +88,8 @@ void killRenderWhen(const fs::path& run, bool platesJob, Ready ready) {
   for (int pid : pids) ::kill(pid, SIGKILL);
 }
 
-// The plates array ran, a task per plate up to one per chunk; its tasks traced the clip's
+// The plates array ran with `platesTasks` tasks (a task a chunk, up to plateTasks and four a
+// plate); its tasks traced the clip's
 // still plates between them and all ended before any render task started; every render task
 // read its plates and traced none.
 void requirePlatesBeforeTasks(const fs::path& run, size_t plates, size_t platesTasks) {

@@ -56,7 +56,7 @@ TEST_CASE("a still plate traced in bands of rows is the whole plate's bytes, rea
   REQUIRE(loaded);
   CHECK(samePlate(*loaded, *whole));
   CHECK(files.hasBand(key, 64, 36, 5, 24, 4));
-  CHECK_FALSE(files.hasBand(key, 64, 36, 5, 20, 4));
+  CHECK(files.hasBand(key, 64, 36, 5, 20, 4));  // no such band, but the plate is there: a pass of other shares resumes
   CHECK_FALSE(files.has(key, 64, 36, 2));        // other samples per pixel
   CHECK_FALSE(files.has("another key", 64, 36, 4));
 
@@ -69,17 +69,32 @@ TEST_CASE("a still plate traced in bands of rows is the whole plate's bytes, rea
   fs::remove(files.bandPathFor(key, 24, 36));
   CHECK_FALSE(files.has(key, 64, 36, 4));
   CHECK_FALSE(files.load(key, 64, 36, 4));
+  CHECK(files.hasBand(key, 64, 36, 0, 24, 4));
+  CHECK_FALSE(files.hasBand(key, 64, 36, 5, 20, 4));
   REQUIRE(files.saveBand(key, 64, 24, 36, *traceStillPlateRows(synthetic.world, camera, lights, s, 24, 36)));
   const fs::path last = files.bandPathFor(key, 24, 36);
   fs::resize_file(last, fs::file_size(last) - 4);
   CHECK_FALSE(files.has(key, 64, 36, 4));
   CHECK_FALSE(files.load(key, 64, 36, 4));
 
+  // A band of every row stands for the plate; and a band cut short is passed over for
+  // another chain of bands when there is one.
+  const std::string alone = "a key whose plate is one band";
+  REQUIRE(files.saveBand(alone, 64, 0, 36, *whole));
+  CHECK(files.has(alone, 64, 36, 4));
+  CHECK(files.hasBand(alone, 64, 36, 0, 36, 4));
+  CHECK(samePlate(*files.load(alone, 64, 36, 4), *whole));
+  REQUIRE(files.saveBand(alone, 64, 0, 12, *traceStillPlateRows(synthetic.world, camera, lights, s, 0, 12)));
+  REQUIRE(files.saveBand(alone, 64, 12, 36, *traceStillPlateRows(synthetic.world, camera, lights, s, 12, 36)));
+  fs::resize_file(files.bandPathFor(alone, 0, 36), 100);
+  REQUIRE(files.has(alone, 64, 36, 4));
+  CHECK(samePlate(*files.load(alone, 64, 36, 4), *whole));
+
   // A whole plate is read before any band; the bands of plates that are not kept go.
   REQUIRE(files.save(key, *whole));
   CHECK(samePlate(*files.load(key, 64, 36, 4), *whole));
   REQUIRE(files.saveBand("a stale key", 64, 0, 36, *whole));
-  CHECK(files.removeAllBut({key}) == 1);
+  CHECK(files.removeAllBut({key}) == 4);  // the stale band and the three of `alone`
   CHECK(fs::exists(files.bandPathFor(key, 0, 24)));
   CHECK_FALSE(fs::exists(files.bandPathFor("a stale key", 0, 36)));
 }

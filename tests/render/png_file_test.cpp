@@ -130,10 +130,11 @@ TEST_CASE("the render's PNGs are read back without OpenImageIO, other writers' 8
   for (size_t i = 0; i < rgb.size(); ++i) rgb[i] = static_cast<uint8_t>((i * 37u + i * i / 7u) & 0xFFu);
   int width = 0, height = 0;
   std::vector<uint8_t> back;
+  PngReadBuffers buffers;
 
   // The render's own.
   writePng(dir / "own.png", w, h, rgb, {{"animconv:hash", "abc"}});
-  REQUIRE(readPngRgb8(dir / "own.png", width, height, back));
+  REQUIRE(readPngRgb8(dir / "own.png", width, height, back, buffers));
   CHECK(width == w);
   CHECK(height == h);
   CHECK(back == rgb);
@@ -145,7 +146,7 @@ TEST_CASE("the render's PNGs are read back without OpenImageIO, other writers' 8
     return dir / name;
   };
   const auto filters = write("filters.png", pngWithFilters(w, h, rgb, [](int y) { return y % 5; }, 97));
-  REQUIRE(readPngRgb8(filters, width, height, back));
+  REQUIRE(readPngRgb8(filters, width, height, back, buffers));
   CHECK(back == rgb);
   auto in = OIIO::ImageInput::open(filters.string());
   REQUIRE(in);
@@ -157,13 +158,26 @@ TEST_CASE("the render's PNGs are read back without OpenImageIO, other writers' 8
   // A filter type that is none of the five, a CRC that fails, a file cut short: false, for
   // OpenImageIO to read or to refuse with its reason.
   CHECK_FALSE(readPngRgb8(write("bad-filter.png", pngWithFilters(w, h, rgb, [](int y) { return y == 4 ? 5 : 0; }, 1 << 20)),
-                          width, height, back));
+                          width, height, back, buffers));
   std::string damaged = pngWithFilters(w, h, rgb, [](int) { return 1; }, 1 << 20);
   damaged[damaged.size() - 20] ^= 0x40;  // inside the IDAT
-  CHECK_FALSE(readPngRgb8(write("damaged.png", damaged), width, height, back));
+  CHECK_FALSE(readPngRgb8(write("damaged.png", damaged), width, height, back, buffers));
   const std::string whole = pngWithFilters(w, h, rgb, [](int) { return 2; }, 1 << 20);
-  CHECK_FALSE(readPngRgb8(write("short.png", whole.substr(0, whole.size() - 30)), width, height, back));
-  CHECK_FALSE(readPngRgb8(dir / "none.png", width, height, back));
+  CHECK_FALSE(readPngRgb8(write("short.png", whole.substr(0, whole.size() - 30)), width, height, back, buffers));
+  CHECK_FALSE(readPngRgb8(dir / "none.png", width, height, back, buffers));
+  // A header that claims far more pixels than its data could inflate to: refused before a
+  // buffer of that size is made.
+  std::vector<uint8_t> one(3, 7);
+  std::string huge = pngWithFilters(1, 1, one, [](int) { return 0; }, 1 << 20);
+  std::string header;
+  putU32(header, 60000);
+  putU32(header, 60000);
+  header += std::string("\x08\x02\x00\x00\x00", 5);
+  std::string ihdr;
+  putChunk(ihdr, "IHDR", header);
+  huge.replace(8, ihdr.size(), ihdr);
+  CHECK_FALSE(readPngRgb8(write("huge.png", huge), width, height, back, buffers));
+  CHECK(buffers.filtered.size() < 1000);
 
   // RGBA and 16-bit PNGs (OpenImageIO writes them): not this reader's.
   for (const auto& [name, channels, type] : std::vector<std::tuple<std::string, int, OIIO::TypeDesc>>{
@@ -175,7 +189,7 @@ TEST_CASE("the render's PNGs are read back without OpenImageIO, other writers' 8
     std::vector<uint16_t> pixels(static_cast<size_t>(w * h * channels), 1000);
     REQUIRE(out->write_image(OIIO::TypeDesc::UINT16, pixels.data()));
     out->close();
-    CHECK_FALSE(readPngRgb8(dir / name, width, height, back));
+    CHECK_FALSE(readPngRgb8(dir / name, width, height, back, buffers));
   }
 }
 
