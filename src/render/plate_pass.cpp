@@ -105,9 +105,8 @@ PlatePassReport makeStillPlates(const RenderJob& job, PlateShare share) {
         // plate's only writer, clears it (core/atomic_file.h).
         removeStaleTemporaries(path);
         const CameraRig camera = cameraOf(shots.shots[shotIndex], aspect);
-        const bool saved = whole ? files.save(key, *traceStillPlate(world, camera, lights, settings))
-                                 : files.saveBand(key, settings.width, w.first, w.end,
-                                                  *traceStillPlateRows(world, camera, lights, settings, w.first, w.end));
+        const auto traced = traceStillPlateRows(world, camera, lights, settings, w.first, w.end);
+        const bool saved = whole ? files.save(key, *traced) : files.saveBand(key, settings.width, w.first, w.end, *traced);
         if (!saved) throw Error(path.string() + ": could not write the still plate");
         ++report.traced;
         progress.update();

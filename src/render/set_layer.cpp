@@ -175,8 +175,7 @@ SetLayer::TileReach SetLayer::reach(const FigureReach& figures, int x0, int y0, 
 
 std::shared_ptr<const StillPlate> traceStillPlate(const RenderScene& scene, const CameraRig& camera,
                                                   const LightRig& lights, const FrameSettings& s) {
-  const std::vector<Box> noFigures;
-  return SetLayer(scene, camera, lights, s, noFigures).plate();
+  return traceStillPlateRows(scene, camera, lights, s, 0, s.height);
 }
 
 std::shared_ptr<const StillPlate> traceStillPlateRows(const RenderScene& scene, const CameraRig& camera,

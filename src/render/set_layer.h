@@ -143,9 +143,8 @@ class SetLayer {
   bool complete_ = true;
 };
 
-// The camera's still plate alone, as `render --plates-only` makes it: a layer with no figure
-// to make room for, whose plate is the bytes a layer for any figures traces (only the
-// samples' records depend on the figures, and none are kept).
+// The camera's still plate alone, as `render --plates-only` makes it: the bytes a layer for
+// any figures traces (only the samples' records depend on the figures), without the records.
 std::shared_ptr<const StillPlate> traceStillPlate(const RenderScene& scene, const CameraRig& camera,
                                                   const LightRig& lights, const FrameSettings& s);
 // Rows firstRow..endRow-1 of that plate alone, as a plates task of a farm traces a band of
